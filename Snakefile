@@ -1,0 +1,107 @@
+# The whole reproduction: every computed figure and table of the thesis, the
+# executed chapter notebooks (HTML) and, later, the paper.
+#
+#   snakemake --cores all                                  default (laptop) resolution
+#   snakemake --cores all --configfile config/paper.yaml   the thesis's resolution
+#   snakemake -n                                           list every job
+#
+# The figures and tables are enumerated from thesislib's registries, so a
+# figure function registered in src/thesislib/figures/chXX.py is a target.
+
+from pathlib import Path
+
+from thesislib import figures as thesis_figures
+from thesislib import tables as thesis_tables
+
+
+configfile: "config/config.yaml"
+
+
+CONFIG_ARGS = " ".join(str(p) for p in workflow.configfiles)
+FIGURES = [f"{c}/{n}" for (c, n) in thesis_figures.registry()]
+TABLES = [f"{c}/{n}" for (c, n) in thesis_tables.registry()]
+NOTEBOOKS = sorted(p.stem for p in Path(workflow.basedir, "chapters").glob("[0-9][0-9]_*.py"))
+
+
+wildcard_constraints:
+    chapter="ch0[2-5]",
+    name="[A-Za-z0-9_.-]+",
+    nb="[0-9][0-9]_[A-Za-z0-9_]+",
+
+
+def figure_inputs(wildcards):
+    spec = thesis_figures.get(wildcards.chapter, wildcards.name)
+    return spec.inputs(config)
+
+
+rule all:
+    input:
+        expand("figures/{fig}.{ext}", fig=FIGURES, ext=["pdf", "png"]),
+        expand("tables/{tab}.{ext}", tab=TABLES, ext=["csv", "tex"]),
+        expand("build/chapters/{nb}.html", nb=NOTEBOOKS),
+
+
+rule warm_numba:
+    output:
+        "build/numba_warm.stamp",
+    log:
+        "build/logs/warm_numba.log",
+    conda:
+        "envs/thesislib.yaml"
+    shell:
+        "thesislib warm --stamp {output} > {log} 2>&1"
+
+
+rule figure:
+    input:
+        warm="build/numba_warm.stamp",
+        data=figure_inputs,
+    output:
+        pdf="figures/{chapter}/{name}.pdf",
+        png="figures/{chapter}/{name}.png",
+    params:
+        configs=CONFIG_ARGS,
+    log:
+        "build/logs/figures/{chapter}/{name}.log",
+    conda:
+        "envs/thesislib.yaml"
+    shell:
+        "thesislib figure {wildcards.chapter} {wildcards.name} --config {params.configs} "
+        "--out {output.pdf} {output.png} > {log} 2>&1"
+
+
+rule table:
+    input:
+        warm="build/numba_warm.stamp",
+    output:
+        csv="tables/{chapter}/{name}.csv",
+        tex="tables/{chapter}/{name}.tex",
+    params:
+        configs=CONFIG_ARGS,
+    log:
+        "build/logs/tables/{chapter}/{name}.log",
+    conda:
+        "envs/thesislib.yaml"
+    shell:
+        "thesislib table {wildcards.chapter} {wildcards.name} --config {params.configs} "
+        "--out {output.csv} {output.tex} > {log} 2>&1"
+
+
+rule notebook:
+    input:
+        source="chapters/{nb}.py",
+        warm="build/numba_warm.stamp",
+    output:
+        ipynb="build/notebooks/{nb}.ipynb",
+        html="build/chapters/{nb}.html",
+    params:
+        configs=CONFIG_ARGS,
+    log:
+        "build/logs/notebooks/{nb}.log",
+    conda:
+        "envs/thesislib.yaml"
+    shell:
+        "(export THESISLIB_ROOT=$PWD THESISLIB_CONFIG='{params.configs}'; "
+        "jupytext --to ipynb --output {output.ipynb} {input.source} && "
+        "jupyter nbconvert --to html --execute --ExecutePreprocessor.timeout=1800 "
+        "--output-dir build/chapters {output.ipynb}) > {log} 2>&1"

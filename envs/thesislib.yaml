@@ -1,0 +1,25 @@
+# Conda environment equivalent to the pip dependencies of pyproject.toml,
+# for `snakemake --sdm conda`.  The project itself is installed from the
+# repository root (the parent of this folder).
+name: thesislib
+channels:
+  - conda-forge
+dependencies:
+  - python>=3.11
+  - numpy>=1.26
+  - scipy>=1.11
+  - numba>=0.59
+  - pandas>=2.0
+  - matplotlib>=3.8
+  - snakemake-minimal>=8.0
+  - jupytext>=1.16
+  - nbconvert>=7.0
+  - ipykernel>=6.0
+  - tqdm>=4.66
+  - pyyaml>=6.0
+  - pytest>=7.4
+  - nbval>=0.11
+  - hypothesis>=6.90
+  - pip
+  - pip:
+      - -e ..

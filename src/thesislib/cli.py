@@ -1,0 +1,151 @@
+"""The ``thesislib`` command, called by the Snakemake rules.
+
+    thesislib list                                  every figure and table
+    thesislib figure CHAPTER NAME --out F.pdf F.png [--config config/config.yaml ...]
+    thesislib table CHAPTER NAME --out T.csv T.tex  [--config ...]
+    thesislib bench [--quick] [--only NAME ...]      benchmarks as JSON
+    thesislib warm                                   compile/load the numba caches
+
+Further subcommands (``simulate``) are added by the solver modules through
+:data:`SUBCOMMANDS`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from pathlib import Path
+from typing import Callable
+
+import yaml
+
+# name -> (module, function adding a subparser); the function registers its own handler
+SUBCOMMANDS: dict[str, str] = {
+    "simulate": "thesislib.simulate",
+}
+
+
+def load_config(paths: list[str] | None) -> dict:
+    """Merge YAML config files in order (later files override, recursively)."""
+
+    def merge(a: dict, b: dict) -> dict:
+        out = dict(a)
+        for k, v in b.items():
+            out[k] = merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+        return out
+
+    cfg: dict = {}
+    for p in paths or []:
+        with open(p) as fh:
+            cfg = merge(cfg, yaml.safe_load(fh) or {})
+    return cfg
+
+
+def _cmd_list(args) -> int:
+    from . import figures, tables
+
+    for (c, n), spec in figures.registry().items():
+        print(f"figure  {c}/{n}  {spec.caption}")
+    for (c, n), spec in tables.registry().items():
+        print(f"table   {c}/{n}  {spec.caption}")
+    return 0
+
+
+def _cmd_figure(args) -> int:
+    from . import figures
+
+    cfg = load_config(args.config)
+    spec = figures.get(args.chapter, args.name)
+    fig = spec.func(config=cfg)
+    figures.save(fig, args.out)
+    return 0
+
+
+def _cmd_table(args) -> int:
+    from . import tables
+
+    cfg = load_config(args.config)
+    spec = tables.get(args.chapter, args.name)
+    df = spec.func(config=cfg)
+    tables.write(df, args.out, spec.caption, f"tab:{args.chapter}:{args.name}")
+    return 0
+
+
+def _cmd_bench(args) -> int:
+    from . import bench
+
+    bench.main(quick=args.quick, only=args.only)
+    return 0
+
+
+def _cmd_warm(args) -> int:
+    """Import every module with numba kernels so their caches are written once,
+    before parallel jobs start."""
+    import numpy as np
+
+    from . import friction as fr
+    from . import profiles
+    from .materials import SAND_TAKAGI2011
+
+    fr.mu_basal(np.array([1e-3]), np.array([0.5]), SAND_TAKAGI2011)
+    fr.mu_dynamic(np.array([1e-3]), np.array([0.5]), SAND_TAKAGI2011)
+    fr.mu_intermediate(np.array([1e-3]), np.array([0.05]), SAND_TAKAGI2011)
+    fr.mu_start(np.array([1e-3]), SAND_TAKAGI2011)
+    profiles.G_bagnold_k(0.5), profiles.G_quadratic_k(0.5, 0.5)
+    for mod in ("thesislib.numerics", "thesislib.models"):
+        try:
+            m = importlib.import_module(mod)
+            if hasattr(m, "warm"):
+                m.warm()
+        except ModuleNotFoundError:
+            pass
+    if args.stamp:
+        Path(args.stamp).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.stamp).write_text("numba caches warmed\n")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="thesislib", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="command", required=True)
+
+    s = sub.add_parser("list", help="list every figure and table")
+    s.set_defaults(handler=_cmd_list)
+
+    for kind, handler in (("figure", _cmd_figure), ("table", _cmd_table)):
+        s = sub.add_parser(kind, help=f"make one {kind}")
+        s.add_argument("chapter")
+        s.add_argument("name")
+        s.add_argument("--out", nargs="+", required=True, help="output files (format from the suffix)")
+        s.add_argument("--config", nargs="*", default=[], help="workflow config files (YAML), merged in order")
+        s.set_defaults(handler=handler)
+
+    s = sub.add_parser("bench", help="benchmarks, printed as JSON")
+    s.add_argument("--quick", action="store_true", help="small problems, under a minute")
+    s.add_argument("--only", nargs="*", default=None, help="run only these benchmarks")
+    s.set_defaults(handler=_cmd_bench)
+
+    s = sub.add_parser("warm", help="compile or load the numba caches")
+    s.add_argument("--stamp", default=None, help="file to touch when done")
+    s.set_defaults(handler=_cmd_warm)
+
+    for name, module in SUBCOMMANDS.items():
+        try:
+            mod = importlib.import_module(module)
+        except ModuleNotFoundError as exc:
+            if exc.name == module:
+                continue
+            raise
+        add: Callable = getattr(mod, "add_subparser")
+        add(sub)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    return int(args.handler(args) or 0)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

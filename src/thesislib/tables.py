@@ -1,0 +1,163 @@
+"""Tables of the thesis (parameters and derived quantities) as workflow outputs.
+
+A table function takes the workflow ``config`` (a dict, possibly empty) and
+returns a :class:`pandas.DataFrame`; :func:`register_table` makes it a
+Snakemake target ``tables/<chapter>/<name>.{csv,tex}``.  Values are stored in
+the units named in the column headers (conversions from SI happen here).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+
+import pandas as pd
+
+from . import friction as fr
+from .materials import CH5_TABLE1, GLASS_CONE, GLASS_FELIX2004, SAND_TAKAGI2011, Material, rad
+
+@dataclass(frozen=True)
+class TableSpec:
+    chapter: str
+    name: str
+    func: Callable
+    caption: str
+
+
+_TABLES: dict[tuple[str, str], TableSpec] = {}
+
+
+def register_table(chapter: str, name: str, caption: str):
+    def deco(func):
+        _TABLES[(chapter, name)] = TableSpec(chapter, name, func, caption)
+        return func
+
+    return deco
+
+
+def registry() -> dict[tuple[str, str], TableSpec]:
+    """All registered tables.  Chapter output modules (``thesislib.figures.chXX``)
+    register their tables too, so they are imported here."""
+    from . import figures
+
+    figures.registry()
+    return dict(sorted(_TABLES.items()))
+
+
+def get(chapter: str, name: str) -> TableSpec:
+    reg = registry()
+    try:
+        return reg[(chapter, name)]
+    except KeyError:
+        known = ", ".join(f"{c}/{n}" for c, n in reg)
+        raise KeyError(f"no table {chapter}/{name}; known tables: {known}") from None
+
+
+# ------------------------------------------------------------------ writers
+def _latex_escape(s: str) -> str:
+    for a, b in (("\\", r"\textbackslash{}"), ("&", r"\&"), ("%", r"\%"), ("_", r"\_"), ("#", r"\#")):
+        s = s.replace(a, b)
+    return s
+
+
+def _fmt(v) -> str:
+    if isinstance(v, float):
+        if math.isnan(v):
+            return "--"
+        return f"{v:.4g}"
+    return _latex_escape(str(v))
+
+
+def to_latex(df: pd.DataFrame, caption: str, label: str) -> str:
+    """A plain LaTeX tabular (booktabs) with a caption; no extra dependency."""
+    cols = [str(c) for c in df.columns]
+    lines = [
+        r"\begin{table}",
+        r"\centering",
+        rf"\caption{{{_latex_escape(caption)}}}",
+        rf"\label{{{label}}}",
+        r"\begin{tabular}{" + "l" * len(cols) + "}",
+        r"\toprule",
+        " & ".join(_latex_escape(c) for c in cols) + r" \\",
+        r"\midrule",
+    ]
+    for _, row in df.iterrows():
+        lines.append(" & ".join(_fmt(v) for v in row.tolist()) + r" \\")
+    lines += [r"\bottomrule", r"\end{tabular}", r"\end{table}", ""]
+    return "\n".join(lines)
+
+
+def write(df: pd.DataFrame, paths, caption: str, label: str) -> None:
+    for p in [paths] if isinstance(paths, (str, Path)) else paths:
+        p = Path(p)
+        p.parent.mkdir(parents=True, exist_ok=True)
+        if p.suffix == ".csv":
+            df.to_csv(p, index=False, float_format="%.6g", lineterminator="\n")
+        elif p.suffix == ".tex":
+            p.write_text(to_latex(df, caption, label))
+        else:
+            raise ValueError(f"unknown table format {p.suffix!r} (use .csv or .tex)")
+
+
+# ------------------------------------------------------------ parameter tables
+def material_parameter_rows(mat: Material) -> dict:
+    row = {
+        "material": mat.name,
+        "zeta [deg]": rad(mat.zeta),
+        "zeta1 [deg]": rad(mat.zeta1),
+        "zeta2 [deg]": rad(mat.zeta2),
+        "zeta3 [deg]": rad(mat.zeta3) if mat.zeta3 is not None else float("nan"),
+        "beta [-]": mat.beta,
+        "L [mm]": mat.L * 1e3,
+        "Gamma [-]": mat.Gamma,
+        "Lambda [-]": mat.Lambda if mat.Lambda is not None else float("nan"),
+        "beta* [-]": mat.beta_star,
+        "kappa [-]": mat.kappa,
+        "d [mm]": mat.d * 1e3 if mat.d is not None else float("nan"),
+        "rho [kg/m3]": mat.rho,
+    }
+    return row
+
+
+def derived_threshold_rows(mat: Material) -> dict:
+    t = fr.thresholds(mat)
+    return {
+        "material": mat.name,
+        "zeta [deg]": rad(mat.zeta),
+        "gamma [-]": t["gamma"],
+        "beta* [-]": t["beta_star"],
+        "h_stop [mm]": t["h_stop"] * 1e3,
+        "h* [mm]": t["h_star"] * 1e3,
+        "h_start [mm]": t.get("h_start", float("nan")) * 1e3,
+        "nu [m^1.5/s]": t["nu"],
+    }
+
+
+@register_table("ch03", "table3_1_parameters", "Chapter 3 table 1: friction-law parameters for sand (Takagi et al. 2011) and glass beads (Felix & Thomas 2004).")
+def table3_1(config=None) -> pd.DataFrame:
+    return pd.DataFrame([material_parameter_rows(m) for m in (SAND_TAKAGI2011, GLASS_FELIX2004)])
+
+
+@register_table("ch02", "derived_thresholds", "Derived thresholds h_stop = gamma L, h* = Lambda h_stop, h_start and the viscosity coefficient nu (2.1.61) for the chapter-3 materials at their slope angles.")
+def derived_thresholds(config=None) -> pd.DataFrame:
+    return pd.DataFrame([derived_threshold_rows(m) for m in (SAND_TAKAGI2011, GLASS_FELIX2004)])
+
+
+@register_table("ch04", "table4_1_parameters", "Chapter 4 table 1: friction-law parameters of the glass beads on the cone (beta* given directly), with derived thresholds.")
+def table4_1(config=None) -> pd.DataFrame:
+    row = material_parameter_rows(GLASS_CONE)
+    row.update({k: v for k, v in derived_threshold_rows(GLASS_CONE).items() if k not in row})
+    return pd.DataFrame([row])
+
+
+@register_table("ch05", "table5_1_parameters", "Chapter 5 table 1: pure-phase parameters of the small (S) and large (L) particles; mixtures follow (3.14)-(3.17).")
+def table5_1(config=None) -> pd.DataFrame:
+    c = CH5_TABLE1
+    return pd.DataFrame(
+        [
+            {"constituent": "small (S)", "zeta1 [deg]": rad(c.zeta1_S), "zeta2 [deg]": rad(c.zeta2_S), "beta [-]": c.beta_S, "L [mm]": c.L_S * 1e3},
+            {"constituent": "large (L)", "zeta1 [deg]": rad(c.zeta1_L), "zeta2 [deg]": rad(c.zeta2_L), "beta [-]": c.beta_L, "L [mm]": c.L_L * 1e3},
+        ]
+    ).assign(**{"zeta [deg]": rad(c.zeta), "chi [-]": c.chi})
