@@ -1,0 +1,90 @@
+"""The workflow skeleton: registries, CLI, Snakemake DAG, deterministic figures."""
+
+import hashlib
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from thesislib import figures, tables
+from thesislib.cli import load_config, main
+
+ROOT = Path(__file__).resolve().parents[1]
+
+CH02_FIGURES = {
+    "fig2a_mu_of_I",
+    "fig2b_velocity_profiles",
+    "fig2c_friction_law",
+    "fig2d_hstop_hstart",
+    "fig2e_nu",
+    "fig2f_segregation_flux",
+}
+
+
+def test_every_chapter2_figure_is_registered():
+    names = {n for (c, n) in figures.registry() if c == "ch02"}
+    assert CH02_FIGURES <= names
+
+
+def test_parameter_tables_are_registered():
+    reg = tables.registry()
+    for key in [("ch02", "derived_thresholds"), ("ch03", "table3_1_parameters"), ("ch04", "table4_1_parameters"), ("ch05", "table5_1_parameters")]:
+        assert key in reg
+
+
+def test_figures_are_deterministic(tmp_path):
+    out = []
+    for i in range(2):
+        paths = [tmp_path / f"{i}.pdf", tmp_path / f"{i}.png", tmp_path / f"{i}.svg"]
+        figures.save(figures.make("ch02", "fig2f_segregation_flux", config={"figures": {"ch02": {"n_points": 50}}}), paths)
+        out.append([hashlib.sha256(p.read_bytes()).hexdigest() for p in paths])
+    assert out[0] == out[1]
+    assert b"CreationDate" not in (tmp_path / "0.pdf").read_bytes()
+
+
+def test_cli_table_writes_csv_and_latex(tmp_path):
+    csv, tex = tmp_path / "t.csv", tmp_path / "t.tex"
+    assert main(["table", "ch02", "derived_thresholds", "--out", str(csv), str(tex)]) == 0
+    df = pd.read_csv(csv)
+    assert list(df["material"]) == ["sand (Takagi et al. 2011)", "glass beads (Felix & Thomas 2004)"]
+    # h* = 1.34 h_stop in the written table, to its printed precision
+    assert (df["h* [mm]"] / df["h_stop [mm]"]).round(4).tolist() == [1.34, 1.34]
+    assert r"\begin{tabular}" in tex.read_text() and r"\toprule" in tex.read_text()
+
+
+def test_config_merging(tmp_path):
+    a, b = tmp_path / "a.yaml", tmp_path / "b.yaml"
+    a.write_text("figures:\n  ch02:\n    n_points: 10\n    other: 1\n")
+    b.write_text("figures:\n  ch02:\n    n_points: 20\n")
+    assert load_config([str(a), str(b)]) == {"figures": {"ch02": {"n_points": 20, "other": 1}}}
+
+
+def test_unknown_figure_names_the_known_ones():
+    with pytest.raises(KeyError, match="fig2a_mu_of_I"):
+        figures.get("ch02", "no_such_figure")
+
+
+def test_snakemake_dry_run_lists_every_target():
+    res = subprocess.run(
+        [sys.executable, "-m", "snakemake", "-n", "--forceall", "--cores", "1", "--quiet", "rules"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert res.returncode == 0, res.stderr
+    n_fig = len(figures.registry())
+    n_tab = len(tables.registry())
+    n_nb = len(list((ROOT / "chapters").glob("[0-9][0-9]_*.py")))
+    text = res.stdout + res.stderr
+    # one job per figure, per table and per notebook
+    counts = {}
+    for line in text.splitlines():
+        parts = line.split()
+        if len(parts) == 2 and parts[1].isdigit():
+            counts[parts[0]] = int(parts[1])
+    assert counts.get("figure") == n_fig
+    assert counts.get("table") == n_tab
+    assert counts.get("notebook") == n_nb
