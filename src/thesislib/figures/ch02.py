@@ -64,10 +64,10 @@ def fig2b_velocity_profiles(config=None):
     return fig
 
 
-@register("ch02", "fig2c_friction_law", "The non-monotonic friction law mu_b(h, Fr) (ch. 3 eqs 2.7-2.12) for sand (32 deg) and glass beads (25 deg): static, intermediate and dynamic regimes, at h = h*, 8 mm / 3.2 mm and 2 h*.")
+@register("ch02", "fig2c_friction_law", "The non-monotonic friction law mu_b(h, Fr) (ch. 3 eqs 2.7-2.12) for sand (32 deg) and glass beads (25 deg): static (Fr = 0), intermediate (grey, 0 < Fr < beta*) and dynamic regimes, at h = h*, 8 mm / 3.2 mm (the experiments' thicknesses) and 2 h*.")
 def fig2c_friction_law(config=None):
     n = _n(config)
-    fig, axes = new_figure(ncols=2, width=3.3)
+    fig, axes = new_figure(ncols=2, width=3.4, height=3.1)
     for ax, (mat, colour, label), h_exp, lab in zip(axes, MATERIALS, (8e-3, 3.2e-3), "ab"):
         Fr = np.linspace(0.0, 3.0 * mat.beta_star + 0.5, n)
         Fr = np.unique(np.concatenate([Fr, [mat.beta_star]]))
@@ -77,13 +77,12 @@ def fig2c_friction_law(config=None):
         ax.axvline(mat.beta_star, color="0.5", lw=0.8)
         ax.axhline(np.tan(mat.zeta), color="0.5", lw=0.8, ls="-.")
         ax.text(mat.beta_star, ax.get_ylim()[1], r" $\beta_*$", va="top")
-        ax.text(0.6 * Fr[-1], np.tan(mat.zeta), r"$\tan\zeta$", ha="center", va="bottom")
+        ax.text(0.98 * Fr[-1], np.tan(mat.zeta), r"$\tan\zeta$", ha="right", va="bottom")
         ax.axvspan(0, mat.beta_star, color="0.92", zorder=-1)
-        ax.text(0.5 * mat.beta_star, ax.get_ylim()[0], "intermediate", ha="center", va="bottom", fontsize=7, rotation=90)
         ax.set_xlabel("Froude number $Fr$")
         ax.set_ylabel(r"$\mu_b(h, Fr)$")
         ax.set_title(f"{label}, $\\zeta$ = {rad(mat.zeta):g}$^\\circ$", fontsize=9)
-        ax.legend(frameon=False, loc="best")
+        ax.legend(frameon=False, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=3, fontsize=7)
         panel_label(ax, lab)
     return fig
 
