@@ -4,3 +4,20 @@ resolution: paper
 figures:
   ch02:
     n_points: 2000
+  ch03:
+    n_branch: 1000         # points per H(Q_M), W(Q_M) curve (figs 3.7, 3.10-3.12)
+    n_profile: 2001        # points of a velocity profile across the channel
+    nz: 200               # points through the depth in the u(y, z) sections (figs 3.7, 3.13)
+    Q_max_sand: 200.0     # right end of the sand flux axes [g/s]
+    Q_max_glass: 60.0     # right end of the glass flux axes [g/s]
+  ch05:
+    max_wavelength_m: 3.3
+    family_members: 8
+    fig5_8_members: 80
+    profile_points: 1000
+    n_points: 2000
+    phase_nf: 200
+    phase_nA: 200
+    phase_fmax_hz: 5.0
+    viscous_steps: 16
+    viscous_wavelength_m: 0.3

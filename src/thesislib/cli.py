@@ -93,13 +93,14 @@ def _cmd_warm(args) -> int:
     fr.mu_intermediate(np.array([1e-3]), np.array([0.05]), SAND_TAKAGI2011)
     fr.mu_start(np.array([1e-3]), SAND_TAKAGI2011)
     profiles.G_bagnold_k(0.5), profiles.G_quadratic_k(0.5, 0.5)
-    for mod in ("thesislib.numerics", "thesislib.models"):
+    for mod in ("thesislib.channel", "thesislib.numerics", "thesislib.models", "thesislib.rollwaves"):
         try:
             m = importlib.import_module(mod)
             if hasattr(m, "warm"):
                 m.warm()
-        except ModuleNotFoundError:
-            pass
+        except ModuleNotFoundError as exc:
+            if exc.name != mod:
+                raise
     if args.stamp:
         Path(args.stamp).parent.mkdir(parents=True, exist_ok=True)
         Path(args.stamp).write_text("numba caches warmed\n")

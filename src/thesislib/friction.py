@@ -125,6 +125,24 @@ def nu_k(zeta, zeta1, zeta2, beta, L, g):
     return 2.0 * L * math.sqrt(g) * math.sin(zeta) / (9.0 * beta * math.sqrt(math.cos(zeta))) * gam
 
 
+@nb.njit(cache=True, fastmath=False)
+def froude_flow_rule_k(h, beta, h_stop, Gamma):
+    """Flow rule Fr = beta h/h_stop - Gamma (2.1.65 / 2.9); unchecked."""
+    return beta * h / h_stop - Gamma
+
+
+@nb.njit(cache=True, fastmath=False)
+def u_steady_k(h, g, cos_zeta, beta, h_stop, Gamma):
+    """Steady uniform velocity sqrt(g h cos zeta) (beta h/h_stop - Gamma) (ch. 3 eq. 3.9); unchecked."""
+    return math.sqrt(g * h * cos_zeta) * froude_flow_rule_k(h, beta, h_stop, Gamma)
+
+
+@nb.njit(cache=True)
+def _u_steady_array(h, g, cos_zeta, beta, h_stop, Gamma, out):
+    for i in range(h.size):
+        out[i] = u_steady_k(h[i], g, cos_zeta, beta, h_stop, Gamma)
+
+
 @nb.njit(cache=True)
 def _mu_basal_array(h, Fr, p, out):
     for i in range(h.size):
@@ -294,7 +312,7 @@ def check_hysteresis(material: Material) -> None:
 def froude_flow_rule(material: Material, h):
     """Steady uniform Froude number Fr = beta h/h_stop - Gamma (2.1.65 / 2.9)."""
     h = _as_nonneg("thickness h", h, "m ")
-    return _ret(material.beta * h / h_stop(material) - material.Gamma)
+    return _ret(np.asarray(froude_flow_rule_k(h, material.beta, float(h_stop(material)), material.Gamma)))
 
 
 def h_flow_rule(material: Material, Fr):
@@ -315,7 +333,12 @@ def u_steady(material: Material, h):
             f"thickness h = {float(np.min(h)) * 1e3:.4g} mm is below h* = {hs * 1e3:.4g} mm: steady uniform "
             f"flow needs h >= h* (valid range [h*, inf))"
         )
-    return _ret(np.sqrt(material.g * h * math.cos(material.zeta)) * froude_flow_rule(material, h))
+    hb = np.array(h, dtype=np.float64, order="C")
+    out = np.empty(hb.size)
+    _u_steady_array(
+        hb.ravel(), material.g, math.cos(material.zeta), material.beta, float(h_stop(material)), material.Gamma, out
+    )
+    return _ret(out.reshape(hb.shape))
 
 
 def nu(material: Material, zeta=None, check: bool = True):

@@ -1,0 +1,398 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Chapter 3 — Self-channelisation and levee formation: the steady theory
+#
+# Rocha, Johnson & Gray (2019) model a self-channelised leveed flow with the
+# depth-averaged avalanche equations (2.2)–(2.4), a hysteretic basal friction
+# law (2.7)–(2.12) and the depth-averaged viscous terms of Gray & Edwards (2014)
+# with coefficient $\nu$ (2.15).  This notebook reproduces the *steady* part of
+# the chapter (section 3 and appendices A, B): why the inviscid problem is
+# degenerate, how viscosity selects a unique thickness $H$, width $W$ and
+# velocity profile $\bar u(y)$ for a given mass flux $Q_M$, the boundary-layer
+# structure next to the levees, and the comparisons with Takagi et al. (2011)
+# (sand) and Félix & Thomas (2004) (glass beads).  It ends with a table of every
+# steady-state number that the thesis states, next to the reproduced value.
+#
+# Everything is computed by `thesislib.channel` (the steady theory) on top of
+# `thesislib.friction` (the one implementation of the friction law and $\nu$).
+# Units are SI inside the library; the figures convert to mm, cm and g/s.
+
+# %%
+import math
+
+import numpy as np
+import pandas as pd
+from IPython.display import display
+
+from thesislib import channel as ch
+from thesislib import data
+from thesislib import friction as fr
+from thesislib import profiles, tables
+from thesislib.figures import ch03 as figs
+from thesislib.materials import GLASS_FELIX2004 as GLASS
+from thesislib.materials import GLASS_MANGENEY2007, rad
+from thesislib.materials import SAND_TAKAGI2011 as SAND
+from thesislib.paths import load_config
+
+cfg = load_config()
+pd.set_option("display.precision", 4)
+pd.set_option("display.width", 160)
+
+# %% [markdown]
+# ## Materials (table 3.1) and the friction law
+#
+# The friction coefficient is dynamic, $\mu_D$ (2.10), for $Fr \ge \beta_*$,
+# intermediate, $\mu_I$ (2.12), for $0 < Fr < \beta_*$ and static (up to
+# $\mu_{start}(h)$, 2.11) at rest, with $Fr = |\bar u|/\sqrt{gh\cos\zeta}$,
+# $\beta_* = \Lambda\beta - \Gamma$ and $h_* = \Lambda h_{stop}$.  With
+# $\kappa = 1$ the intermediate friction is linear in $Fr$.  Table 3.1 and the
+# derived thresholds:
+
+# %%
+display(tables.get("ch03", "table3_1_parameters").func(cfg))
+derived = figs.table_derived(cfg)
+display(derived.set_index("material").T)
+
+# %%
+figs.fig3_6(cfg)
+
+# %% [markdown]
+# ## The steady problem in the channel (section 3.1)
+#
+# For a steady flow uniform in $x$, (2.2) and the no-flux condition (3.2) give
+# $\bar v = 0$, the cross-slope balance gives a constant thickness $h = H$
+# (3.3)–(3.4), and the downslope balance (2.3) reduces to
+#
+# $$\frac{d^2\bar u}{dy^2} = \frac{2 g\cos\zeta}{\nu\sqrt H}\bigl(\mu_b(H,\bar u) - \tan\zeta\bigr), \tag{3.5}$$
+#
+# with no slip and no lateral shear at the levee–channel interfaces,
+# $\bar u = d\bar u/dy = 0$ at $y = \pm W/2$ (3.6)–(3.7), and the flux
+# constraint $Q_M = \rho H\int_{-W/2}^{W/2}\bar u\,dy$ (3.8).  A second-order ODE
+# with two unknown constants ($H$, $W$) and four conditions: a closed problem.
+#
+# ## The inviscid degeneracy (section 3.2)
+#
+# With $\nu = 0$, (3.5) collapses to $\mu_b(H,\bar u) = \tan\zeta$: plug flow at
+#
+# $$\bar u_{steady} = \sqrt{gH\cos\zeta}\Bigl(\frac{H\beta}{\gamma L} - \Gamma\Bigr),\qquad
+#   \gamma = \frac{\mu_2 - \tan\zeta}{\tan\zeta - \mu_1}, \tag{3.9, 3.10}$$
+#
+# and the flux fixes only $W = Q_M/(\rho H\bar u_{steady}(H))$ (3.11).  Both
+# velocity boundary conditions are lost (contact discontinuities at the edges);
+# the only remaining constraint is that static and moving grains coexist at the
+# same thickness, $h_* \le H \le h_{start}$.  Every $H$ in that range is a
+# solution: figure 3.7 shows three for glass beads at $Q_M = 12$ g/s, each with
+# the *minimal levees* of appendix B (static grains on the brink of yield,
+# $dh/dy = \mp\sqrt{\mu_{start}(h)^2 - \tan^2\zeta}$, (B 4)).
+
+# %%
+figs.fig3_7(cfg)
+
+# %%
+hs, hst = fr.h_star(GLASS), fr.h_start(GLASS)
+inv = {name: ch.inviscid_channel(GLASS, 0.012, H) for name, H in (("h*", hs), ("mid", 0.5 * (hs + hst)), ("h_start", hst))}
+display(
+    pd.DataFrame(
+        {k: {"H [mm]": c.H * 1e3, "W [cm]": c.W * 100, "u_steady [m/s]": c.u, "W_total [cm]": c.W_total * 100} for k, c in inv.items()}
+    )
+)
+print(f"widest/narrowest channel: {inv['h*'].W / inv['h_start'].W:.3f}")
+
+# %% [markdown]
+# The widest channel ($H = h_*$) is 1.64 times wider than the narrowest
+# ($H = h_{start}$), yet the total widths with minimal levees are almost equal,
+# and the total width is *smallest* in between — non-monotonic in $H$, as the
+# thesis states — because $dh/dy \to 0$ in (B 4) as $h \to h_{start}$.
+#
+# ## The viscous channel (section 3.3)
+#
+# Measure $\hat y = y + W/2$ from the levee (3.12).  Next to the levee the flow is
+# slow and the friction intermediate; with $\kappa = 1$, (3.5) is linear,
+#
+# $$\frac{d^2\bar u}{d\hat y^2} = b - a\bar u,\quad
+#  b = K\bigl(\mu_{start}(H) - \tan\zeta\bigr),\quad
+#  a = \frac{K\bigl(\mu_{start}(H) - \mu_D(H,\beta_*)\bigr)}{\bar u_{transition}},\quad
+#  K = \frac{2g\cos\zeta}{\nu\sqrt H} \tag{3.13–3.15}$$
+#
+# so that $\bar u = (b/a)(1-\cos\sqrt a\,\hat y)$ (3.16) up to the transition
+# $\bar u_{transition} = \beta_*\sqrt{gH\cos\zeta}$ (3.17) at
+# $\hat y_t = a^{-1/2}\cos^{-1}(1 - a\bar u_t/b)$ (3.18), where the slope is
+# $\sqrt{\bar u_t(2b - a\bar u_t)}$ (3.19).  In the core the friction is dynamic:
+#
+# $$\frac{d^2\bar u}{d\hat y^2} = \frac{\bar u - \bar u_{steady}}{c\bar u + d},\qquad
+#  c = \frac{\nu\sqrt H}{2g(\mu_2 - \tan\zeta)\cos\zeta},\quad
+#  d = \frac{\nu H(\Gamma L + H\beta)}{2(\mu_2-\tan\zeta)L\sqrt{g\cos\zeta}}, \tag{3.20, 3.21}$$
+#
+# (a saddle at $\bar u_{steady}$), with first integral, for zero slope at the
+# centre-line velocity $\bar u_c$,
+#
+# $$\Bigl(\frac{d\bar u}{d\hat y}\Bigr)^2 = \frac{2}{c^2}\Bigl[(c\bar u_{steady}+d)\ln\frac{c\bar u_c + d}{c\bar u + d} - c(\bar u_c - \bar u)\Bigr]. \tag{3.23}$$
+#
+# Equating the two slopes at $\bar u_t$ (3.24) gives $\bar u_c(H)$; the width is
+# the quadrature (3.25) and the flux follows from (3.8).  Solutions exist for
+# $H\in[H_{min}, H_{max}]$: $H_{max}$ where the intermediate orbit just reaches
+# $\bar u_t$ ($2b = a\bar u_t$), $H_{min}$ where the orbit is homoclinic
+# ($\bar u_c = \bar u_{steady}$).  Below $Q_{min} = Q_M(H_{max})$ only the
+# intermediate law acts: one period of the cosine, $W = 2\pi/\sqrt a$.
+#
+# **Conditioning.**  On the dynamic branch $H - H_{min} = O(\bar u_{steady} - \bar u_c)$,
+# which is below round-off at the fluxes of figure 3.9, while $W$ and $Q_M$ grow
+# like $\ln(1/(\bar u_{steady} - \bar u_c))$.  `thesislib.channel` therefore
+# parameterises the branch by the *log gap*
+# $\ell = \ln\bigl[(\bar u_{steady}-\bar u_c)/(\bar u_{steady}-\bar u_t)\bigr]\in(-\infty,0]$,
+# solves (3.24) for $H$ at given $\ell$, and inverts the monotonic $Q_M(\ell)$.
+# The core quadrature uses $\bar u = \bar u_{steady} - \delta\cosh\theta$, the exact
+# solution of the linearisation (3.26): the width is
+# $\sqrt{D}\,\theta_m$ plus a rapidly decaying correction, so neither the
+# integrable singularity at $\bar u_c$ nor the wide plateau needs resolving, and
+# (3.23) is rewritten with $\mathrm{log1p}$ so that nothing cancels near $\bar u_c$.
+
+# %%
+for m in (SAND, GLASS):
+    Hmin, Hmax = ch.existence_range(m)
+    print(
+        f"{m.name:34s} h_stop = {fr.h_stop(m) * 1e3:.3f} mm, h* = {fr.h_star(m) * 1e3:.3f} mm, "
+        f"[H_min, H_max] = [{Hmin * 1e3:.4f}, {Hmax * 1e3:.4f}] mm, h_start = {fr.h_start(m) * 1e3:.3f} mm, "
+        f"Q_min = {ch.Q_min(m) * 1e3:.3f} g/s"
+    )
+for Q in (0.01, 0.05, 0.25):
+    s = ch.steady_channel(SAND, Q)
+    print(f"sand {Q * 1e3:5.0f} g/s: H = {s.H * 1e3:.6f} mm, W = {s.W * 100:6.2f} cm, log gap = {s.log_gap:8.3f}, "
+          f"u_c = {s.u_centre:.5f} m/s, flux check {s.Q_check / Q - 1:+.1e}")
+
+# %% [markdown]
+# ### Phase plane (figure 3.8)
+#
+# Closed orbits for sand: the intermediate part is an ellipse about $b/a$, the
+# dynamic part bends towards the saddle at $\bar u_{steady}$.  A thinner channel
+# gives a larger orbit — wider and faster — so the flux *increases* as $H$
+# *decreases* towards $H_{min}$.
+
+# %%
+figs.fig3_8(cfg)
+
+# %% [markdown]
+# ### An independent check: the boundary-value problem solved directly
+#
+# `scipy.integrate.solve_bvp` on (3.5)–(3.8) over the half channel, with $H$ and
+# $W$ as unknown parameters and $\mu_b$ from `thesislib.friction.mu_basal`
+# (the test-suite repeats this at five fluxes for each material).
+
+# %%
+from scipy.integrate import cumulative_trapezoid, solve_bvp  # noqa: E402
+from scipy.optimize import brentq  # noqa: E402
+
+
+def direct_bvp(m, Q, H0, W0):
+    nu, g, cz, tz = fr.nu(m), m.g, math.cos(m.zeta), m.tan_zeta
+    s = np.linspace(0, 1, 400)
+    u = float(fr.u_steady(m, H0)) * np.sin(0.5 * np.pi * np.minimum(1.5 * s, 1)) ** 2
+    Y = np.vstack([u, np.gradient(u, s) / (W0 / 2), cumulative_trapezoid(u, s, initial=0) * W0 / 2])
+
+    def f(s, Y, p):
+        H, W = p
+        mu = fr.mu_basal(H, np.abs(Y[0]) / np.sqrt(g * H * cz), m)
+        return np.vstack([W / 2 * Y[1], W / 2 * 2 * g * cz / (nu * np.sqrt(H)) * (mu - tz), W / 2 * Y[0]])
+
+    def bc(Ya, Yb, p):
+        return np.array([Ya[0], Ya[1], Ya[2], Yb[1], 2 * m.rho * p[0] * Yb[2] - Q])
+
+    return solve_bvp(f, bc, s, Y, p=[H0, W0], tol=1e-6, max_nodes=100000)
+
+
+for m, Q in ((SAND, 0.02), (GLASS, 0.005)):
+    s = ch.steady_channel(m, Q)
+    r = direct_bvp(m, Q, 1.002 * s.H, 1.1 * s.W)
+    print(f"{m.name:34s} Q = {Q * 1e3:4.1f} g/s: semi-analytic H = {s.H * 1e3:.6f} mm, W = {s.W * 100:.4f} cm; "
+          f"solve_bvp H = {r.p[0] * 1e3:.6f} mm, W = {r.p[1] * 100:.4f} cm (rel. diff {r.p[0] / s.H - 1:+.1e}, {r.p[1] / s.W - 1:+.1e})")
+
+# %% [markdown]
+# ## Boundary layers and the force balance (section 3.4, figure 3.9)
+#
+# At large flux $H \to H_{min}$, the orbits are almost identical and the profiles
+# collapse onto one another in the levee-centred coordinate.  The shear band
+# has an inner (intermediate-friction) layer of width $W_{inner} = \hat y_t$
+# (3.27) and an outer (dynamic) layer of width $W_{outer} = \sqrt{c\bar u_{steady} + d}$
+# (3.28).  Panel (d): next to the levee the friction exceeds gravity and the
+# viscous force drives the flow; beyond the inflection point (green) viscosity
+# brakes it; in the plateau friction balances gravity.  The viscous force is the
+# numerical second derivative of the returned profile, so its balance with
+# gravity + friction is a check, not a definition.
+
+# %%
+figs.fig3_9(cfg)
+
+# %%
+s150 = ch.steady_channel(SAND, 0.15, n=2001)
+half = s150.yhat <= s150.W / 2
+Fr150 = s150.u / math.sqrt(SAND.g * s150.H * math.cos(SAND.zeta))
+net150 = (SAND.tan_zeta - np.asarray(fr.mu_basal(s150.H, Fr150, SAND))) / SAND.tan_zeta  # = -viscous force
+flat = s150.yhat[half][np.where(np.abs(net150[half]) > 1e-4)[0][-1] + 1]
+print(f"sand, W_inner = {s150.W_inner * 100:.3f} cm, W_outer = {s150.W_outer * 100:.3f} cm; at 150 g/s the viscous "
+      f"force is below 1e-4 rho g H sin(zeta) beyond yhat = {flat * 100:.2f} cm (thesis: 'extremely small' for yhat > 5 cm)")
+
+# %% [markdown]
+# ## Comparison with Takagi et al. (2011): sand at 32° (figures 3.10, 3.11)
+#
+# Two branches: the physically realised one with a dynamic core above $Q_{min}$,
+# nearly constant $H \to H_{min}$, and the intermediate-only branch below, with
+# $H$ rising steeply to $h_{start}$.  The band is Takagi et al.'s measured
+# thickness $H = 8.3 \pm 0.4$ mm (the individual $H$, $W$ points of their
+# figure are not quoted in the thesis text, so they are not drawn).  The
+# approximate width (3.29), $W \approx 2\sqrt{c\bar u_{steady}+d}\cosh^{-1}[\bar u_{steady}/(\bar u_{steady}-\bar u_c)]$,
+# runs parallel to the exact width, about $2W_{inner}$ narrower.
+
+# %%
+figs.fig3_10(cfg)
+
+# %%
+figs.fig3_11(cfg)
+
+# %% [markdown]
+# The surface velocity uses the exponential profile (A 2) with $u_s = 2.35\bar u$,
+# i.e. $\lambda$ from (A 3):
+
+# %%
+lam = profiles.exponential_lambda(2.35)
+print(f"lambda(u_s/u = 2.35) = {lam:.4f};  lambda(2.7) = {profiles.exponential_lambda(2.7):.4f};  "
+      f"Bagnold u_s/u = {profiles.BAGNOLD_SURFACE_RATIO:.4f}")
+
+# %% [markdown]
+# ## Comparison with Félix & Thomas (2004): glass beads at 25° (figures 3.12, 3.13)
+#
+# The channel thickness is almost independent of the flux.  The thesis quotes
+# two measured thicknesses (3.12 mm at 8 g/s, 3.37 mm at 17.5 g/s); their total
+# widths and laser profiles are not quoted in the text, so panel (b) shows the
+# theory only.
+
+# %%
+figs.fig3_12(cfg)
+
+# %%
+figs.fig3_13(cfg)
+
+# %% [markdown]
+# ## The red-sand channels of figures 3.1–3.4
+#
+# The thesis's own experiments (160–200 µm red sand at 34°) quote channel and
+# total widths, but **no friction parameters** for this sand; the model cannot
+# be evaluated for it without fitting, which we do not do.  The data are shown
+# as measured.
+
+# %%
+display(data.load("ch3_red_sand_channels").raw)
+figs.fig_red_sand(cfg)
+
+# %% [markdown]
+# ## The $\kappa = 10^{-3}$ check
+#
+# With the Pouliquen & Forterre (2002) value $\kappa = 10^{-3}$ the intermediate
+# friction drops almost at once to $\mu_D(h, \beta_*)$, the phase-plane orbit
+# has almost no intermediate part, and $[H_{min}, H_{max}]$ collapses onto $h_*$
+# (section 3.5.1; section 4.5 for the law of Mangeney et al. 2007, where $h_* = h_{stop}$).
+
+# %%
+figs.fig_kappa(cfg)
+kc = figs.kappa_check_rows((1.0, 1e-3))
+display(kc)
+
+# %% [markdown]
+# ## Steady-state numbers: thesis against reproduction
+#
+# Every steady-state number that the thesis states, the reproduced value and the
+# relative difference; then the values that read `[withheld]` in this copy of
+# the thesis, computed here.
+
+# %%
+def g(mat, Q):
+    return ch.steady_channel(mat, Q, n=2)
+
+
+sand_lo, sand_hi = ch.existence_range(SAND)
+glass_lo, glass_hi = ch.existence_range(GLASS)
+kc_s = kc[(kc["material"] == SAND.name) & (kc["kappa [-]"] == 1e-3)].iloc[0]
+kc_g = kc[(kc["material"] == GLASS.name) & (kc["kappa [-]"] == 1e-3)].iloc[0]
+kc_m = kc[(kc["material"] == GLASS_MANGENEY2007.name) & (kc["kappa [-]"] == 1e-3)].iloc[0]
+H8, H175 = g(GLASS, 0.008).H, g(GLASS, 0.0175).H
+hstop_M = fr.h_stop(GLASS_MANGENEY2007)
+u50 = g(SAND, 0.05)
+
+rows = [
+    ("sand H (Takagi et al. 2011), 32°", "8.3 ± 0.4 mm", 8.3, g(SAND, 0.05).H * 1e3,
+     "H at 50 g/s (H_min = %.3f mm for Q -> inf); inside the measured band (7.9-8.7 mm)" % (sand_lo * 1e3)),
+    ("glass H at 8 g/s (Félix & Thomas 2004)", "3.12 mm", 3.12, H8 * 1e3, "model H is almost flux-independent"),
+    ("glass H at 17.5 g/s (Félix & Thomas 2004)", "3.37 mm", 3.37, H175 * 1e3,
+     "differs: the model's H decreases with Q_M (-> H_min) and cannot rise from 3.12 to 3.37 mm; the slope angle of these "
+     "measurements is not stated with them"),
+    ("kappa = 1e-3, sand: H_min/h* - 1", "~0.1 %", 0.1, kc_s["H_min/h* - 1 [%]"], "order of magnitude as stated ('slightly, ~0.1 %')"),
+    ("kappa = 1e-3, sand: H_max/h* - 1", "~0.1 %", 0.1, kc_s["H_max/h* - 1 [%]"], "order of magnitude as stated"),
+    ("kappa = 1e-3, sand with the full Pouliquen & Forterre law (Gamma = 0, beta* = beta)", "~0.1 %", 0.1,
+     (ch.existence_range(SAND.pouliquen_forterre_2002())[1] / fr.h_star(SAND.pouliquen_forterre_2002()) - 1) * 100,
+     "[%]; which variant the thesis used is not stated; both are 'slightly (~0.1 %)' above h*"),
+    ("kappa = 1e-3, glass: H_min, H_max / h* - 1", "extremely close to h*", float("nan"), kc_g["H_max/h* - 1 [%]"], "[%] above h*"),
+    ("kappa = 1e-3, Mangeney et al. law: [H_min, H_max]/h_stop - 1 (§4.5)", "~0.1 %", 0.1, kc_m["H_max/h* - 1 [%]"], "h* = h_stop for this law"),
+    ("lambda for u_s = 2.35 u (A 3)", "2.05", 2.05, lam, "rounding"),
+    ("lambda for u_s = 2.7 u (Russell et al. 2019)", "2.45", 2.45, profiles.exponential_lambda(2.7), "thesis value is 1 % low"),
+    ("Bagnold u_s/u", "1.67", 1.67, profiles.BAGNOLD_SURFACE_RATIO, "5/3, rounding"),
+    ("(2.7 - 2.35)/2.35 'within 15 %'", "< 15 %", 15.0, (2.7 - 2.35) / 2.35 * 100, "14.9 %"),
+    ("Mangeney et al.: 1.03 h_stop (L = 0.8 mm) (§4.5)", "2.754 mm", 2.754, 1.03 * hstop_M * 1e3, "h_stop from friction.h_stop"),
+    ("Mangeney h_stop vs experimental-fit h_stop (L 0.8 vs 0.65 mm)", "about 25 % larger", 25.0,
+     (hstop_M / fr.h_stop(GLASS) - 1) * 100, "'about'"),
+    ("Mangeney shear layer in grid cells, (ny/Ly) W_boundary", "3.3", 3.3, 300 / 0.2 * 0.0022, "arithmetic"),
+    ("sand 150 g/s: viscous force negligible for yhat > (fig 3.9d)", "5 cm", 5.0, flat * 100, "|viscous| < 1e-4 rho g H sin(zeta)"),
+    ("sand, 100 g/s: steeper slope (31.5 -> 32.5 deg) gives a thinner, slower channel", "H, u decrease", float("nan"),
+     ch.steady_channel(SAND.at_slope(32.5), 0.1, n=2).H / ch.steady_channel(SAND.at_slope(31.5), 0.1, n=2).H,
+     "ratio H(32.5)/H(31.5); u_c ratio %.3f" % (ch.steady_channel(SAND.at_slope(32.5), 0.1, n=2).u_centre
+                                                / ch.steady_channel(SAND.at_slope(31.5), 0.1, n=2).u_centre)),
+    ("sand: max u saturates above 50 g/s (u_c(50)/u_steady(H_min))", "saturates", 1.0, u50.u_centre / u50.u_steady,
+     "u_c within 2.4 % of its limit at 50 g/s"),
+]
+cmp = pd.DataFrame(rows, columns=["quantity", "thesis", "thesis value", "reproduced", "note"])
+cmp["rel. diff"] = (cmp["reproduced"] - cmp["thesis value"]) / cmp["thesis value"]
+display(cmp[["quantity", "thesis", "reproduced", "rel. diff", "note"]])
+
+# %%
+inv_c = inv
+Ws = ch.steady_channel(SAND, 0.25, n=2)
+withheld = [
+    ("sand h_stop [mm]", fr.h_stop(SAND) * 1e3),
+    ("sand h* [mm]", fr.h_star(SAND) * 1e3),
+    ("sand H_min [mm]", sand_lo * 1e3),
+    ("sand H_max [mm]", sand_hi * 1e3),
+    ("sand Q_min [g/s]", ch.Q_min(SAND) * 1e3),
+    ("sand W_inner = yhat_t(H_min) [cm]", Ws.W_inner * 100),
+    ("sand W_outer(H_min) [cm]", Ws.W_outer * 100),
+    ("glass h_stop [mm]", fr.h_stop(GLASS) * 1e3),
+    ("glass h* [mm]", fr.h_star(GLASS) * 1e3),
+    ("glass H_min [mm]", glass_lo * 1e3),
+    ("glass H_max [mm]", glass_hi * 1e3),
+    ("glass Q_min [g/s]", ch.Q_min(GLASS) * 1e3),
+    ("glass 12 g/s inviscid: H = h* [mm]", inv_c["h*"].H * 1e3),
+    ("glass 12 g/s inviscid: W(h*) [cm]", inv_c["h*"].W * 100),
+    ("glass 12 g/s inviscid: u_steady(h*) [m/s]", inv_c["h*"].u),
+    ("glass 12 g/s inviscid: H = h_start [mm]", inv_c["h_start"].H * 1e3),
+    ("glass 12 g/s inviscid: W(h_start) [cm]", inv_c["h_start"].W * 100),
+    ("glass 12 g/s inviscid: u_steady(h_start) [m/s]", inv_c["h_start"].u),
+    ("glass 12 g/s inviscid: widest/narrowest width", inv_c["h*"].W / inv_c["h_start"].W),
+    ("glass 12 g/s inviscid: W_total(h*) [cm]", inv_c["h*"].W_total * 100),
+    ("glass 12 g/s inviscid: W_total(h_start) [cm]", inv_c["h_start"].W_total * 100),
+    ("glass 12 g/s inviscid: W_total((h*+h_start)/2) [cm]", inv_c["mid"].W_total * 100),
+    ("kappa = 1e-3 sand h* [mm]", kc_s["h* [mm]"]),
+    ("kappa = 1e-3 glass h* [mm]", kc_g["h* [mm]"]),
+    ("§4.5: thickest layer stopped by mu_I at Fr = 1e-16 (Mangeney law) [mm]",
+     brentq(lambda h: fr.mu_intermediate(h, 1e-16, GLASS_MANGENEY2007) - GLASS_MANGENEY2007.tan_zeta, 1e-5, 0.02) * 1e3),
+]
+wh = pd.DataFrame(withheld, columns=["quantity (withheld in this copy: computed)", "computed"])
+display(wh)
