@@ -1,0 +1,296 @@
+"""Chapter 5 figures: inviscid and viscous travelling roll waves (figures 5.6-5.11, 5.16, 5.17).
+
+Table 5.1 is ``ch05/table5_1_parameters`` in :mod:`thesislib.tables`.
+Options come from ``config['figures']['ch05']``.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+from matplotlib.colors import ListedColormap
+
+from .. import rollwaves as rw
+from ..materials import bidisperse_mixture
+from . import register
+from .style import MM, new_figure, panel_label
+
+LARGE_GREEN = "#7fbf7f"
+
+
+def _opts(config) -> dict:
+    return (config or {}).get("figures", {}).get("ch05", {})
+
+
+def _max_wavelength(o) -> float:
+    return float(o.get("max_wavelength_m", rw.DEFAULT_MAX_WAVELENGTH))
+
+
+# ---------------------------------------------------------------------------- 5.6
+@register("ch05", "fig5_6_fixed_hstar_waves",
+          caption="Roll waves with h* = 2 mm, phi0 = 0.5 and several troughs h+: (a) thickness, dotted h_min and "
+                  "h_max; (b) depth-averaged velocity; crosses mark the critical point. All travel at u_w (4.14).")
+def fig5_6(config=None):
+    o = _opts(config)
+    m = bidisperse_mixture(0.5)
+    hs = 2e-3
+    cs = rw.critical_state(m, hs)
+    fr = np.array(o.get("fig5_6_trough_fractions", [0.95, 0.8, 0.6, 0.4, 0.2, 0.02]))
+    n = int(o.get("profile_points", 300))
+    fig, (a, b) = new_figure(2, 1, width=3.4, height=2.6)
+    for k, r in enumerate(fr):
+        w = rw.inviscid_wave(m, hs, cs.h_min + r * (hs - cs.h_min), n=n)
+        c = f"C{k}"
+        a.plot(w.xi, w.h * MM, c)
+        a.plot([w.wavelength] * 2, [w.h_minus * MM, w.h_plus * MM], c, lw=0.7)
+        b.plot(w.xi, w.u, c, label=f"h+ = {w.h_plus * MM:.2f} mm")
+        b.plot([w.wavelength] * 2, [w.u[-1], w.u[0]], c, lw=0.7)
+        xs = w.xi_star
+        a.plot(xs, hs * MM, "x", color=c)
+        b.plot(xs, cs.u_star, "x", color=c)
+    for v in (cs.h_min, cs.h_max):
+        a.axhline(v * MM, color="k", ls=":", lw=0.8)
+    a.set_xlabel("xi [m]"); a.set_ylabel("h [mm]")
+    b.set_xlabel("xi [m]"); b.set_ylabel("u [m/s]")
+    b.legend(fontsize=6)
+    a.set_title(f"u_w = {cs.speed:.3f} m/s", fontsize=8)
+    panel_label(a, "a"); panel_label(b, "b")
+    return fig
+
+
+# ---------------------------------------------------------------------------- 5.7
+@register("ch05", "fig5_7_same_flux_family",
+          caption="Family of roll waves with the flux of a steady uniform inflow h0 = 2 mm, phi0 = 0.5; crosses: h*, "
+                  "dashed: h_min and h_max of each h*. The family is cut at the wavelength max_wavelength_m.")
+def fig5_7(config=None):
+    o = _opts(config)
+    m = bidisperse_mixture(0.5)
+    k = int(o.get("family_members", 8))
+    fam = rw.same_flux_family(m, 2e-3, n=k, max_wavelength=_max_wavelength(o))
+    fig, ax = new_figure(1, 1, width=6.0, height=3.0)
+    x0 = 0.0
+    for i in range(k):
+        w = fam.wave(i, n=int(o.get("profile_points", 300)))
+        c = f"C{i % 10}"
+        ax.plot(x0 + w.xi, w.h * MM, c)
+        ax.plot([x0 + w.wavelength] * 2, [w.h_minus * MM, w.h_plus * MM], c, lw=0.8)
+        ax.plot(x0 + w.xi_star, w.h_star * MM, "x", color=c)
+        ax.hlines([w.state.h_min * MM, w.state.h_max * MM], x0, x0 + w.wavelength, colors=c, linestyles="--", lw=0.7)
+        x0 += w.wavelength
+    ax.axhline(2.0, color="0.5", lw=0.6)
+    ax.set_xlabel("xi [m] (members placed one after another)")
+    ax.set_ylabel("h [mm]")
+    ax.set_title(f"h0 = 2 mm, phi0 = 0.5, q0 = {fam.q0 * 1e4:.3f} cm^2/s", fontsize=8)
+    return fig
+
+
+# ---------------------------------------------------------------------------- 5.8
+@register("ch05", "fig5_8_amplitude_speed_wavelength",
+          caption="Amplitude against (a) wave speed and (b) wavelength for the families from h0 = 2 mm and several "
+                  "phi0 (phi0 = 0 absent: h0 < h*_min). Shaded: measured speeds of the 80/20 and 40/60 mixtures.")
+def fig5_8(config=None):
+    o = _opts(config)
+    phis = o.get("fig5_8_phi0", [0.2, 0.4, 0.6, 0.8, 1.0])
+    n = int(o.get("fig5_8_members", 30))
+    fig, (a, b) = new_figure(2, 1, width=3.4, height=2.8)
+    for k, phi in enumerate(phis):
+        fam = rw.same_flux_family(bidisperse_mixture(phi), 2e-3, n=n, max_wavelength=_max_wavelength(o))
+        ok = fam.valid
+        a.plot(fam.speed[ok], fam.amplitude[ok] * MM, f"C{k}", label=f"phi0 = {phi:g}")
+        b.plot(fam.wavelength[ok], fam.amplitude[ok] * MM, f"C{k}")
+    try:
+        from ..data import load
+
+        t = load("ch5_rollwave_experiments").table
+        top = a.get_ylim()[1]
+        for k, (_, r) in enumerate(t.iterrows()):
+            a.axvspan(r["wave_speed"] - r["wave_speed_unc"], r["wave_speed"] + r["wave_speed_unc"], color="0.85", zorder=0)
+            a.text(r["wave_speed"], top * (0.95 - 0.06 * k), str(r["mixture"]), fontsize=6, ha="center", va="top")
+    except Exception:  # data module unavailable: plot the theory alone
+        pass
+    a.set_xlabel("u_w [m/s]"); a.set_ylabel("amplitude h- - h+ [mm]")
+    b.set_xlabel("wavelength [m]"); b.set_ylabel("amplitude h- - h+ [mm]")
+    a.legend(fontsize=6)
+    panel_label(a, "a"); panel_label(b, "b")
+    return fig
+
+
+# ---------------------------------------------------------------------------- 5.9
+@register("ch05", "fig5_9_concentration_roots",
+          caption="Concentration roots phi(1) (5.3, blue) and phi(2) (5.4, red) against h for several Q2: solid Q2 < Q1, "
+                  "dashed Q2 > Q1, bold Q2 = Q1; black marker: bifurcation h_b (5.14). h* = 2 mm, phi0 = 0.5, A = 0.25.")
+def fig5_9(config=None):
+    o = _opts(config)
+    m = bidisperse_mixture(0.5)
+    A = 0.25
+    cs = rw.critical_state(m, 2e-3)
+    w = rw.inviscid_wave(m, 2e-3, cs.h_min + 1e-9 * (2e-3 - cs.h_min), n=2)
+    hb = rw.bifurcation_thickness(w, A)
+    h = np.linspace(cs.h_zero * 1.02, max(1.6 * hb, cs.h_max), int(o.get("n_points", 600)))
+    fig, ax = new_figure(1, 1, width=4.4, height=3.2)
+    for r in o.get("fig5_9_Q2_ratios", [0.25, 0.5, 0.75, 1.0, 1.02, 1.1]):
+        p1, p2 = rw.concentration_roots(w, A, r * w.Q1, h)
+        ls, lw = ("-", 1.0) if r < 1 else (("-", 2.4) if r == 1 else ("--", 1.0))
+        ax.plot(h * MM, p1, color="tab:blue", ls=ls, lw=lw)
+        ax.plot(h * MM, p2, color="tab:red", ls=ls, lw=lw)
+    ax.plot(hb * MM, 1.0, "ko")
+    ax.axhspan(0, 1, color="0.95", zorder=0)
+    ax.set_ylim(0, 2.0)
+    ax.set_xlabel("h [mm]"); ax.set_ylabel("phi")
+    ax.set_title(f"h_b = {hb * MM:.3f} mm", fontsize=8)
+    return fig
+
+
+# ---------------------------------------------------------------------------- 5.10
+def _fig10_solutions(w, A, phi0):
+    """Example solutions of each permissible class on wave w (thin lines) and the flux-matched one."""
+    r = rw.regime(w, A)
+    out = []
+    for frac in (0.25, 0.5, 0.75):
+        out.append(rw.continuous_solution(w, A, frac * w.Q1))
+    out.append(rw.continuous_solution(w, A, w.Q1))  # bold: Q2 = Q1
+    if r == 2:
+        hb = rw.bifurcation_thickness(w, A)
+        for s in (0.3, 0.6, 0.9):
+            out.append(rw.full_shock_solution(w, A, hb + s * (w.h_minus - hb)))
+    if r == 3:
+        qs = rw.Q2_star(w, A)
+        for frac in (0.4, 0.8):
+            out.append(rw.continuous_solution(w, A, w.Q1 + frac * (qs - w.Q1)))
+            out.append(rw.root2_solution(w, A, w.Q1 + frac * (qs - w.Q1)))
+        for s in (0.3, 0.6, 0.9):
+            out.append(rw.partial_shock_solution(w, A, w.h_plus + s * (w.h_minus - w.h_plus)))
+    return out, rw.flux_matched_solution(w, A, phi0)
+
+
+@register("ch05", "fig5_10_concentration_regimes",
+          caption="Concentration solutions phi(xi) (a, c, e) and interfaces eta = h phi (b, d, f) on the wave h* = 2.05 mm, "
+                  "h+ = 1.38 mm, phi0 = 0.8 for A = 0.2 (continuous), 0.6 (full internal shock) and 0.9 (partial "
+                  "internal shock); green: large particles of the solution with the inflow small-particle flux.")
+def fig5_10(config=None):
+    o = _opts(config)
+    m = bidisperse_mixture(0.8)
+    w = rw.inviscid_wave(m, 2.05e-3, 1.38e-3, n=int(o.get("profile_points", 300)))
+    fig, axes = new_figure(2, 3, width=3.0, height=2.1)
+    labels = "abcdef"
+    for row, A in enumerate((0.2, 0.6, 0.9)):
+        ap, ae = axes[row]
+        sols, match = _fig10_solutions(w, A, 0.8)
+        xi = w.xi
+        for s in sols:
+            lw = 2.0 if (s.kind == rw.CONTINUOUS and s.Q2 == w.Q1) else 0.9
+            if s.kind == rw.CONTINUOUS_ROOT2:
+                style = dict(color="tab:red", ls="--", lw=0.9)
+            elif s.kind in (rw.FULL_SHOCK, rw.PARTIAL_SHOCK):
+                style = dict(color="k", ls="-.", lw=0.8)
+            else:
+                style = dict(color="tab:blue", ls="-" if s.Q2 <= w.Q1 else "--", lw=lw)
+            ap.plot(xi, s.phi, **style)
+            ae.plot(xi, s.eta * MM, **style)
+        ae.fill_between(xi, match.eta * MM, w.h * MM, color=LARGE_GREEN, alpha=0.7, lw=0)
+        ap.plot(xi, match.phi, color="tab:green", lw=1.6)
+        ae.plot(xi, w.h * MM, "k", lw=1.4)
+        ap.axhline(1.0, color="k", lw=1.2)
+        if rw.regime(w, A) == 2:
+            hb = rw.bifurcation_thickness(w, A)
+            xb = w.xi_of_h(hb)
+            ap.plot(xb, 1.0, "ko", ms=4)
+            ae.plot(xb, hb * MM, "ko", ms=4)
+        ap.set_ylim(0, 1.05)
+        ap.set_ylabel("phi"); ae.set_ylabel("z [mm]")
+        ap.set_title(f"A = {A:g}: {match.kind}", fontsize=8)
+        panel_label(ap, labels[2 * row]); panel_label(ae, labels[2 * row + 1])
+    for ax in axes[-1]:
+        ax.set_xlabel("xi [m]")
+    return fig
+
+
+# ---------------------------------------------------------------------------- 5.11
+PHASE_COLOURS = ["0.75", "tab:blue", "tab:orange", "tab:purple", "tab:red"]
+
+
+@register("ch05", "fig5_11_phase_diagram",
+          caption="Classes of inviscid travelling-wave solutions forming from a steady uniform inflow h0 = 2 mm, "
+                  "phi0 = 0.8, against perturbation frequency f and shear A (total and small-particle fluxes matched).")
+def fig5_11(config=None):
+    o = _opts(config)
+    nf = int(o.get("phase_nf", 40))
+    nA = int(o.get("phase_nA", 40))
+    fmax = float(o.get("phase_fmax_hz", 5.0))
+    f = np.linspace(fmax / nf, fmax, nf)
+    A = np.linspace(0.0, 1.0, nA)
+    pd = rw.phase_diagram(bidisperse_mixture(0.8), 2e-3, 0.8, f, A, max_wavelength=_max_wavelength(o))
+    fig, ax = new_figure(1, 1, width=4.6, height=3.4)
+    df, dA = f[1] - f[0], A[1] - A[0] if nA > 1 else 1.0
+    fe = np.concatenate([[f[0] - df / 2], f + df / 2])
+    Ae = np.concatenate([[A[0] - dA / 2], A + dA / 2])
+    cmap = ListedColormap(PHASE_COLOURS)
+    ax.pcolormesh(fe, Ae, pd.classes, cmap=cmap, vmin=-0.5, vmax=len(rw.CLASSES) - 0.5, shading="flat")
+    present = sorted(set(pd.classes.ravel().tolist()))
+    from matplotlib.patches import Patch
+
+    ax.legend(handles=[Patch(color=PHASE_COLOURS[i], label=rw.CLASSES[i]) for i in present], fontsize=6, loc="upper right")
+    ax.axvline(pd.f_min, color="k", lw=0.8, ls=":")
+    ax.set_xlim(fe[0], fe[-1]); ax.set_ylim(0, 1)
+    ax.set_xlabel("f [Hz]"); ax.set_ylabel("A")
+    ax.set_title(f"f_min = {pd.f_min:.3f} Hz (wavelength {_max_wavelength(o):g} m)", fontsize=8)
+    return fig
+
+
+# ---------------------------------------------------------------------------- 5.16 / 5.17
+@lru_cache(maxsize=4)
+def viscous_family(wavelength: float = 0.3, steps: int = 8):
+    """(material, continuation steps) of figures 5.16/5.17 (cached: both figures share it)."""
+    m = bidisperse_mixture(0.4)
+    return m, tuple(rw.viscous_continuation(m, 2e-3, wavelength, steps=steps))
+
+
+def _viscous_family(o):
+    return viscous_family(float(o.get("viscous_wavelength_m", 0.3)), int(o.get("viscous_steps", 8)))
+
+
+@register("ch05", "fig5_16_viscous_bvp",
+          caption="Viscous travelling waves from the BVP (A 6)-(A 10), h0 = 2 mm, phi0 = 0.4, nu from (3.19): (a) h(xi), "
+                  "(b) phase plane (n, h). Black: continuation steps (all with the inflow flux q0); red: wavelength 0.3 m.")
+def fig5_16(config=None):
+    o = _opts(config)
+    m, waves = _viscous_family(o)
+    fig, (a, b) = new_figure(2, 1, width=3.4, height=2.8)
+    for w in waves[:-1]:
+        a.plot(w.xi, w.h * MM, "k", lw=0.7)
+        b.plot(w.n, w.h * MM, "k", lw=0.7)
+    w = waves[-1]
+    a.plot(w.xi, w.h * MM, "r", lw=1.5)
+    b.plot(w.n, w.h * MM, "r", lw=1.5)
+    a.set_xlabel("xi [m]"); a.set_ylabel("h [mm]")
+    b.set_xlabel("n = dh/dxi"); b.set_ylabel("h [mm]")
+    a.set_title(f"u_w = {w.speed:.4f} m/s at {w.wavelength:g} m", fontsize=8)
+    panel_label(a, "a"); panel_label(b, "b")
+    return fig
+
+
+@register("ch05", "fig5_17_viscous_vs_inviscid",
+          caption="Viscous (BVP, nu from (3.19)) against inviscid travelling waves of the same wavelength 0.3 m and inflow "
+                  "flux (h0 = 2 mm, phi0 = 0.4): (a) three periods, (b) close-up of the last wave front.")
+def fig5_17(config=None):
+    o = _opts(config)
+    m, waves = _viscous_family(o)
+    v = waves[-1]
+    inv = rw.wave_at_wavelength(m, 2e-3, v.wavelength, n=int(o.get("profile_points", 300)) * 2)
+    # both start at their trough (xi = 0); the inviscid shock sits at xi = wavelength
+    fig, (a, b) = new_figure(2, 1, width=3.4, height=2.8)
+    for j in range(4):
+        for ax, lw in ((a, 1.0), (b, 1.3)):
+            if ax is a and j == 3:
+                continue
+            ax.plot(v.xi + j * v.wavelength, v.h * MM, "k", lw=lw, label="viscous" if j == 0 else None)
+            ax.plot(inv.xi + j * inv.wavelength, inv.h * MM, "r--", lw=lw, label="inviscid" if j == 0 else None)
+            ax.plot([(j + 1) * inv.wavelength] * 2, [inv.h_minus * MM, inv.h_plus * MM], "r--", lw=lw)
+    b.set_xlim(3 * inv.wavelength - 0.03, 3 * inv.wavelength + 0.01)
+    a.legend(fontsize=6)
+    a.set_xlabel("xi [m]"); a.set_ylabel("h [mm]")
+    b.set_xlabel("xi [m]"); b.set_ylabel("h [mm]")
+    a.set_title(f"u_w: viscous {v.speed:.4f}, inviscid {inv.speed:.4f} m/s", fontsize=8)
+    panel_label(a, "a"); panel_label(b, "b")
+    return fig
