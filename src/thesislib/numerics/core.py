@@ -1,0 +1,152 @@
+r"""Point kernels shared by the 1-D and 2-D Kurganov-Tadmor (2000) solvers.
+
+Everything here is a scalar ``numba.njit(inline='always')`` function, called
+from the array kernels of :mod:`.kt1d` and :mod:`.kt2d`, so that the 1-D
+roll-wave model, the axisymmetric cone model and the 2-D avalanche model use
+the very same arithmetic.
+
+Reconstruction (Kurganov & Tadmor 2000, eq. 2.6 with the generalised minmod)
+    s_j = minmod(theta (q_j - q_{j-1}), (q_{j+1} - q_{j-1})/2, theta (q_{j+1} - q_j)),
+    q_{j+1/2}^- = q_j + s_j/2,   q_{j-1/2}^+ = q_j - s_j/2,     1 <= theta <= 2.
+    The reconstructed variables are the primitive ones (h, u, v); the face
+    momenta are m^\pm = h^\pm u^\pm.  With theta <= 2 every face value lies
+    between the cell value and its neighbour on that side, so h^\pm >= 0 and
+    |u^\pm| is bounded by the cell speeds: no desingularisation is needed.
+Numerical flux (KT 2000 eq. 3.4)
+    H_{j+1/2} = [f(U^-) + f(U^+)]/2 - a_{j+1/2} [U^+ - U^-]/2,
+    with the local speed a_{j+1/2} = max(|u_j| + c_j, |u_{j+1}| + c_{j+1}),
+    c = sqrt(g cos(zeta) h), taken from the two neighbouring cells (an upper
+    bound of the spectral radius at the reconstructed face values, because
+    those lie between the two cell values).
+Tangential momentum
+    The tangential velocity v is a passive field of the hyperbolic part (it is
+    advected by the normal velocity through the shear wave, speed u, not
+    u + c), so its flux is the mass flux times the upwind face value,
+    H_v = H_h v^{L or R} (as in HLLC; consistent, conservative, and it keeps a
+    maximum principle for v).  The KT value [f(U^-) + f(U^+)]/2 - a [hv]/2
+    would diffuse tangential momentum with the gravity-wave speed a ~ c: at
+    the edge of a leveed channel, where the static levee cell reconstructs v =
+    0, that numerical shear stress is a few times the physical nu h^{3/2} one
+    on the thesis grid, and the static levee (held by friction) absorbs it, so
+    the channel edges freeze inwards.  With the upwinded flux the lateral
+    stress at a static/moving face is the physical viscous one.
+Static faces
+    When both neighbours of a face are at rest (zero momentum), their velocity
+    slopes vanish, so m^\pm = 0 and the only mass flux left would be the
+    numerical diffusion -a (h^+ - h^-)/2.  That term is dropped: mass never
+    diffuses between two static cells (DESIGN.md, numerics).
+Friction (DESIGN.md; ch. 3 eqs 2.5-2.6)
+    After the explicit part of a stage, q* = (m*, n*),
+        q <- max(0, 1 - tau mu g cos(zeta) h / |q*|) q*,
+    a vector projection.  For a cell at rest at the start of the stage mu is the
+    maximum static friction mu_start(h), so the cell is held at exactly zero
+    momentum whenever the full discrete driving force |F| = |q*|/tau is at most
+    mu_start(h) g cos(zeta) h, and otherwise starts in the direction of F
+    (eq. 2.6).  For a moving cell mu = mu_b(h, Fr) with Fr from the stage's
+    start state; a steady state therefore balances exactly, whatever the step.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba as nb
+
+from ..friction import mu_basal_p, mu_dynamic_k, mu_start_p
+
+# friction laws understood by the solvers
+LAW_NONE = 0  # frictionless (Ritter dam break)
+LAW_BASAL = 1  # three-regime law of ch. 3 eqs 2.7-2.12 (mu_basal_p; static: mu_start_p)
+LAW_DYNAMIC = 2  # dynamic law only (ch. 5, Pouliquen & Forterre 2002): mu_D(h, Fr), at rest mu_D(h, 0)
+LAW_COULOMB = 3  # constant Coulomb coefficient p[0] = tan(delta) (Faccanoni & Mangeney 2012 test)
+
+LAWS = {"none": LAW_NONE, "basal": LAW_BASAL, "dynamic": LAW_DYNAMIC, "coulomb": LAW_COULOMB}
+
+H_DRY = 1e-5  # m, the thesis's wet/dry threshold (ch. 3 section 4.1)
+CFL_THESIS = 0.225
+THETA_THESIS = 2.0
+
+
+@nb.njit(inline="always", cache=True)
+def minmod3(a, b, c):
+    """Minmod of three numbers, with plain comparisons (no NaN-aware min/max)."""
+    if a > 0.0 and b > 0.0 and c > 0.0:
+        r = a
+        if b < r:
+            r = b
+        if c < r:
+            r = c
+        return r
+    if a < 0.0 and b < 0.0 and c < 0.0:
+        r = a
+        if b > r:
+            r = b
+        if c > r:
+            r = c
+        return r
+    return 0.0
+
+
+@nb.njit(inline="always", cache=True)
+def limited_slope(qm, q0, qp, theta):
+    """Generalised minmod slope (undivided) of a cell with neighbours qm, qp."""
+    return minmod3(theta * (q0 - qm), 0.5 * (qp - qm), theta * (qp - q0))
+
+
+@nb.njit(inline="always", cache=True)
+def kt_flux(hL, uL, vL, hR, uR, vR, a, ah, half_gc):
+    """KT flux through a face whose normal velocity is u and tangential v.
+
+    Returns (mass, normal momentum, tangential momentum) fluxes; the tangential
+    one is the mass flux times the upwind tangential velocity (module doc).  ``a`` is the
+    local speed, ``ah`` the same speed or 0 for a face between two static cells
+    (the mass diffusion coefficient)."""
+    mL = hL * uL
+    mR = hR * uR
+    fh = 0.5 * (mL + mR) - 0.5 * ah * (hR - hL)
+    fm = 0.5 * (mL * uL + half_gc * hL * hL + mR * uR + half_gc * hR * hR) - 0.5 * a * (mR - mL)
+    # tangential momentum: carried by the mass flux, upwinded (the shear wave moves at u, not u + c)
+    fn = fh * (vL if fh >= 0.0 else vR)
+    return fh, fm, fn
+
+
+@nb.njit(inline="always", cache=True)
+def face_coef(A, B):
+    """Face value of h^{3/2} for the viscous flux: the harmonic mean 2AB/(A+B).
+
+    Second-order accurate where h is smooth, zero next to a dry cell, and never
+    more than twice the smaller neighbour, which bounds the explicit viscous
+    step by 1/(4 nu sqrt(h_max) (1/dx^2 + 1/dy^2))."""
+    s = A + B
+    if s > 0.0:
+        return 2.0 * A * B / s
+    return 0.0
+
+
+@nb.njit(inline="always", cache=True)
+def friction_mu(law, p, h, Fr, at_rest):
+    """Friction coefficient used by the projection (from thesislib.friction)."""
+    if law == LAW_BASAL:
+        if at_rest:
+            return mu_start_p(h, p)
+        return mu_basal_p(h, Fr, p)
+    if law == LAW_DYNAMIC:
+        if at_rest:
+            return mu_dynamic_k(h, 0.0, p[0], p[1], p[3], p[4], p[5])
+        return mu_dynamic_k(h, Fr, p[0], p[1], p[3], p[4], p[5])
+    if law == LAW_COULOMB:
+        return p[0]
+    return 0.0
+
+
+@nb.njit(inline="always", cache=True)
+def friction_factor(law, p, tau_gc, h, qn, at_rest, Fr):
+    """Factor max(0, 1 - tau mu g cos(zeta) h/|q*|) of the vector projection.
+
+    ``tau_gc`` = (stage weight x dt) x g cos(zeta); ``qn`` = |q*|."""
+    if law == LAW_NONE:
+        return 1.0
+    fr = tau_gc * friction_mu(law, p, h, Fr, at_rest) * h
+    if qn > fr:
+        return 1.0 - fr / qn
+    return 0.0

@@ -1,0 +1,271 @@
+r"""2-D Kurganov-Tadmor (2000) kernels for the depth-averaged avalanche equations.
+
+Conserved fields U = (h, m, n) = (h, hu, hv) on a uniform grid, x (index i,
+downslope) by y (index j, cross-slope), stored with two ghost cells on every
+side (arrays of shape (nx + 4, ny + 4)).  One stage of the scheme is
+
+    1. :func:`fill_ghosts`     zero-gradient extrapolation (outflow) on all sides;
+    2. :func:`primitives`      u, v, c = sqrt(g cos h), h^{3/2}, at-rest flags, and
+                               per-row maxima of |u| + c, |v| + c and h for the step;
+    3. :func:`face_fluxes`     KT convective fluxes minus the viscous fluxes
+                               nu h^{3/2} (symmetric strain rate, ch. 3 eqs 2.3-2.4),
+                               on every x-face and y-face;
+    4. :func:`update`          flux divergence, gravity, inflow source, the SSP-RK2
+                               combination, the wet/dry threshold and the friction
+                               projection (see :mod:`.core`).
+
+Each kernel runs ``prange`` over rows i with a serial inner loop over j, and
+writes each output element from exactly one iteration, so results are
+bit-for-bit repeatable for any thread count (no parallel reductions: the
+per-row maxima are reduced serially by the caller).
+
+Viscous fluxes on an x-face (i+1/2, j), with c_f = nu * face_coef(h_i^{3/2}, h_{i+1}^{3/2}):
+    P_m = c_f (u_{i+1} - u_i)/dx,
+    P_n = c_f (1/2) [(u_{i,j+1} - u_{i,j-1} + u_{i+1,j+1} - u_{i+1,j-1})/(4 dy) + (v_{i+1} - v_i)/dx]
+and symmetrically on y-faces.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba as nb
+import numpy as np
+
+from .core import face_coef, friction_factor, kt_flux, limited_slope
+
+G = 2  # ghost cells per side
+
+_opts = dict(cache=True, error_model="numpy", boundscheck=False)
+
+
+@nb.njit(**_opts)
+def fill_ghosts(h, m, n):
+    """Zero-gradient (extrapolation) ghost cells on all four sides."""
+    NX, NY = h.shape
+    for a in (h, m, n):
+        for i in range(G, NX - G):
+            for g in range(G):
+                a[i, g] = a[i, G]
+                a[i, NY - 1 - g] = a[i, NY - 1 - G]
+        for g in range(G):
+            for j in range(NY):
+                a[g, j] = a[G, j]
+                a[NX - 1 - g, j] = a[NX - 1 - G, j]
+
+
+@nb.njit(**_opts)
+def _prims_row(i, h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, rowmax):
+    NX, NY = h.shape
+    ax = 0.0
+    ay = 0.0
+    hm = 0.0
+    interior_row = i >= G and i < NX - G
+    for j in range(NY):
+        hh = h[i, j]
+        wet = hh > h_dry
+        inv = 1.0 / (hh if wet else 1.0)
+        if not wet:
+            inv = 0.0
+        mm = m[i, j]
+        nn = n[i, j]
+        uu = mm * inv
+        vv = nn * inv
+        sq = math.sqrt(hh if hh > 0.0 else 0.0)
+        cc = sqrt_gc * sq
+        u[i, j] = uu
+        v[i, j] = vv
+        c[i, j] = cc
+        h15[i, j] = hh * sq
+        st[i, j] = 1.0 if (mm == 0.0 and nn == 0.0) else 0.0
+        if interior_row and j >= G and j < NY - G:
+            sx = abs(uu) + cc
+            sy = abs(vv) + cc
+            if sx > ax:
+                ax = sx
+            if sy > ay:
+                ay = sy
+            if hh > hm:
+                hm = hh
+    rowmax[i, 0] = ax
+    rowmax[i, 1] = ay
+    rowmax[i, 2] = hm
+
+
+@nb.njit(**_opts)
+def _flux_row(i, h, u, v, c, h15, st, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn):
+    NX, NY = h.shape
+    nx = NX - 2 * G
+    ny = NY - 2 * G
+    visc = nu > 0.0
+    idx = 1.0 / dx
+    idy = 1.0 / dy
+    q4dx = 0.25 / dx
+    q4dy = 0.25 / dy
+    # ---- x-faces between rows i and i + 1
+    for j in range(G, ny + G):
+        h0 = h[i, j]
+        h1 = h[i + 1, j]
+        u0 = u[i, j]
+        u1 = u[i + 1, j]
+        v0 = v[i, j]
+        v1 = v[i + 1, j]
+        hL = h0 + 0.5 * limited_slope(h[i - 1, j], h0, h1, theta)
+        uL = u0 + 0.5 * limited_slope(u[i - 1, j], u0, u1, theta)
+        vL = v0 + 0.5 * limited_slope(v[i - 1, j], v0, v1, theta)
+        hR = h1 - 0.5 * limited_slope(h0, h1, h[i + 2, j], theta)
+        uR = u1 - 0.5 * limited_slope(u0, u1, u[i + 2, j], theta)
+        vR = v1 - 0.5 * limited_slope(v0, v1, v[i + 2, j], theta)
+        aL = abs(u0) + c[i, j]
+        aR = abs(u1) + c[i + 1, j]
+        a = aL if aL > aR else aR
+        ah = a * (1.0 - st[i, j] * st[i + 1, j])
+        fh, fm, fn = kt_flux(hL, uL, vL, hR, uR, vR, a, ah, half_gc)
+        if visc:
+            cf = nu * face_coef(h15[i, j], h15[i + 1, j])
+            ux = (u1 - u0) * idx
+            vx = (v1 - v0) * idx
+            uy = (u[i, j + 1] - u[i, j - 1] + u[i + 1, j + 1] - u[i + 1, j - 1]) * q4dy
+            fm -= cf * ux
+            fn -= cf * 0.5 * (uy + vx)
+        FXh[i - 1, j - G] = fh
+        FXm[i - 1, j - G] = fm
+        FXn[i - 1, j - G] = fn
+    # ---- y-faces within row i
+    if i >= G and i < nx + G:
+        for j in range(1, ny + G):
+            h0 = h[i, j]
+            h1 = h[i, j + 1]
+            u0 = u[i, j]
+            u1 = u[i, j + 1]
+            v0 = v[i, j]
+            v1 = v[i, j + 1]
+            hL = h0 + 0.5 * limited_slope(h[i, j - 1], h0, h1, theta)
+            uL = u0 + 0.5 * limited_slope(u[i, j - 1], u0, u1, theta)
+            vL = v0 + 0.5 * limited_slope(v[i, j - 1], v0, v1, theta)
+            hR = h1 - 0.5 * limited_slope(h0, h1, h[i, j + 2], theta)
+            uR = u1 - 0.5 * limited_slope(u0, u1, u[i, j + 2], theta)
+            vR = v1 - 0.5 * limited_slope(v0, v1, v[i, j + 2], theta)
+            aL = abs(v0) + c[i, j]
+            aR = abs(v1) + c[i, j + 1]
+            a = aL if aL > aR else aR
+            ah = a * (1.0 - st[i, j] * st[i, j + 1])
+            # normal velocity v, tangential u
+            fh, fn, fm = kt_flux(hL, vL, uL, hR, vR, uR, a, ah, half_gc)
+            if visc:
+                cf = nu * face_coef(h15[i, j], h15[i, j + 1])
+                vy = (v1 - v0) * idy
+                uy = (u1 - u0) * idy
+                vx = (v[i + 1, j] - v[i - 1, j] + v[i + 1, j + 1] - v[i - 1, j + 1]) * q4dx
+                fn -= cf * vy
+                fm -= cf * 0.5 * (uy + vx)
+            FYh[i - G, j - 1] = fh
+            FYm[i - G, j - 1] = fm
+            FYn[i - G, j - 1] = fn
+
+
+@nb.njit(**_opts)
+def _update_row(i, h0, m0, n0, h, m, n, u, v, c, FXh, FXm, FXn, FYh, FYm, FYn,
+                src, qsrc, a0, a1, dt, dx, dy, g_sin, gc, h_dry, law, p, ho, mo, no):
+    NX, NY = h.shape
+    ny = NY - 2 * G
+    idx = 1.0 / dx
+    idy = 1.0 / dy
+    tau_gc = a1 * dt * gc
+    I = i - G
+    for j in range(G, ny + G):
+        J = j - G
+        rh = -(FXh[i - 1, J] - FXh[i - 2, J]) * idx - (FYh[I, j - 1] - FYh[I, j - 2]) * idy + qsrc * src[I, J]
+        rm = -(FXm[i - 1, J] - FXm[i - 2, J]) * idx - (FYm[I, j - 1] - FYm[I, j - 2]) * idy + g_sin * h[i, j]
+        rn = -(FXn[i - 1, J] - FXn[i - 2, J]) * idx - (FYn[I, j - 1] - FYn[I, j - 2]) * idy
+        hn = a0 * h0[i, j] + a1 * (h[i, j] + dt * rh)
+        mq = a0 * m0[i, j] + a1 * (m[i, j] + dt * rm)
+        nq = a0 * n0[i, j] + a1 * (n[i, j] + dt * rn)
+        if hn > h_dry:
+            uu = u[i, j]
+            vv = v[i, j]
+            at_rest = m[i, j] == 0.0 and n[i, j] == 0.0
+            Fr = 0.0
+            if not at_rest:
+                Fr = math.sqrt(uu * uu + vv * vv) / c[i, j]
+            qn = math.sqrt(mq * mq + nq * nq)
+            f = friction_factor(law, p, tau_gc, hn, qn, at_rest, Fr)
+            mq *= f
+            nq *= f
+        else:
+            mq = 0.0
+            nq = 0.0
+        ho[i, j] = hn
+        mo[i, j] = mq
+        no[i, j] = nq
+
+
+# ---------------------------------------------------------------------------
+# drivers: a parallel (prange over rows) and a serial variant of each kernel.
+# Both run the same row kernels, so they give identical results; the serial
+# one avoids the thread start-up cost on small grids.
+@nb.njit(parallel=True, **_opts)
+def primitives(h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, rowmax):
+    """Velocities (zero below h_dry), wave speed, h^{3/2}, at-rest flag, row maxima.
+
+    rowmax[i, 0] = max_j(|u| + c), rowmax[i, 1] = max_j(|v| + c), rowmax[i, 2] = max_j h
+    over interior cells of padded row i."""
+    for i in nb.prange(h.shape[0]):
+        _prims_row(i, h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, rowmax)
+
+
+@nb.njit(**_opts)
+def primitives_serial(h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, rowmax):
+    for i in range(h.shape[0]):
+        _prims_row(i, h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, rowmax)
+
+
+@nb.njit(parallel=True, **_opts)
+def face_fluxes(h, u, v, c, h15, st, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn):
+    """Total (convective minus viscous) fluxes on every face.
+
+    FX*[i - 1, j - G] is the flux through the face between padded cells (i, j)
+    and (i + 1, j), i = 1 .. nx + 1; FY*[i - G, j - 1] the flux between (i, j)
+    and (i, j + 1), j = 1 .. ny + 1."""
+    for i in nb.prange(1, h.shape[0] - 2):
+        _flux_row(i, h, u, v, c, h15, st, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn)
+
+
+@nb.njit(**_opts)
+def face_fluxes_serial(h, u, v, c, h15, st, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn):
+    for i in range(1, h.shape[0] - 2):
+        _flux_row(i, h, u, v, c, h15, st, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn)
+
+
+@nb.njit(parallel=True, **_opts)
+def update(h0, m0, n0, h, m, n, u, v, c, FXh, FXm, FXn, FYh, FYm, FYn,
+           src, qsrc, a0, a1, dt, dx, dy, g_sin, gc, h_dry, law, p, ho, mo, no):
+    """One SSP-RK2 stage: U_out = a0 U0 + a1 (U + dt L(U)), then threshold and friction.
+
+    L(U) is the flux divergence plus gravity g sin(zeta) h (downslope) plus the
+    inflow ``qsrc * src`` (mass only).  Friction acts over tau = a1 dt with the
+    coefficient from the stage-start state (U): mu_start(h) for a cell at rest,
+    mu_b(h, Fr) otherwise (see :mod:`.core`).  Interior cells only."""
+    for i in nb.prange(G, h.shape[0] - G):
+        _update_row(i, h0, m0, n0, h, m, n, u, v, c, FXh, FXm, FXn, FYh, FYm, FYn,
+                    src, qsrc, a0, a1, dt, dx, dy, g_sin, gc, h_dry, law, p, ho, mo, no)
+
+
+@nb.njit(**_opts)
+def update_serial(h0, m0, n0, h, m, n, u, v, c, FXh, FXm, FXn, FYh, FYm, FYn,
+                  src, qsrc, a0, a1, dt, dx, dy, g_sin, gc, h_dry, law, p, ho, mo, no):
+    for i in range(G, h.shape[0] - G):
+        _update_row(i, h0, m0, n0, h, m, n, u, v, c, FXh, FXm, FXn, FYh, FYm, FYn,
+                    src, qsrc, a0, a1, dt, dx, dy, g_sin, gc, h_dry, law, p, ho, mo, no)
+
+
+def alloc(nx: int, ny: int) -> dict:
+    """Work arrays for a padded nx x ny grid."""
+    P = (nx + 2 * G, ny + 2 * G)
+    w = {k: np.zeros(P) for k in ("u", "v", "c", "h15", "st")}
+    w["rowmax"] = np.zeros((P[0], 3))
+    for k in ("FXh", "FXm", "FXn"):
+        w[k] = np.zeros((nx + 1, ny))
+    for k in ("FYh", "FYm", "FYn"):
+        w[k] = np.zeros((nx, ny + 1))
+    return w

@@ -1,0 +1,467 @@
+"""Tests of the shared Kurganov-Tadmor core (thesislib.numerics) and of the
+chapter-3 2-D avalanche model built on it (thesislib.models.avalanche2d).
+
+Every reference value comes from an analytic solution (Ritter 1892; the
+Coulomb dam break on an incline of Mangeney et al. 2000 / Faccanoni & Mangeney
+2012, test 2 case 1.2, as in AvaFrame ana1Tests/damBreak.py; the uniform
+Coulomb slide), from the flow rule of thesislib.friction, or from exact
+conservation.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+import pytest
+
+from thesislib import friction as fr
+from thesislib.materials import SAND_TAKAGI2011, bidisperse_mixture, deg
+from thesislib.models import avalanche2d as av
+from thesislib.numerics import KT1D, KT2D
+
+G = 9.81
+
+
+# ---------------------------------------------------------------------------
+# analytic solutions
+def ritter(x, t, h0, g=G):
+    """Ritter (1892) dam break into a dry bed, dam at x = 0, reservoir x < 0."""
+    c0 = math.sqrt(g * h0)
+    xi = x / t
+    h = np.where(xi <= -c0, h0, np.where(xi >= 2 * c0, 0.0, (2 * c0 - xi) ** 2 / (9 * g)))
+    u = np.where(xi <= -c0, 0.0, np.where(xi >= 2 * c0, 0.0, 2.0 / 3.0 * (c0 + xi)))
+    return h, u
+
+
+def coulomb_dambreak(x, t, h0, zeta, delta, g=G):
+    """Dam break on an incline with Coulomb friction tan(delta) < tan(zeta) (dry bed):
+    Ritter's solution in the frame accelerating at m0 = g cos(zeta)(tan zeta - tan delta)."""
+    gz = g * math.cos(zeta)
+    m0 = gz * (math.tan(zeta) - math.tan(delta))
+    c0 = math.sqrt(gz * h0)
+    x1 = (0.5 * m0 * t - c0) * t
+    x2 = (2 * c0 + 0.5 * m0 * t) * t
+    h = np.zeros_like(x)
+    u = np.zeros_like(x)
+    mid = (x > x1) & (x <= x2)
+    h[mid] = (2 * c0 - x[mid] / t + 0.5 * m0 * t) ** 2 / (9 * gz)
+    u[mid] = 2.0 / 3.0 * (c0 + x[mid] / t + m0 * t)
+    h[x <= x1] = h0
+    u[x <= x1] = m0 * t
+    return h, u, x2
+
+
+def l1_order(errors):
+    e = np.asarray(errors)
+    return np.log2(e[:-1] / e[1:])
+
+
+# ---------------------------------------------------------------------------
+def test_steady_uniform_flow_stays_uniform():
+    """A uniform layer moving at the flow-rule velocity u_steady(H) (ch. 3 eq. 3.9)
+    is a steady state of the discrete scheme: friction mu_b(H, Fr) from the
+    solver balances gravity exactly."""
+    m = SAND_TAKAGI2011
+    H = 1.6 * fr.h_star(m)
+    U = fr.u_steady(m, H)
+    nx, ny = 12, 8
+    s = KT2D(nx, ny, 2.5e-3, 1e-3, zeta=m.zeta, g=m.g, nu=fr.nu(m), law="basal", params=fr.friction_params(m))
+    s.set_state(np.full((nx, ny), H), np.full((nx, ny), H * U))
+    for _ in range(500):
+        s.step()
+    h, hu, hv = s.get_state()
+    assert s.binding["cfl"] == 500
+    assert np.all(h == H)
+    assert np.all(hv == 0.0)
+    assert np.all(hu == hu[0, 0])  # uniform, bit for bit
+    assert abs(hu[0, 0] / (H * U) - 1.0) < 1e-12
+
+
+def test_steady_uniform_flow_1d_dynamic_law():
+    """Chapter-5 mixture (dynamic law only, no static law): the 1-D core keeps the
+    flow-rule state u_steady(H) uniform and steady, viscous term included."""
+    m = bidisperse_mixture(0.5)
+    H = 2.0 * fr.h_stop(m)
+    U = fr.u_steady(m, H)
+    s = KT1D(16, 1e-3, zeta=m.zeta, g=m.g, nu=fr.nu(m), law="dynamic", params=fr.friction_params(m))
+    s.set_state(np.full(16, H), np.full(16, H * U))
+    for _ in range(500):
+        s.step()
+    h, hu = s.get_state()
+    assert np.all(h == H) and np.all(hu == hu[0])
+    assert abs(hu[0] / (H * U) - 1.0) < 1e-12
+
+
+def _pile(nx=40, ny=40, d=2.5e-3, ha=2e-3, rad=0.04):
+    x = (np.arange(nx) + 0.5) * d
+    y = (np.arange(ny) + 0.5) * d - 0.5 * ny * d
+    X, Y = np.meshgrid(x, y, indexing="ij")
+    r2 = ((X - 0.5 * nx * d) ** 2 + Y**2) / rad**2
+    return np.where(r2 < 1.0, ha * (1.0 - r2), 0.0)
+
+
+@pytest.mark.parametrize("viscous", [True, False])
+def test_pile_below_static_friction_stays_exactly_put(viscous):
+    """A paraboloidal pile on the 32 deg slope whose surface satisfies
+    |tan(zeta) i - grad h| <= 0.95 mu_start(h) everywhere is held at exactly zero
+    momentum for 3000 CFL steps, its thickness unchanged bit for bit."""
+    m = SAND_TAKAGI2011
+    h0 = _pile()
+    d = 2.5e-3
+    gx, gy = np.gradient(h0, d, d)
+    wet = h0 > 0
+    ratio = np.hypot(m.tan_zeta - gx, gy)[wet] / fr.mu_start(h0[wet], m)
+    assert ratio.max() < 0.95  # the precondition of the test, from the friction law
+    s = KT2D(*h0.shape, d, d, zeta=m.zeta, g=m.g, nu=fr.nu(m) if viscous else 0.0, law="basal",
+             params=fr.friction_params(m))
+    s.set_state(h0)
+    for _ in range(3000):
+        s.step()
+    h, hu, hv = s.get_state()
+    assert s.binding["cfl"] == 3000  # the step is the CFL step, no cap
+    assert np.all(hu == 0.0) and np.all(hv == 0.0)
+    assert np.array_equal(h, h0)
+
+
+def test_pile_above_static_friction_moves():
+    """Control: the same pile at 40 deg (tan zeta > mu_start(h) for h > 0.85 mm) yields."""
+    m = SAND_TAKAGI2011.at_slope(40.0)
+    h0 = _pile()
+    s = KT2D(*h0.shape, 2.5e-3, 2.5e-3, zeta=m.zeta, g=m.g, nu=fr.nu(m), law="basal",
+             params=fr.friction_params(m))
+    s.set_state(h0)
+    for _ in range(200):
+        s.step()
+    h, hu, hv = s.get_state()
+    assert hu.max() > 0.0 and not np.array_equal(h, h0)
+    assert abs(s.volume() - h0.sum() * 2.5e-3**2 + s.outflow_volume) < 1e-15
+
+
+def test_ritter_dam_break_converges_at_first_order():
+    """Frictionless dam break against Ritter's solution: L1 error of h at t = 0.1 s
+    on N = 100 .. 800 cells.  The solution has a kink at the rarefaction head and
+    a dry front where u jumps, which limits a limited second-order scheme to
+    first order in L1: the measured order must be at least 0.9 and the mass
+    budget close to round-off."""
+    h0, L, T = 1.0, 2.0, 0.1
+    errs = []
+    for N in (100, 200, 400, 800):
+        dx = L / N
+        x = -L / 2 + (np.arange(N) + 0.5) * dx
+        s = KT1D(N, dx, g=G, h_dry=1e-12)
+        s.set_state(np.where(x < 0, h0, 0.0))
+        s.advance(T)
+        h, hu = s.get_state()
+        assert h.min() >= 0.0
+        he, _ = ritter(x, T, h0)
+        errs.append(np.sum(np.abs(h - he)) * dx)
+        assert abs(s.volume() - h0 * L / 2 + s.outflow_volume) < 1e-14
+    order = l1_order(errs)
+    assert np.all(order > 0.9), order
+    assert errs[-1] < 2e-3 * h0 * 3 * math.sqrt(G * h0) * T  # 0.2 % of the wave's extent x h0
+
+
+def test_2d_uniform_in_y_equals_1d_bit_for_bit():
+    """The 1-D and 2-D solvers share their point kernels: a y-uniform 2-D dam
+    break with friction and viscosity reproduces the 1-D run exactly."""
+    m = SAND_TAKAGI2011
+    N, dx = 80, 2.5e-3
+    x = (np.arange(N) + 0.5) * dx
+    h0 = np.where(x < 0.1, 8e-3, 1e-3)
+    kw = dict(g=m.g, zeta=m.zeta, nu=fr.nu(m), law="basal", params=fr.friction_params(m))
+    s1 = KT1D(N, dx, **kw)
+    s1.set_state(h0)
+    s2 = KT2D(N, 5, dx, 1e-3, **kw)
+    s2.set_state(np.repeat(h0[:, None], 5, axis=1))
+    for _ in range(300):
+        dt2, _ = s2.step()  # the y-speeds make the 2-D CFL step smaller: impose it on the 1-D run
+        s1.step(dt_limit=dt2)
+    h1, m1 = s1.get_state()
+    h2, m2, n2 = s2.get_state()
+    assert np.any(m1 != 0.0)
+    for j in range(5):
+        assert np.array_equal(h2[:, j], h1)
+        assert np.array_equal(m2[:, j], m1)
+    assert np.all(n2 == 0.0)
+
+
+def test_coulomb_dam_break_on_incline():
+    """Faccanoni & Mangeney (2012) test 2 case 1.2 (Mangeney et al. 2000): dam break
+    of a 2 cm layer on a 30 deg slope with Coulomb friction tan 20 deg, dry bed.
+    L1 error at t = 0.5 s relative to h0 x (extent of the wave) decreases at first
+    order and is below 0.1 % on the finest grid; the flow front approaches
+    x_f = (2 c0 + m0 t/2) t.  (h_dry is set far below h0: the threshold would
+    otherwise stop the thin tip of the front.)"""
+    zeta, delta, h0, T = deg(30.0), deg(20.0), 0.02, 0.5
+    a, b = -0.5, 1.0
+    errs, fronts = [], []
+    for N in (150, 300, 600, 1200):
+        dx = (b - a) / N
+        x = a + (np.arange(N) + 0.5) * dx
+        s = KT1D(N, dx, g=G, zeta=zeta, law="coulomb", params=[math.tan(delta)], h_dry=1e-10)
+        s.set_state(np.where(x < 0, h0, 0.0))
+        s.advance(T)
+        h, hu = s.get_state()
+        assert h.min() >= 0.0
+        he, ue, xf = coulomb_dambreak(x, T, h0, zeta, delta)
+        errs.append(np.sum(np.abs(h - he)) * dx / (h0 * xf))
+        fronts.append(x[h > 1e-6].max())
+        # mass budget: the reservoir is infinite (mass enters through the rear boundary)
+        assert abs(s.volume() - h0 * 0.5 + s.outflow_volume) < 1e-15
+    order = l1_order(errs)
+    assert np.all(order > 0.9), order
+    assert errs[-1] < 1e-3
+    assert np.all(np.diff(fronts) > 0) and abs(fronts[-1] - xf) < 0.1 * xf
+
+
+def test_friction_is_a_vector_projection():
+    """A uniform layer sliding at (u0, v0) on a horizontal bed with Coulomb friction
+    decelerates at mu g along its own direction, |u|(t) = |u0| - mu g t, keeps its
+    direction exactly and stops at t = |u0|/(mu g), then stays at exactly zero."""
+    mu, u0, v0, H = 0.3, 0.3, 0.4, 5e-3
+    s = KT2D(6, 6, 1e-2, 1e-2, g=G, zeta=0.0, law="coulomb", params=[mu])
+    s.set_state(np.full((6, 6), H), np.full((6, 6), H * u0), np.full((6, 6), H * v0))
+    s.advance(0.1)
+    h, hu, hv = s.get_state()
+    speed = math.hypot(u0, v0) - mu * G * 0.1
+    assert np.allclose(hu / H, u0 / 0.5 * speed, rtol=1e-12, atol=0)
+    assert np.allclose(hv / H, v0 / 0.5 * speed, rtol=1e-12, atol=0)
+    assert np.allclose(hv / hu, v0 / u0, rtol=1e-14, atol=0)
+    s.advance(0.5 / (mu * G) + 0.05)
+    h, hu, hv = s.get_state()
+    assert np.all(hu == 0.0) and np.all(hv == 0.0)
+    s.advance(s.t + 0.2)
+    assert np.all(s.get_state()[1] == 0.0) and np.array_equal(s.get_state()[0], h)
+
+
+@pytest.mark.parametrize("direction", ["u(y)", "v(x)"])
+def test_viscous_shear_mode_decays_at_analytic_rate(direction):
+    """On a uniform frictionless layer a shear mode u = U cos(k y) (or v = V cos(k x))
+    obeys u_t = (nu sqrt(H)/2) u_yy (ch. 3 eqs 2.3-2.4: the shear stress is
+    nu h^{3/2} (u_y + v_x)/2), so its amplitude decays at nu sqrt(H) k^2/2.  The
+    measured rate converges at the second order of the centred viscous
+    discretisation (the tangential momentum carries no KT diffusion, see
+    thesislib.numerics.core); on the finest grid the explicit viscous limit
+    sets the step and the run stays stable."""
+    H, nu, U, L = 5e-3, 2.8e-3, 0.05, 0.05
+    k = math.pi / L
+    rate = 0.5 * nu * math.sqrt(H) * k**2
+    errs = []
+    for N in (16, 32, 64):
+        d = L / N
+        z = (np.arange(N) + 0.5) * d
+        mode = np.cos(k * z)
+        if direction == "u(y)":
+            s = KT2D(4, N, 1.0, d, g=G, nu=nu)
+            s.set_state(np.full((4, N), H), np.tile(H * U * mode, (4, 1)))
+        else:
+            s = KT2D(N, 4, d, 1.0, g=G, nu=nu)
+            s.set_state(np.full((N, 4), H), None, np.tile(H * U * mode[:, None], (1, 4)))
+        s.advance(1.0)
+        h, hu, hv = s.get_state()
+        prof = hu[0] if direction == "u(y)" else hv[:, 0]
+        amp = np.sum(prof / H * mode) / np.sum(mode**2)
+        errs.append(abs(-math.log(amp / U) - rate) / rate)
+        assert np.all(h == H)
+    assert s.binding["viscous"] > 0.9 * s.nsteps
+    assert np.all(l1_order(errs) > 1.9), errs
+    assert errs[-1] < 5e-4
+
+
+def test_parallel_and_serial_kernels_bit_for_bit():
+    """The prange (any thread count) and serial variants give identical results."""
+    m = SAND_TAKAGI2011.at_slope(40.0)
+    h0 = _pile()
+    runs = []
+    nmax = numba.get_num_threads()
+    for par, nt in ((True, nmax), (True, 1), (False, 1)):
+        numba.set_num_threads(nt)
+        try:
+            s = KT2D(*h0.shape, 2.5e-3, 2.5e-3, zeta=m.zeta, g=m.g, nu=fr.nu(m), law="basal",
+                     params=fr.friction_params(m))
+            s.parallel = par
+            s.set_state(h0)
+            for _ in range(100):
+                s.step()
+            runs.append(s.get_state())
+        finally:
+            numba.set_num_threads(nmax)
+    for r in runs[1:]:
+        for a, b in zip(runs[0], r):
+            assert np.array_equal(a, b)
+
+
+def test_2d_channel_section_approaches_steady_bvp():
+    """The steady leveed channel of thesislib.channel (ch. 3 eqs 3.5-3.8, Q_M = 85 g/s,
+    sand at 32 deg), laid on a 2-D grid uniform in x with static levees (half as
+    steep as the minimal levee of appendix B), is a steady state of the 2-D
+    scheme up to discretisation error: after 5 s the cross-slope velocity differs
+    from the BVP by an amount that falls under refinement to < 1 % of u_centre,
+    the flux is kept to 0.5 %, and the levees stay exactly static."""
+    from thesislib import channel as ch
+
+    m = SAND_TAKAGI2011
+    sol = ch.steady_channel(m, 0.085)
+    lev = ch.minimal_levee(m, sol.H)
+    devs = []
+    for N in (60, 120, 240):
+        Ly = 0.3
+        dy = Ly / N
+        y = -Ly / 2 + (np.arange(N) + 0.5) * dy
+        s_out = np.abs(y) - sol.W / 2
+        h = np.where(s_out <= 0, sol.H, np.interp(s_out / 2.0, lev.s, lev.h, right=0.0))
+        u = np.where(s_out <= 0, np.interp(y, sol.y, sol.u), 0.0)
+        K = KT2D(4, N, 0.01, dy, zeta=m.zeta, g=m.g, nu=fr.nu(m), law="basal", params=fr.friction_params(m))
+        K.set_state(np.tile(h, (4, 1)), np.tile(h * u, (4, 1)))
+        K.advance(5.0)
+        h2, hu2, hv2 = K.get_state()
+        u2 = np.where(h2[0] > 1e-5, hu2[0] / np.maximum(h2[0], 1e-30), 0.0)
+        devs.append(np.abs(u2 - u).max() / sol.u_centre)
+        levee = s_out > 2 * dy
+        assert np.all(hu2[:, levee] == 0.0) and np.all(hv2 == 0.0)
+    assert devs[0] > devs[1] > devs[2] and devs[2] < 0.01, devs
+    assert abs(m.rho * np.sum(hu2[0]) * dy / 0.085 - 1.0) < 5e-3
+
+
+# ---------------------------------------------------------------------------
+# the chapter-3 model
+def _small(**kw):
+    base = dict(Lx=0.45, Ly=0.2, nx=90, ny=40, t_end=7.0, output_times=(1.0, 2.0, 3.0, 4.0, 6.0, 7.0),
+                schedule=((0.0, 0.085), (3.0, 0.0)))
+    base.update(kw)
+    return av.Avalanche2DParams(**base)
+
+
+@pytest.fixture(scope="module")
+def small_run():
+    return av.run(_small(), progress=False)
+
+
+def test_mass_conserved_with_inflow_and_outflow(small_run):
+    """Volume = inflow - outflow to round-off at every output; the flow leaves
+    through the bottom; inflow = integral of Q_M(t)/rho (85 g/s for 3 s)."""
+    r = small_run
+    info = r["info"]
+    assert info["outflow_volume"] > 0.0
+    vin = 0.085 * 3.0 / SAND_TAKAGI2011.rho
+    assert abs(info["inflow_volume"] / vin - 1.0) < 1e-12
+    err = r["volume"] - r["inflow_volume"] + r["outflow_volume"]
+    assert np.max(np.abs(err)) < 1e-13 * vin
+    assert abs(info["final_volume"] - info["inflow_volume"] + info["outflow_volume"]) < 1e-13 * vin
+
+
+def test_thickness_never_negative_and_finite(small_run):
+    r = small_run
+    assert np.all(np.isfinite(r["h"])) and np.all(np.isfinite(r["hu"])) and np.all(np.isfinite(r["hv"]))
+    assert r["h"].min() >= 0.0 and r["final_h"].min() >= 0.0
+    dry = r["final_h"] <= 1e-5
+    assert np.all(r["final_hu"][dry] == 0.0) and np.all(r["final_hv"][dry] == 0.0)
+
+
+def test_bit_for_bit_repeatable_any_thread_count(small_run, tmp_path):
+    """Same result on a rerun, with one numba thread, and after checkpoint/restart."""
+    p = _small()
+    nmax = numba.get_num_threads()
+    try:
+        numba.set_num_threads(1)
+        r1 = av.run(p, progress=False)
+    finally:
+        numba.set_num_threads(nmax)
+    ck = tmp_path / "ck.npz"
+    part = av.run(p, progress=False, checkpoint=ck, stop_after_steps=1500)
+    assert part["interrupted"]
+    r2 = av.run(p, progress=False, restart=ck, out=tmp_path / "run.npz")
+    for k in ("h", "hu", "hv", "final_h", "final_hu", "final_hv", "volume"):
+        assert np.array_equal(r1[k], small_run[k]), k
+        assert np.array_equal(r2[k], small_run[k]), k
+    back = av.load(tmp_path / "run.npz")
+    assert back["info"]["params"]["nx"] == p.nx and back["info"]["nsteps"] == small_run["info"]["nsteps"]
+    assert np.array_equal(back["h"], small_run["h"])
+
+
+def test_deposit_comes_to_exact_rest_after_inflow_stops(small_run):
+    """85 g/s for 3 s, then no inflow: the flow drains and stops; from t = 6 s on
+    every cell has exactly zero momentum and the deposit does not change at all
+    (no creep, no numerical mass diffusion between static cells)."""
+    r = small_run
+    i6, i7 = list(r["t"]).index(6.0), list(r["t"]).index(7.0)
+    assert r["hu"][3].astype(bool).any()  # still flowing at t = 4 s
+    for k in (i6, i7):
+        assert np.all(r["hu"][k] == 0.0) and np.all(r["hv"][k] == 0.0)
+    assert np.array_equal(r["h"][i6], r["h"][i7])
+    assert r["volume"][i7] == r["volume"][i6] and r["volume"][i7] > 0.5 * r["inflow_volume"][i7]
+
+
+def test_default_time_step_is_cfl(small_run):
+    """Without the optional cap the step is set by CFL (apart from the few steps
+    shortened to land on output and schedule times and the first inflow step)."""
+    info = small_run["info"]
+    assert info["binding"]["cap"] == 0
+    assert info["binding"]["cfl"] > 0.9 * info["nsteps"]
+
+
+def test_inflow_source_normalisation():
+    """The discrete source integrates to Q = Q_M/rho exactly, and it converges to
+    the analytic S~ (R^2 - r^2)^2 with S~ = 3 Q_M/(pi rho R^6) (eqs 4.6-4.9)."""
+    R, x0, QM, rho = 0.025, 0.15, 0.085, 1500.0
+    st = av.inflow_normalisation(QM, rho, R)
+    prev = None
+    for n in (40, 80, 160):
+        d = 4 * R / n
+        x = x0 - 2 * R + (np.arange(n) + 0.5) * d
+        y = -2 * R + (np.arange(n) + 0.5) * d
+        s = av.inflow_shape(x, y, x0, R) * (QM / rho)
+        assert abs(s.sum() * d * d / (QM / rho) - 1.0) < 1e-12
+        X, Y = np.meshgrid(x, y, indexing="ij")
+        r2 = (X - x0) ** 2 + Y**2
+        exact = np.where(r2 <= R * R, st * (R * R - r2) ** 2, 0.0)
+        e = np.abs(s - exact).max() / exact.max()
+        if prev is not None:
+            assert e < prev
+        prev = e
+    assert prev < 0.02
+
+
+def test_thesis_time_step_cap_is_an_option():
+    p = _small(t_end=0.3, output_times=(), dt_max=1e-4)
+    r = av.run(p, progress=False)
+    assert r["info"]["dt_max"] <= 1e-4 and r["info"]["binding"]["cap"] > 0
+
+
+@pytest.mark.parametrize(
+    "kw, match",
+    [
+        (dict(nx=20, ny=40), "does not resolve the inflow circle"),
+        (dict(cfl=0.0), "cfl must lie in"),
+        (dict(cfl=0.6), "cfl must lie in"),
+        (dict(material=SAND_TAKAGI2011.at_slope(28.0)), "zeta"),
+        (dict(x0=0.01), "falls off the domain"),
+        (dict(R=0.15), "falls off the domain"),
+    ],
+)
+def test_value_errors(kw, match):
+    with pytest.raises(ValueError, match=match):
+        av.run(_small(**kw), progress=False)
+
+
+def test_simulate_cli(tmp_path):
+    """``thesislib simulate avalanche2d --config ... --run NAME --out F`` writes a
+    self-describing result file with the run's parameters."""
+    from thesislib import cli
+
+    cfg = tmp_path / "c.yaml"
+    cfg.write_text(
+        "ch03:\n  simulations:\n    defaults: {material: sand, zeta_deg: 32.0, Lx: 0.3, Ly: 0.2, nx: 30, ny: 20}\n"
+        "    runs:\n      tiny: {schedule_gs: [[0, 85]], t_end: 0.5, output_times: [0.25, 0.5]}\n"
+    )
+    out = tmp_path / "tiny.npz"
+    assert cli.main(["simulate", "avalanche2d", "--config", str(cfg), "--run", "tiny", "--out", str(out),
+                     "--no-progress"]) == 0
+    d = av.load(out)
+    assert d["h"].shape == (2, 30, 20) and list(d["t"]) == [0.25, 0.5]
+    assert d["info"]["params"]["schedule"] == [[0.0, 0.085]] and d["info"]["params"]["name"] == "tiny"
+    assert abs(d["volume"][-1] - 0.085 * 0.5 / 1500.0) < 1e-15
+    with pytest.raises(ValueError, match="not defined"):
+        cli.main(["simulate", "avalanche2d", "--config", str(cfg), "--run", "nope", "--out", str(out)])
