@@ -21,10 +21,20 @@ CONFIG_ARGS = " ".join(str(p) for p in workflow.configfiles)
 FIGURES = [f"{c}/{n}" for (c, n) in thesis_figures.registry()]
 TABLES = [f"{c}/{n}" for (c, n) in thesis_tables.registry()]
 NOTEBOOKS = sorted(p.stem for p in Path(workflow.basedir, "chapters").glob("[0-9][0-9]_*.py"))
+# every simulation is its own job: <chapter>: simulations: runs: in the config,
+# one result file results/<chapter>/<model>/<run>.npz each
+SIM_MODELS = {"avalanche2d": "ch03"}
+SIMULATIONS = [
+    f"results/{chapter}/{model}/{run}.npz"
+    for model, chapter in SIM_MODELS.items()
+    for run in (config.get(chapter, {}).get("simulations", {}).get("runs", {}) or {})
+]
 
 
 wildcard_constraints:
     chapter="ch0[2-5]",
+    model="|".join(SIM_MODELS),
+    run="[A-Za-z0-9_]+",
     name="[A-Za-z0-9_.-]+",
     nb="[0-9][0-9]_[A-Za-z0-9_]+",
 
@@ -36,6 +46,7 @@ def figure_inputs(wildcards):
 
 rule all:
     input:
+        SIMULATIONS,
         expand("figures/{fig}.{ext}", fig=FIGURES, ext=["pdf", "png"]),
         expand("tables/{tab}.{ext}", tab=TABLES, ext=["csv", "tex"]),
         expand("build/chapters/{nb}.html", nb=NOTEBOOKS),
@@ -50,6 +61,26 @@ rule warm_numba:
         "envs/thesislib.yaml"
     shell:
         "thesislib warm --stamp {output} > {log} 2>&1"
+
+
+rule simulate:
+    input:
+        warm="build/numba_warm.stamp",
+    output:
+        "results/{chapter}/{model}/{run}.npz",
+    params:
+        configs=CONFIG_ARGS,
+        checkpoint="results/{chapter}/{model}/{run}.ckpt.npz",
+    threads: workflow.cores
+    resources:
+        runtime=720,
+    log:
+        "build/logs/simulations/{chapter}/{model}/{run}.log",
+    conda:
+        "envs/thesislib.yaml"
+    shell:
+        "thesislib simulate {wildcards.model} --config {params.configs} --run {wildcards.run} "
+        "--out {output} --checkpoint {params.checkpoint} --restart --threads {threads} > {log} 2>&1"
 
 
 rule figure:

@@ -24,3 +24,40 @@ figures:
     phase_fmax_hz: 5.0
     viscous_steps: 8         # continuation steps of fig 5.16
     viscous_wavelength_m: 0.3
+
+# Chapter 3 time-dependent simulations (figs 3.14-3.19, section 4.5): one
+# Snakemake job each, results/ch03/avalanche2d/<run>.npz.  Any field of
+# thesislib.models.avalanche2d.Avalanche2DParams may be set; `dt_max: 1.0e-4`
+# restores the thesis's time-step cap.  Default grid: 250 x 75 (dx = 1 cm,
+# dy = 4 mm); the thesis used 1000 x 300 (config/paper.yaml).
+ch03:
+  simulations:
+    defaults: {material: sand, zeta_deg: 32.0, Lx: 2.5, Ly: 0.3, nx: 250, ny: 75}
+    runs:
+      qm85:
+        schedule_gs: [[0, 85], [100, 0]]
+        t_end: 110.0
+        output_times: [20, 31, 41, 51, 61, 71, 80, 91, 100, 105, 105.3, 110]
+        probes: [[1.75, 0.0]]
+      flux_change:
+        schedule_gs: [[0, 85], [100, 70], [150, 100]]
+        t_end: 200.0
+        output_times: [100, 105.5, 150, 155, 200]
+        probes: [[1.75, 0.0]]
+      qm16:
+        schedule_gs: [[0, 16]]
+        t_end: 300.0
+        output_times: [125.5, 127.3, 250, 300]
+        probes: [[1.25, 0.0]]
+      mangeney2007:
+        material: glass_mangeney2007
+        zeta_deg: 25.0
+        viscous: false
+        Lx: 2.2
+        Ly: 0.2
+        nx: 220
+        ny: 100
+        schedule_gs: [[0, 12]]
+        t_end: 145.0
+        output_times: [60, 100, 145]
+        probes: [[1.5, 0.0]]

@@ -21,3 +21,9 @@ figures:
     phase_fmax_hz: 5.0
     viscous_steps: 16
     viscous_wavelength_m: 0.3
+
+ch03:
+  simulations:
+    defaults: {material: sand, zeta_deg: 32.0, Lx: 2.5, Ly: 0.3, nx: 1000, ny: 300}
+    runs:
+      mangeney2007: {nx: 400, ny: 300}   # the grid of Mangeney et al. (2007) on (2.2, 0.2) m

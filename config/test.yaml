@@ -21,3 +21,7 @@ figures:
     phase_fmax_hz: 5.0
     viscous_steps: 4
     viscous_wavelength_m: 0.1
+
+ch03:
+  simulations:
+    defaults: {material: sand, zeta_deg: 32.0, Lx: 2.5, Ly: 0.3, nx: 100, ny: 30}

@@ -67,6 +67,10 @@ def _cmd_simulate(args) -> int:
                 restart = args.checkpoint
         av.run(p, out=args.out, checkpoint=args.checkpoint, checkpoint_every=args.checkpoint_every,
                restart=restart, progress=not args.no_progress)
+        if args.checkpoint:
+            from pathlib import Path
+
+            Path(args.checkpoint).unlink(missing_ok=True)  # the run finished: the result file is complete
     return 0
 
 
