@@ -44,6 +44,12 @@ def figure_inputs(wildcards):
     return spec.inputs(config)
 
 
+def table_inputs(wildcards):
+    func = thesis_tables.get(wildcards.chapter, wildcards.name).func
+    inputs = getattr(func, "inputs", None)
+    return inputs(config) if inputs else []
+
+
 rule all:
     input:
         SIMULATIONS,
@@ -104,6 +110,7 @@ rule figure:
 rule table:
     input:
         warm="build/numba_warm.stamp",
+        data=table_inputs,
     output:
         csv="tables/{chapter}/{name}.csv",
         tex="tables/{chapter}/{name}.tex",
@@ -122,6 +129,7 @@ rule notebook:
     input:
         source="chapters/{nb}.py",
         warm="build/numba_warm.stamp",
+        results=SIMULATIONS,  # notebooks read the simulation results when present
     output:
         ipynb="build/notebooks/{nb}.ipynb",
         html="build/chapters/{nb}.html",

@@ -396,3 +396,214 @@ withheld = [
 ]
 wh = pd.DataFrame(withheld, columns=["quantity (withheld in this copy: computed)", "computed"])
 display(wh)
+
+# %% [markdown]
+# ## Time-dependent simulations (section 4)
+#
+# ### Numerical method
+#
+# The 2-D runs solve the conservation laws (2.2)–(2.4) in the conservative form
+# (4.1)–(4.5), $\partial_t U + \partial_x c_1 + \partial_y c_2 = S + \partial_x D_1 + \partial_y D_2$
+# with $U = (h, h\bar u, h\bar v)$, the viscous fluxes $D$ of $\nu h^{3/2}$ times the
+# symmetric strain rate and the inflow source
+# $S_{inflow} = \tilde S (R^2 - (x - x_0)^2 - y^2)^2$ inside the circle of radius
+# $R = 2.5$ cm at $x_0 = 15$ cm, $\tilde S = 3 Q_M / (\pi \rho R^6)$ (4.6)–(4.9),
+# on $(L_x, L_y) = (2.5, 0.3)$ m starting from an empty chute, with outflow at the
+# bottom.  As in the thesis (section 4.1) the scheme is the semi-discrete central
+# scheme of Kurganov & Tadmor (2000): generalised minmod reconstruction with
+# $\theta = 2$, second-order (SSP) Runge–Kutta, CFL number 0.225 and a thickness
+# threshold of $10^{-5}$ m (`thesislib.numerics`, `thesislib.models.avalanche2d`).
+#
+# Where this differs from the thesis (the docstrings of those modules give the
+# details):
+#
+# * **Exact static friction.** After the explicit part of each stage, friction
+#   is applied as a vector projection of the momentum,
+#   $q \leftarrow \max(0, 1 - \tau\mu g\cos\zeta\, h/|q^*|)\, q^*$.  For a cell at rest
+#   $\mu$ is the maximum static friction $\mu_{start}(h)$, so the cell stays at
+#   exactly zero momentum whenever the full discrete driving force (flux
+#   divergence, gravity, viscous terms) is below $\mu_{start}(h) g\cos\zeta\, h$,
+#   and otherwise starts to move in the direction of that force (2.6).  The
+#   central scheme's numerical diffusion of mass between two cells that are
+#   both at rest is switched off, so static material does not move.
+# * **No time-step cap.** The thesis capped the step at $10^{-4}$ s because its
+#   levees crept at a rate that scaled with the step.  Here the step is set by
+#   the CFL condition alone; the explicit viscous limit
+#   $\Delta t \le 1/(4\nu\sqrt{h_{max}}(\Delta x^{-2} + \Delta y^{-2}))$ is checked
+#   at every step and recorded, and it never binds on these grids (printed below).
+#   The cap is still available (`dt_max: 1.0e-4` in a run definition) for
+#   comparison.
+# * The tangential momentum flux is the KT mass flux times the upwind tangential
+#   velocity, and below the threshold only the momentum is set to zero (the mass
+#   is kept), so the mass budget closes to round-off.
+#
+# Each run is one Snakemake job (`results/ch03/avalanche2d/<run>.npz`, defined
+# under `ch03: simulations: runs:` in the config).  The default config uses the
+# grid 250 x 75 ($\Delta x$ = 1 cm, $\Delta y$ = 4 mm); `config/paper.yaml` uses
+# the thesis grid 1000 x 300.  This notebook loads the results when they are
+# present; without them it computes a small version of the $Q_M$ = 85 g/s run
+# (a 1 m chute on an 80 x 30 grid, 34 s, a few seconds of computing) and says so.
+
+# %%
+import os
+
+import matplotlib.pyplot as plt
+
+from thesislib.figures import ch03_sim as sim
+from thesislib.models import avalanche2d as av
+
+
+def show(fig):
+    display(fig)
+    plt.close(fig)
+
+
+runs = {r: sim.load_run(r) for r in sim.SIM_RUNS if sim.result_path(r).is_file()}
+small = "qm85" not in runs or os.environ.get("THESISLIB_CH03_SMALL") == "1"
+if small:
+    p_small = av.Avalanche2DParams(
+        Lx=1.0, nx=80, ny=30, schedule=((0.0, 0.085), (30.0, 0.0)), t_end=34.0,
+        output_times=(8, 10, 13, 16, 19, 22, 25, 28, 30, 31.5, 34), probes=((0.75, 0.0),), name="qm85_small")
+    runs["qm85"] = av.run(p_small, progress=False)
+    qm85_times = dict(field_times=(8.0, 25.0, 31.5), profile_times=(10.0, 13.0, 16.0, 19.0, 22.0, 25.0, 28.0))
+    qm85_drain = (30.0, 31.5, 34.0)
+    print("results/ch03/avalanche2d/qm85.npz not found: SMALL VERSION of the 85 g/s run computed here "
+          "(1 m chute, inflow stopped at 30 s, section at x = 0.75 m, grid 80 x 30; too coarse and too close to "
+          "the source for the comparison with the steady theory: run `snakemake results/ch03/avalanche2d/qm85.npz`)")
+else:
+    qm85_times = dict(field_times=sim.QM85_FIELD_TIMES, profile_times=sim.QM85_PROFILE_TIMES)
+    qm85_drain = sim.QM85_DRAIN_TIMES
+missing = [r for r in sim.SIM_RUNS if r not in runs]
+print("runs loaded:", {r: sim.grid_label(d) for r, d in runs.items()})
+if missing:
+    print("missing (their figures are skipped; make them with snakemake):", missing)
+for r, d in runs.items():
+    i = d["info"]
+    print(f"{r}: {i['nsteps']} steps, dt = {i['dt_min']:.3g}-{i['dt_max']:.3g} s "
+          f"({i['dt_min'] / 1e-4:.0f}-{i['dt_max'] / 1e-4:.0f} x 1e-4 s), binding limit: {i['binding']}; "
+          f"mass budget error {abs(i['final_volume'] - i['inflow_volume'] + i['outflow_volume']):.2e} m^3")
+
+# %% [markdown]
+# ### Formation and drainage of a channel, $Q_M$ = 85 g/s (figs 3.14, 3.15)
+#
+# Sand at 32°: a flow head propagates down the chute at constant speed and lays
+# down static levees behind it; at $x$ = 1.75 m the whole width is mobile when the
+# front passes (31 s) and the sides then solidify, the velocity profile tending
+# to the steady solution of the boundary-value problem (3.5) of
+# `thesislib.channel` (black line).  The inflow stops at 100 s; a deposition
+# wave drains the channel, leaving super-elevated levees and a central deposit.
+
+# %%
+show(sim.plot_fig3_14(runs["qm85"], **qm85_times))
+
+# %%
+show(sim.plot_fig3_15(runs["qm85"], field_times=qm85_times["field_times"], drain_times=qm85_drain))
+
+# %% [markdown]
+# **Are the levees static?**  In the drained deposit at the end of the run
+# (no inflow) every cell has exactly zero momentum except a few hundred on the
+# outer levee flanks, 3–6 mm thick, where the discrete driving force exceeds
+# $\mu_{start}(h)\,g\cos\zeta\,h$ and the flank slowly slumps.  The check below
+# continues the deposit for 0.3 s at the CFL step and with the step capped at
+# $2.5\times10^{-4}$ s (ten times smaller): the number of moving cells and their
+# speeds do not depend on the step, unlike the thesis's creep, which scaled
+# with it; the mass they move converges as the step shrinks (it is a flow of the
+# discrete model, resolved to first order in the step by the friction update).
+
+# %%
+if not small:
+    display(sim.creep_check(runs["qm85"], duration=0.3))
+
+# %% [markdown]
+# ### Narrowing and widening of the channel (fig. 3.16)
+#
+# The flux drops from 85 to 70 g/s at 100 s and rises to 100 g/s at 150 s.  The
+# narrowing is a wave that deposits grains on the inside of the levees (the
+# flowing regions pinch off briefly, panel a); the widening wave erodes the
+# levees, grows and runs ahead of the flow behind it (panel c).  Panels (e, f)
+# compare the sections at 100, 150 and 200 s with the steady theory at 85, 70 and
+# 100 g/s.
+
+# %%
+if "flux_change" in runs:
+    show(sim.plot_fig3_16(runs["flux_change"]))
+
+# %% [markdown]
+# ### Erosion-deposition waves at $Q_M$ = 16 g/s (figs 3.17-3.19)
+#
+# At this low flux the grains pile up near the source, fail and run down as
+# erosion-deposition waves over an elliptical deposit laid down by the earlier
+# waves, stopping where they overrun its front.  Fig. 3.19 records the
+# thickness at $x$ = 1.25 m, $y$ = 0 every time step; the period is the median
+# interval between up-crossings of the mid level after 150 s.  The thesis's own
+# simulated period is withheld in this copy; it is computed here and compared
+# with Takagi et al.'s (2011) experimental 11.5 s in the table below.  Note that
+# the steady theory (`thesislib.channel`) has a channel solution at 16 g/s
+# (its $Q_{min}$ is about 5 g/s): the unsteady regime is a property of the
+# time-dependent problem, not of the absence of a steady state.
+
+# %%
+if "qm16" in runs:
+    show(sim.plot_fig3_17_18(runs["qm16"], "u"))
+    show(sim.plot_fig3_17_18(runs["qm16"], "h"))
+    show(sim.plot_fig3_19(runs["qm16"]))
+    per = sim.wave_period(*sim.probe_series(runs["qm16"]))
+    print(f"period {per['period']:.3f} s (mean {per['period_mean']:.3f} +- {per['period_std']:.3f} s over {per['n_waves']} waves)")
+    print("steady theory at 16 g/s:", ch.steady_channel(SAND, 0.016, n=2).regime, "channel, Q_min =",
+          f"{ch.Q_min(SAND) * 1e3:.2f} g/s")
+
+# %% [markdown]
+# ### Comparison with Mangeney et al.'s (2007) inviscid simulations (section 4.5)
+#
+# The inviscid model ($\nu = 0$) with the Pouliquen & Forterre (2002) law of
+# Mangeney et al. (Γ = 0, β* = β, κ = 10⁻³, L = 0.8 mm), glass beads at 25°,
+# $Q_M$ = 12 g/s, up to 145 s.  The inviscid steady problem has a whole family of
+# channels with $H \in [h_*, h_{start}]$ (here $h_* = h_{stop}$); the time-dependent
+# run selects one very close to the thinnest, $h_{stop}$, as Mangeney et al.'s did
+# (1.03 $h_{stop}$ = 2.754 mm), much thinner than Félix & Thomas's (2004) measured
+# 3.12 and 3.37 mm.  The velocity drops to zero over one or two cells at the
+# channel edges: the shear layer is set by the grid, the point of the thesis's
+# argument that without physical viscosity the scheme's own dissipation selects
+# the solution.
+
+# %%
+if "mangeney2007" in runs:
+    show(sim.plot_mangeney(runs["mangeney2007"]))
+
+# %% [markdown]
+# ### Simulations against the steady theory and the thesis
+#
+# Each computed value (column `computed`, on the grid of column `grid`) next to
+# the steady theory, the thesis's statement or the quoted measurement.  Widths
+# are measured two ways: the moving width (cells with non-zero momentum, exact
+# because static cells hold zero momentum; resolution one cell $\Delta y$) and the
+# width where $\bar u \ge 0.1\,\bar u_{max}$ (interpolated, sub-cell; the same measure
+# of the BVP profile is the reference).  Where the runs differ from the thesis's
+# description:
+#
+# * **Levee creep.** The thesis's levees crept at < 1 % of the channel velocity,
+#   scaling with the time step.  Here static cells are exactly static at any
+#   step, but a few hundred cells on the outer levee flanks (3–6 mm thick, where
+#   the discrete driving force exceeds $\mu_{start}$) keep slumping at up to
+#   about 1 % of the channel velocity (median a fifth of that); the speed does not
+#   change when the step is capped ten times smaller (creep check above), so it
+#   is a slow flow of the spatially discrete model, not a time-step creep.  The
+#   channel and its edges are not affected.
+# * **Moving width.** Cells at the channel edge where the BVP velocity is below
+#   ~1 % of the centre value are held static, so the moving width is a cell or so
+#   narrower than the BVP width on the default grid; the interpolated
+#   $0.1\,\bar u_{max}$ width agrees to within 1–2 %.
+# * **Central deposit after drainage.** The thesis describes it as "just above
+#   $h_{stop}$"; the run leaves about 1.2 $h_{stop}$, between $h_{stop}$ and $h_*$.
+# * **Wave period.** The computed period is much shorter than Takagi et al.'s
+#   11.5 s, which the thesis also reports for its own simulation ("significantly
+#   longer than the [withheld] period that emerges from the simulations",
+#   attributed to the depth-averaged model's description of the failure of the
+#   pile at the source).  The thesis gives two front arrival times at 1.25 m
+#   (78 s in the caption, "approximately 90 s" in the text).
+
+# %%
+sim_cmp = pd.DataFrame(sim.comparison_rows(runs))
+if small:
+    print("qm85 rows come from the SMALL VERSION (grid 80 x 30, 1 m chute): not a test of the theory")
+display(sim_cmp)

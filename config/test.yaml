@@ -24,4 +24,6 @@ figures:
 
 ch03:
   simulations:
-    defaults: {material: sand, zeta_deg: 32.0, Lx: 2.5, Ly: 0.3, nx: 100, ny: 30}
+    # the inflow circle (R = 2.5 cm) needs max(dx, dy) <= R/2, i.e. nx >= 200 and ny >= 24 on 2.5 m x 0.3 m
+    # (run mangeney2007 keeps its own grid of config/config.yaml, 220 x 100)
+    defaults: {material: sand, zeta_deg: 32.0, Lx: 2.5, Ly: 0.3, nx: 200, ny: 30}

@@ -25,7 +25,7 @@ matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
 
-CHAPTER_MODULES = ("ch02", "ch03", "ch04", "ch05")
+CHAPTER_MODULES = ("ch02", "ch03", "ch03_sim", "ch04", "ch05")
 
 
 @dataclass(frozen=True)

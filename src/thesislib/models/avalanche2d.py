@@ -457,6 +457,18 @@ try:
         out["avalanche2d_dt_binding"] = reason
         out["avalanche2d_grid"] = f"{p.nx}x{p.ny}"
         out["avalanche2d_threads_all"] = nmax
+        if not quick:
+            # wall time of one fig. 3.14 run (run qm85 of the active config, default config/config.yaml) with
+            # numba's full thread count; grids below PARALLEL_MIN_CELLS (250 x 75 is) use the serial kernels
+            from ..paths import load_config
+            from ..simulate import run_params
+
+            pq = Avalanche2DParams.from_dict(run_params(load_config(), "avalanche2d", "qm85"))
+            t0 = time.perf_counter()
+            r = run(pq, out=None, progress=False)
+            out["avalanche2d_fig3_14_run_wall_s"] = time.perf_counter() - t0
+            out["avalanche2d_fig3_14_run_grid"] = f"{pq.nx}x{pq.ny}"
+            out["avalanche2d_fig3_14_run_steps"] = r["info"]["nsteps"]
         return out
 
 except ImportError:  # pragma: no cover

@@ -1,0 +1,44 @@
+"""Measurement helpers of the chapter-3 simulation figures, on signals with known answers."""
+
+import numpy as np
+import pytest
+
+from thesislib.figures import ch03_sim as cs
+
+
+def test_wave_period_of_a_triangle_wave():
+    # linear ramps: the interpolated up-crossings are exact, so the period is recovered to round-off
+    T = 4.3
+    t = np.arange(0.0, 300.0, 0.01)
+    ph = (t / T) % 1.0
+    h = 6e-3 + 2e-3 * np.where(ph < 0.5, 2 * ph, 2 - 2 * ph)
+    res = cs.wave_period(t, h, t_from=150.0)
+    assert res["period"] == pytest.approx(T, rel=1e-9)
+    assert res["period_std"] < 1e-9
+    assert res["n_waves"] == pytest.approx((300 - 150) / T, abs=1.5)
+    assert res["crest_max"] == pytest.approx(8e-3, rel=1e-3) and res["trough_min"] == pytest.approx(6e-3, rel=1e-3)
+
+
+def test_wave_period_needs_samples():
+    with pytest.raises(ValueError, match="too few samples"):
+        cs.wave_period(np.arange(5.0), np.ones(5), t_from=0.0)
+
+
+def test_threshold_width_of_a_parabola():
+    # u = 1 - (y/a)^2 exceeds 0.1 for |y| < a sqrt(0.9)
+    a = 0.05
+    y = np.linspace(-0.1, 0.1, 4001)
+    u = np.clip(1 - (y / a) ** 2, 0, None)
+    assert cs.threshold_width(y, u, 0.1) == pytest.approx(2 * a * np.sqrt(0.9), rel=1e-5)
+    # a profile that reaches the end of the section has no width
+    assert np.isnan(cs.threshold_width(y, np.ones_like(y), 0.1))
+
+
+def test_moving_width_counts_the_contiguous_moving_run():
+    y = np.arange(-10, 11) * 4e-3
+    hu = np.zeros_like(y)
+    hu[7:14] = 1.0  # 7 moving cells around the centre
+    hu[2] = 1e-3  # an isolated slumping cell on the levee flank is not channel
+    u = hu.copy()
+    assert cs.moving_width({"y": y, "hu": hu, "u": u}) == pytest.approx(7 * 4e-3)
+    assert cs.moving_width({"y": y, "hu": np.zeros_like(y), "u": np.zeros_like(y)}) == 0.0
