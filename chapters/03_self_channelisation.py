@@ -587,8 +587,15 @@ if "mangeney2007" in runs:
 #   the discrete driving force exceeds $\mu_{start}$) keep slumping at up to
 #   about 1 % of the channel velocity (median a fifth of that); the speed does not
 #   change when the step is capped ten times smaller (creep check above), so it
-#   is a slow flow of the spatially discrete model, not a time-step creep.  The
-#   channel and its edges are not affected.
+#   is not a time-step creep.  Diagnosis: the whole outer flank sits at the brink
+#   of yield (discrete driving force / maximum static friction = 0.998–1.001); a
+#   cell marginally above it starts to move, and the central scheme's numerical
+#   smoothing, which acts at the gravity-wave speed $\sqrt{g h\cos\zeta}$ rather
+#   than at the cell's own speed, then holds it in a permanent slow creep in which
+#   the numerical mass diffusion cancels its advection, so the slope is never
+#   relieved.  The creep speed halves when $dy$ halves and vanishes under
+#   refinement; `tests/test_numerics.py` documents it with a strict xfail.  It is
+#   an open defect of the solver; the channel and its edges are not affected.
 # * **Moving width.** Cells at the channel edge where the BVP velocity is below
 #   ~1 % of the centre value are held static, so the moving width is a cell or so
 #   narrower than the BVP width on the default grid; the interpolated

@@ -465,3 +465,72 @@ def test_simulate_cli(tmp_path):
     assert abs(d["volume"][-1] - 0.085 * 0.5 / 1500.0) < 1e-15
     with pytest.raises(ValueError, match="not defined"):
         cli.main(["simulate", "avalanche2d", "--config", str(cfg), "--run", "nope", "--out", str(out)])
+
+
+# ---------------------------------------------------------------------------
+# static levee flanks at, below and above the brink-of-yield slope of appendix B (B 4)
+def _levee_section(f, dy, dx=1e-2, nx=4, plateau=0.02):
+    """An x-uniform static levee on the 32 deg sand slope: a plateau of thickness
+    H = 0.8 h_start (held: mu_start(H) > tan zeta) with flanks whose slope is f
+    times the brink-of-yield slope dh/ds = sqrt(mu_start(h)^2 - tan^2 zeta) of
+    (B 4) (thesislib.channel.minimal_levee stretched by 1/f), and a dry margin."""
+    from thesislib.channel import minimal_levee
+
+    m = SAND_TAKAGI2011
+    H = 0.8 * fr.h_start(m)
+    lev = minimal_levee(m, H, n=400)
+    ny = int(math.ceil((plateau + 2 * lev.width / f) / dy)) + 12
+    y = (np.arange(ny) + 0.5) * dy - 0.5 * ny * dy
+    hy = np.interp(f * np.maximum(np.abs(y) - 0.5 * plateau, 0.0), lev.s, lev.h, right=0.0)
+    h0 = np.tile(hy, (nx, 1))
+    s = KT2D(nx, ny, dx, dy, zeta=m.zeta, g=m.g, nu=fr.nu(m), law="basal", params=fr.friction_params(m))
+    s.set_state(h0)
+    return s, h0, H
+
+
+@pytest.mark.parametrize("dy", [8e-3, 4e-3, 2e-3])
+def test_levee_flank_below_brink_slope_stays_exactly_static(dy):
+    """Flanks at 0.9 x the (B 4) slope cannot yield: after a transient confined to the
+    outermost wet cells (the thin partial cell at the toe), every cell holds exactly
+    zero momentum and the thickness stays bit-for-bit constant for 3000 CFL steps."""
+    s, h0, H = _levee_section(0.9, dy)
+    for _ in range(100):
+        s.step()
+    h1, hu, hv = s.get_state()
+    assert np.all(hu == 0.0) and np.all(hv == 0.0)
+    wet = np.nonzero(h0[0] > 0)[0]
+    changed = np.nonzero(np.any(h1 != h0, axis=0))[0]
+    assert np.all((changed - wet.min() <= 2) | (wet.max() - changed <= 2))  # only the toe adjusted
+    for _ in range(3000):
+        s.step()
+    h, hu, hv = s.get_state()
+    assert s.binding["cfl"] == 3100
+    assert np.all(hu == 0.0) and np.all(hv == 0.0)
+    assert np.array_equal(h, h1)
+
+
+@pytest.mark.parametrize("dy", [8e-3, 4e-3, 2e-3])
+def test_levee_flank_above_brink_slope_fails(dy):
+    """Control: flanks at 1.1 x the (B 4) slope yield; after 300 CFL steps every flank cell moves."""
+    s, h0, H = _levee_section(1.1, dy)
+    for _ in range(300):
+        s.step()
+    h, hu, hv = s.get_state()
+    flank = (h0 > 0) & (h0 < H)
+    assert np.all(((hu != 0) | (hv != 0))[flank])
+    assert not np.array_equal(h, h0)
+    assert abs(s.volume() - h0.sum() * s.dx * s.dy + s.outflow_volume) < 1e-15
+
+
+@pytest.mark.xfail(strict=True, reason="known artefact: a cell whose discrete driving force exceeds mu_start g cos(zeta) h "
+                   "by ~0.1 % hovers at a speed ~ (excess) dy/c held by the KT dissipation (speed c = sqrt(g cos h)), "
+                   "which also cancels its mass transport, instead of slumping and stopping; vanishes under refinement")
+def test_levee_flank_near_brink_slumps_and_stops():
+    """Flanks at 0.97 x the (B 4) slope: the discrete force exceeds the static friction by
+    0.4-1.5 % at the plateau kink and next to the toe, so a slump starts; it should stop (it
+    does at dy = 1 mm), but at dy = 4 mm 2 cells per row keep moving at ~0.4 mm/s for ever."""
+    s, h0, H = _levee_section(0.97, 4e-3)
+    for _ in range(3000):
+        s.step()
+    h, hu, hv = s.get_state()
+    assert np.all(hu == 0.0) and np.all(hv == 0.0)

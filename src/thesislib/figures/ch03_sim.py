@@ -590,8 +590,10 @@ def comparison_rows(runs: dict) -> list[dict]:
                      "thesis: levee creep < 1 % of the channel velocity at dt = 1e-4 s, scaling with dt", 1.0,
                      float(sp.max()) / c["u_c_bvp"] * 100,
                      f"{int(np.count_nonzero(sp > 0))} cells move (outer levee flanks, h of 3-6 mm, slumping); all others "
-                     "are exactly static. The slumping speed does not change when dt is capped (notebook: creep check): "
-                     "not a time-step creep"),
+                     "are exactly static. The speed does not change when dt is capped (notebook: creep check): not a "
+                     "time-step creep but a first-order artefact of the central scheme's smoothing at the gravity-wave "
+                     "speed next to cells at the brink of yield; it halves with dy and vanishes under refinement "
+                     "(tests/test_numerics.py, strict xfail); open defect"),
             ]
         info = d["info"]
         rows.append(_row("time step / 1e-4 s (range over the run)", "qm85", d, "thesis: capped at 1e-4 s", 1.0,
