@@ -17,7 +17,13 @@ from thesislib import tables as thesis_tables
 configfile: "config/config.yaml"
 
 
-CONFIG_ARGS = " ".join(str(p) for p in workflow.configfiles)
+# the thesislib commands merge config files in order, later ones overriding: the
+# default config/config.yaml first, then every --configfile given on the command
+# line (workflow.configfiles lists the command-line files before the default)
+DEFAULT_CONFIG = Path(workflow.basedir, "config", "config.yaml").resolve()
+CONFIG_ARGS = " ".join(
+    ["config/config.yaml"] + [str(p) for p in workflow.configfiles if Path(p).resolve() != DEFAULT_CONFIG]
+)
 FIGURES = [f"{c}/{n}" for (c, n) in thesis_figures.registry()]
 TABLES = [f"{c}/{n}" for (c, n) in thesis_tables.registry()]
 NOTEBOOKS = sorted(p.stem for p in Path(workflow.basedir, "chapters").glob("[0-9][0-9]_*.py"))

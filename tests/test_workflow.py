@@ -88,3 +88,27 @@ def test_snakemake_dry_run_lists_every_target():
     assert counts.get("figure") == n_fig
     assert counts.get("table") == n_tab
     assert counts.get("notebook") == n_nb
+
+
+def test_thesis_resolution_config_overrides_the_default():
+    # the commands that the rules run must merge config/config.yaml first, then --configfile,
+    # so that `snakemake --configfile config/paper.yaml` really runs at the thesis's resolution
+    res = subprocess.run(
+        [sys.executable, "-m", "snakemake", "-n", "-p", "--forceall", "--cores", "1", "--configfile", "config/paper.yaml"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert res.returncode == 0, res.stderr
+    cmds = [ln for ln in (res.stdout + res.stderr).splitlines() if "thesislib simulate" in ln or "thesislib figure" in ln]
+    assert cmds
+    for ln in cmds:
+        cfgs = ln.split("--config ")[1].split(" --")[0].split()
+        assert cfgs[0] == "config/config.yaml" and cfgs[-1].endswith("config/paper.yaml"), ln
+    # and the merged parameters of a run are the thesis grid
+    from thesislib.simulate import run_params
+
+    merged = load_config([str(ROOT / "config/config.yaml"), str(ROOT / "config/paper.yaml")])
+    p = run_params(merged, "avalanche2d", "qm85")
+    assert (p["nx"], p["ny"]) == (1000, 300)
