@@ -146,6 +146,17 @@ class _Base:
                 callback(self)
         return k
 
+    def set_source(self, src):
+        """Spatial shape of the mass source [1/m^2 in 2-D, 1/m in 1-D]; the source is qsrc * src [m/s]."""
+        if src is None:
+            src = np.zeros(self.shape)
+        src = np.ascontiguousarray(src, dtype=np.float64)
+        if src.shape != self.shape or np.any(src < 0) or not np.all(np.isfinite(src)):
+            raise ValueError(f"src must be a finite non-negative array of shape {self.shape}")
+        self.src = src
+        self._src_max = float(src.max())
+        self._src_integral = float(np.sum(src)) * self._cell
+
 
 class KT2D(_Base):
     """The 2-D KT solver on an nx x ny grid of cells dx x dy (x downslope)."""
@@ -168,16 +179,9 @@ class KT2D(_Base):
         self._inv_d = 1.0 / self.dx + 1.0 / self.dy
         self.set_source(src)
 
-    def set_source(self, src):
-        """Spatial shape of the mass source [1/m^2]; the source is qsrc * src [m/s]."""
-        if src is None:
-            src = np.zeros((self.nx, self.ny))
-        src = np.ascontiguousarray(src, dtype=np.float64)
-        if src.shape != (self.nx, self.ny) or np.any(src < 0) or not np.all(np.isfinite(src)):
-            raise ValueError(f"src must be a finite non-negative array of shape {(self.nx, self.ny)}")
-        self.src = src
-        self._src_max = float(src.max())
-        self._src_integral = float(np.sum(src)) * self._cell
+    @property
+    def shape(self):
+        return (self.nx, self.ny)
 
     @staticmethod
     def _interior(a):
@@ -271,15 +275,9 @@ class KT1D(_Base):
         self._inv_d = 1.0 / self.dx
         self.set_source(src)
 
-    def set_source(self, src):
-        if src is None:
-            src = np.zeros(self.nx)
-        src = np.ascontiguousarray(src, dtype=np.float64)
-        if src.shape != (self.nx,) or np.any(src < 0) or not np.all(np.isfinite(src)):
-            raise ValueError(f"src must be a finite non-negative array of shape {(self.nx,)}")
-        self.src = src
-        self._src_max = float(src.max())
-        self._src_integral = float(np.sum(src)) * self._cell
+    @property
+    def shape(self):
+        return (self.nx,)
 
     @staticmethod
     def _interior(a):
