@@ -146,6 +146,17 @@ class _Base:
                 callback(self)
         return k
 
+    def _finish_step(self, dt, reason, qsrc, r0, r1):
+        """Book-keeping after one SSP-RK2 step: volume budget (outflow averaged over the
+        two stages), time, step count and which limit set dt."""
+        self.outflow_volume += 0.5 * dt * (r0 + r1)
+        self.inflow_volume += dt * qsrc * self._src_integral
+        self.t += dt
+        self.nsteps += 1
+        self.binding[reason] += 1
+        self.last_reason = reason
+        return dt, reason
+
     def set_source(self, src):
         """Spatial shape of the mass source [1/m^2 in 2-D, 1/m in 1-D]; the source is qsrc * src [m/s]."""
         if src is None:
@@ -246,13 +257,7 @@ class KT2D(_Base):
         r1 = self._fluxes(self._h1)
         self._update(self.h, self.m, self.n, self._h1, self._m1, self._n1, qsrc, 0.5, 0.5, dt,
                      self.h, self.m, self.n)
-        self.outflow_volume += 0.5 * dt * (r0 + r1)
-        self.inflow_volume += dt * qsrc * self._src_integral
-        self.t += dt
-        self.nsteps += 1
-        self.binding[reason] += 1
-        self.last_reason = reason
-        return dt, reason
+        return self._finish_step(dt, reason, qsrc, r0, r1)
 
 
 class KT1D(_Base):
@@ -321,10 +326,4 @@ class KT1D(_Base):
         self._prims(self._h1, self._m1)
         r1 = self._fluxes(self._h1)
         self._update(self.h, self.m, self._h1, self._m1, qsrc, 0.5, 0.5, dt, self.h, self.m)
-        self.outflow_volume += 0.5 * dt * (r0 + r1)
-        self.inflow_volume += dt * qsrc * self._src_integral
-        self.t += dt
-        self.nsteps += 1
-        self.binding[reason] += 1
-        self.last_reason = reason
-        return dt, reason
+        return self._finish_step(dt, reason, qsrc, r0, r1)
