@@ -11,6 +11,7 @@
 from pathlib import Path
 
 from thesislib import figures as thesis_figures
+from thesislib import simulate as thesis_simulate
 from thesislib import tables as thesis_tables
 
 
@@ -29,7 +30,7 @@ TABLES = [f"{c}/{n}" for (c, n) in thesis_tables.registry()]
 NOTEBOOKS = sorted(p.stem for p in Path(workflow.basedir, "chapters").glob("[0-9][0-9]_*.py"))
 # every simulation is its own job: <chapter>: simulations: runs: in the config,
 # one result file results/<chapter>/<model>/<run>.npz each
-SIM_MODELS = {"avalanche2d": "ch03"}
+SIM_MODELS = thesis_simulate.MODELS  # model name -> chapter (thesislib.simulate)
 SIMULATIONS = [
     f"results/{chapter}/{model}/{run}.npz"
     for model, chapter in SIM_MODELS.items()

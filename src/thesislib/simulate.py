@@ -26,7 +26,11 @@ from __future__ import annotations
 
 import argparse
 
+# model name -> chapter section of the config
 MODELS = {"avalanche2d": "ch03"}
+# model name -> module providing ``simulate_from_dict(d, out, checkpoint, checkpoint_every,
+# restart, progress)`` (d: the merged run dict of :func:`run_params`)
+MODULES = {"avalanche2d": "thesislib.models.avalanche2d"}
 
 
 def run_params(config: dict, model: str, run: str) -> dict:
@@ -55,22 +59,17 @@ def _cmd_simulate(args) -> int:
         import numba
 
         numba.set_num_threads(args.threads)
-    if args.model == "avalanche2d":
-        from .models import avalanche2d as av
+    import importlib
+    from pathlib import Path
 
-        p = av.Avalanche2DParams.from_dict(d)
-        restart = None
-        if args.checkpoint and args.restart:
-            from pathlib import Path
-
-            if Path(args.checkpoint).exists():
-                restart = args.checkpoint
-        av.run(p, out=args.out, checkpoint=args.checkpoint, checkpoint_every=args.checkpoint_every,
-               restart=restart, progress=not args.no_progress)
-        if args.checkpoint:
-            from pathlib import Path
-
-            Path(args.checkpoint).unlink(missing_ok=True)  # the run finished: the result file is complete
+    mod = importlib.import_module(MODULES[args.model])
+    restart = None
+    if args.checkpoint and args.restart and Path(args.checkpoint).exists():
+        restart = args.checkpoint
+    mod.simulate_from_dict(d, out=args.out, checkpoint=args.checkpoint, checkpoint_every=args.checkpoint_every,
+                           restart=restart, progress=not args.no_progress)
+    if args.checkpoint:
+        Path(args.checkpoint).unlink(missing_ok=True)  # the run finished: the result file is complete
     return 0
 
 

@@ -254,6 +254,13 @@ def _atomic_savez(path: Path, **arrays) -> None:
     os.replace(tmp, path)
 
 
+def simulate_from_dict(d: dict, out, *, checkpoint=None, checkpoint_every: float = 600.0, restart=None,
+                       progress: bool = True) -> dict:
+    """The ``thesislib simulate avalanche2d`` entry point: a merged config dict of one run."""
+    return run(Avalanche2DParams.from_dict(d), out=out, checkpoint=checkpoint, checkpoint_every=checkpoint_every,
+               restart=restart, progress=progress)
+
+
 def run(p: Avalanche2DParams, out: str | os.PathLike | None = None, *, checkpoint: str | os.PathLike | None = None,
         checkpoint_every: float = 600.0, restart: str | os.PathLike | None = None, progress: bool = True,
         stop_after_steps: int | None = None) -> dict:
