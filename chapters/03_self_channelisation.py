@@ -500,19 +500,24 @@ show(sim.plot_fig3_14(runs["qm85"], **qm85_times))
 show(sim.plot_fig3_15(runs["qm85"], field_times=qm85_times["field_times"], drain_times=qm85_drain))
 
 # %% [markdown]
-# **Are the levees static?**  In the drained deposit at the end of the run
-# (no inflow) every cell has exactly zero momentum except a few hundred on the
-# outer levee flanks, 3–6 mm thick, where the discrete driving force exceeds
-# $\mu_{start}(h)\,g\cos\zeta\,h$ and the flank slowly slumps.  The check below
-# continues the deposit for 0.3 s at the CFL step and with the step capped at
-# $2.5\times10^{-4}$ s (ten times smaller): the number of moving cells and their
-# speeds do not depend on the step, unlike the thesis's creep, which scaled
-# with it; the mass they move converges as the step shrinks (it is a flow of the
-# discrete model, resolved to first order in the step by the friction update).
+# **Are the levees static?**  After the inflow stops the channel drains and
+# the deposit comes to rest.  Every cell that never yielded holds exactly zero
+# momentum throughout; the cells of the levee flanks that slumped during the
+# drainage (where the discrete driving force exceeded
+# $\mu_{start}(h)\,g\cos\zeta\,h$) decelerate and stop.  The check below
+# continues the deposit of the last frame for 12 s, at the CFL step and with the
+# step capped at $2.5\times10^{-4}$ s (ten times smaller): no cell is left faster
+# than $10^{-12}$ m/s (the few with non-zero momentum sit at the floating-point
+# floor of their force balance) and the thickness has stopped changing, at
+# either step.  An earlier version of the solver let a few hundred flank cells
+# creep for ever at up to 1 % of the channel velocity, whatever the step: the
+# central scheme's mass diffusion at the gravity-wave speed, next to cells held
+# at rest, cancelled their mass transport.  `thesislib.numerics.core` (moving/held
+# faces) explains the change and `tests/test_numerics.py` checks slumping flanks.
 
 # %%
 if not small:
-    display(sim.creep_check(runs["qm85"], duration=0.3))
+    display(sim.creep_check(runs["qm85"], duration=12.0))
 
 # %% [markdown]
 # ### Narrowing and widening of the channel (fig. 3.16)
@@ -582,20 +587,10 @@ if "mangeney2007" in runs:
 # description:
 #
 # * **Levee creep.** The thesis's levees crept at < 1 % of the channel velocity,
-#   scaling with the time step.  Here static cells are exactly static at any
-#   step, but a few hundred cells on the outer levee flanks (3–6 mm thick, where
-#   the discrete driving force exceeds $\mu_{start}$) keep slumping at up to
-#   about 1 % of the channel velocity (median a fifth of that); the speed does not
-#   change when the step is capped ten times smaller (creep check above), so it
-#   is not a time-step creep.  Diagnosis: the whole outer flank sits at the brink
-#   of yield (discrete driving force / maximum static friction = 0.998–1.001); a
-#   cell marginally above it starts to move, and the central scheme's numerical
-#   smoothing, which acts at the gravity-wave speed $\sqrt{g h\cos\zeta}$ rather
-#   than at the cell's own speed, then holds it in a permanent slow creep in which
-#   the numerical mass diffusion cancels its advection, so the slope is never
-#   relieved.  The creep speed halves when $dy$ halves and vanishes under
-#   refinement; `tests/test_numerics.py` documents it with a strict xfail.  It is
-#   an open defect of the solver; the channel and its edges are not affected.
+#   scaling with the time step, and it capped the step at $10^{-4}$ s.  Here
+#   static cells are exactly static at the CFL step (about 6 times larger), and
+#   the flank cells that slump during the drainage come to rest (creep check
+#   above); nothing creeps.
 # * **Moving width.** Cells at the channel edge where the BVP velocity is below
 #   ~1 % of the centre value are held static, so the moving width is a cell or so
 #   narrower than the BVP width on the default grid; the interpolated

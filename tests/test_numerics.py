@@ -494,7 +494,7 @@ def test_levee_flank_below_brink_slope_stays_exactly_static(dy):
     outermost wet cells (the thin partial cell at the toe), every cell holds exactly
     zero momentum and the thickness stays bit-for-bit constant for 3000 CFL steps."""
     s, h0, H = _levee_section(0.9, dy)
-    for _ in range(100):
+    for _ in range(300):
         s.step()
     h1, hu, hv = s.get_state()
     assert np.all(hu == 0.0) and np.all(hv == 0.0)
@@ -504,7 +504,7 @@ def test_levee_flank_below_brink_slope_stays_exactly_static(dy):
     for _ in range(3000):
         s.step()
     h, hu, hv = s.get_state()
-    assert s.binding["cfl"] == 3100
+    assert s.binding["cfl"] == 3300
     assert np.all(hu == 0.0) and np.all(hv == 0.0)
     assert np.array_equal(h, h1)
 
@@ -522,15 +522,39 @@ def test_levee_flank_above_brink_slope_fails(dy):
     assert abs(s.volume() - h0.sum() * s.dx * s.dy + s.outflow_volume) < 1e-15
 
 
-@pytest.mark.xfail(strict=True, reason="known artefact: a cell whose discrete driving force exceeds mu_start g cos(zeta) h "
-                   "by ~0.1 % hovers at a speed ~ (excess) dy/c held by the KT dissipation (speed c = sqrt(g cos h)), "
-                   "which also cancels its mass transport, instead of slumping and stopping; vanishes under refinement")
 def test_levee_flank_near_brink_slumps_and_stops():
-    """Flanks at 0.97 x the (B 4) slope: the discrete force exceeds the static friction by
-    0.4-1.5 % at the plateau kink and next to the toe, so a slump starts; it should stop (it
-    does at dy = 1 mm), but at dy = 4 mm 2 cells per row keep moving at ~0.4 mm/s for ever."""
+    """Flanks at 0.97 x the (B 4) slope on the default cross-slope cell (dy = 4 mm): the
+    discrete force exceeds the static friction by 0.4-1.5 % at the plateau kink and next to
+    the toe, so a slump starts; it must relieve the slope and stop, every cell holding
+    exactly zero momentum.  (Before the moving/held face treatment of numerics.core, two
+    cells per row hovered at ~0.4 mm/s for ever, held by the KT diffusion at speed c.)"""
     s, h0, H = _levee_section(0.97, 4e-3)
     for _ in range(3000):
         s.step()
     h, hu, hv = s.get_state()
     assert np.all(hu == 0.0) and np.all(hv == 0.0)
+    changed = np.any(h != h0, axis=0)
+    assert changed[(h0[0] > 0) & (h0[0] < H)].sum() >= 8  # it did slump: flank cells away from the toe moved
+    assert abs(s.volume() - h0.sum() * s.dx * s.dy + s.outflow_volume) < 1e-15
+    for _ in range(1000):
+        s.step()
+    h2, hu2, hv2 = s.get_state()
+    assert np.array_equal(h2, h) and np.all(hu2 == 0.0) and np.all(hv2 == 0.0)
+
+
+def test_levee_flank_near_brink_fine_grid_comes_to_rest_to_round_off():
+    """The same flank on dy = 2 mm: the slumping cells decelerate exponentially, as their
+    driving force approaches the friction, down to the floating-point floor of the force
+    balance (|u| ~ 1e-14 m/s), where the state freezes: the thickness stays bit-for-bit
+    constant and nothing creeps."""
+    s, h0, H = _levee_section(0.97, 2e-3)
+    for _ in range(5000):
+        s.step()
+    h, hu, hv = s.get_state()
+    wet = h > s.h_dry
+    speed = np.hypot(hu[wet], hv[wet]) / h[wet]
+    assert speed.max() < 1e-12
+    for _ in range(1000):
+        s.step()
+    h2 = s.get_state()[0]
+    assert np.array_equal(h2, h)

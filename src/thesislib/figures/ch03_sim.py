@@ -589,11 +589,11 @@ def comparison_rows(runs: dict) -> list[dict]:
                 _row(f"largest speed anywhere in the deposit at t = {t_end:g} s [% of the BVP u(0)]", "qm85", d,
                      "thesis: levee creep < 1 % of the channel velocity at dt = 1e-4 s, scaling with dt", 1.0,
                      float(sp.max()) / c["u_c_bvp"] * 100,
-                     f"{int(np.count_nonzero(sp > 0))} cells move (outer levee flanks, h of 3-6 mm, slumping); all others "
-                     "are exactly static. The speed does not change when dt is capped (notebook: creep check): not a "
-                     "time-step creep but a first-order artefact of the central scheme's smoothing at the gravity-wave "
-                     "speed next to cells at the brink of yield; it halves with dy and vanishes under refinement "
-                     "(tests/test_numerics.py, strict xfail); open defect"),
+                     f"{t_end - t_stop:g} s after the inflow stops: {int(np.count_nonzero(sp > 0))} cells still move "
+                     f"({int(np.count_nonzero(sp > 1e-12))} faster than 1e-12 m/s): flank cells that slumped during the "
+                     "drainage, decelerating to rest (notebook: creep check, which continues the deposit); every other "
+                     "cell holds exactly zero momentum. No creep at any step (the thesis capped dt at 1e-4 s to limit "
+                     "its creep)"),
             ]
         info = d["info"]
         rows.append(_row("time step / 1e-4 s (range over the run)", "qm85", d, "thesis: capped at 1e-4 s", 1.0,
@@ -673,7 +673,9 @@ table_simulation_comparison.inputs = _inputs(*SIM_RUNS)
 def creep_check(d: dict, duration: float = 0.5, caps=(None, 2.5e-4)) -> pd.DataFrame:
     """Continue the final state of a run (e.g. the drained deposit of ``qm85`` at 110 s, no inflow)
     for ``duration`` seconds with each time-step cap in ``caps`` (None: CFL alone) and report the
-    cells that move: if their speed scaled with the step it would be a time-step creep."""
+    cells that still move at the end: a deposit at rest has none (or only speeds at the
+    floating-point floor of the force balance); a speed that scaled with the step would be a
+    time-step creep."""
     import dataclasses
 
     from ..models import avalanche2d as av
@@ -690,6 +692,7 @@ def creep_check(d: dict, duration: float = 0.5, caps=(None, 2.5e-4)) -> pd.DataF
         mov = sp > 0
         rows.append({"dt cap [s]": "none (CFL)" if cap is None else cap, "steps": s.nsteps,
                      "moving cells": int(np.count_nonzero(mov)),
+                     "cells faster than 1e-12 m/s": int(np.count_nonzero(sp > 1e-12)),
                      "thickness of moving cells [mm]": (f"{h[mov].min() * MM:.2f}-{h[mov].max() * MM:.2f}" if np.any(mov) else ""),
                      "max speed [mm/s]": float(sp.max()) * 1e3,
                      "median speed of moving cells [mm/s]": float(np.median(sp[mov])) * 1e3 if np.any(mov) else 0.0,

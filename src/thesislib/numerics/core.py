@@ -30,11 +30,28 @@ Tangential momentum
     on the thesis grid, and the static levee (held by friction) absorbs it, so
     the channel edges freeze inwards.  With the upwinded flux the lateral
     stress at a static/moving face is the physical viscous one.
-Static faces
+Static faces (rest flags ST_MOVING, ST_DRY, ST_HELD; :func:`face_speeds`)
     When both neighbours of a face are at rest (zero momentum), their velocity
     slopes vanish, so m^\pm = 0 and the only mass flux left would be the
     numerical diffusion -a (h^+ - h^-)/2.  That term is dropped: mass never
     diffuses between two static cells (DESIGN.md, numerics).
+Moving/held faces
+    Between a moving cell and a wet cell held at rest, the mass diffusion acts
+    at the moving cell's own normal speed |u_n| instead of a = |u| + c (the
+    momentum diffusion keeps a).  With the full speed a, a cell marginally
+    above yield next to held cells (a levee flank at the brink of (B 4)) found
+    a spurious equilibrium: the momentum diffusion at speed c ~ sqrt(g h cos)
+    held it at a creep speed ~ (force excess) dy/c, and the mass diffusion
+    a (h^+ - h^-)/2, anti-diffusive at the kinks of the theta = 2
+    reconstruction, cancelled its advective mass flux h u/2, so the slope that
+    drove it was never relieved and it crept for ever (about 1 % of the
+    channel velocity after the drainage of fig. 3.15, independent of dt,
+    halving with dy).  With the mass diffusion scaled by the cell's own speed
+    the advection wins, the slump relieves the slope and the cell stops
+    (tests/test_numerics.py, levee flanks).  The mass flux stays conservative
+    and positivity-preserving: the moving cell's outflow is at most its upwind
+    flux h u, and the held cell loses at most h |u_n|/2 per unit length.
+    Faces next to dry cells (wet/dry fronts) keep the standard speed a.
 Friction (DESIGN.md; ch. 3 eqs 2.5-2.6)
     After the explicit part of a stage, q* = (m*, n*),
         q <- max(0, 1 - tau mu g cos(zeta) h / |q*|) q*,
@@ -99,8 +116,8 @@ def kt_flux(hL, uL, vL, hR, uR, vR, a, ah, half_gc):
 
     Returns (mass, normal momentum, tangential momentum) fluxes; the tangential
     one is the mass flux times the upwind tangential velocity (module doc).  ``a`` is the
-    local speed, ``ah`` the same speed or 0 for a face between two static cells
-    (the mass diffusion coefficient)."""
+    momentum-diffusion speed (the local speed), ``ah`` the mass-diffusion speed
+    (:func:`face_speeds`)."""
     mL = hL * uL
     mR = hR * uR
     fh = 0.5 * (mL + mR) - 0.5 * ah * (hR - hL)
@@ -108,6 +125,38 @@ def kt_flux(hL, uL, vL, hR, uR, vR, a, ah, half_gc):
     # tangential momentum: carried by the mass flux, upwinded (the shear wave moves at u, not u + c)
     fn = fh * (vL if fh >= 0.0 else vR)
     return fh, fm, fn
+
+
+# rest flags of a cell (array ``st`` of the kernels)
+ST_MOVING = 0.0  # non-zero momentum
+ST_DRY = 1.0  # h <= h_dry (momentum zero)
+ST_HELD = 2.0  # wet, exactly zero momentum (at rest, held by friction or about to start)
+
+
+@nb.njit(inline="always", cache=True)
+def rest_flag(h, at_rest, h_dry):
+    """ST_MOVING, ST_DRY or ST_HELD (module doc, static faces)."""
+    if not at_rest:
+        return ST_MOVING
+    if h > h_dry:
+        return ST_HELD
+    return ST_DRY
+
+
+@nb.njit(inline="always", cache=True)
+def face_speeds(a, st0, st1, un0, un1):
+    """Numerical-diffusion speeds (momentum, mass) of a face (module doc, static faces).
+
+    ``a``: the KT local speed; ``st0, st1``: rest flags of the two cells;
+    ``un0, un1``: their velocities normal to the face."""
+    if st0 != ST_MOVING and st1 != ST_MOVING:
+        return a, 0.0  # two cells at rest (or dry): no mass diffusion
+    if st0 == ST_HELD or st1 == ST_HELD:
+        # a moving cell next to a wet cell at rest: mass diffusion at the moving cell's own speed
+        u0 = abs(un0)
+        u1 = abs(un1)
+        return a, (u0 if u0 > u1 else u1)
+    return a, a
 
 
 @nb.njit(inline="always", cache=True)

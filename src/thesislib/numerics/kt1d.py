@@ -14,7 +14,7 @@ import math
 import numba as nb
 import numpy as np
 
-from .core import face_coef, friction_factor, kt_flux, limited_slope
+from .core import face_coef, face_speeds, friction_factor, kt_flux, limited_slope, rest_flag
 
 G = 2
 _opts = dict(cache=True, error_model="numpy", boundscheck=False)
@@ -50,7 +50,7 @@ def primitives(h, m, h_dry, sqrt_gc, u, c, h15, st, rowmax):
         u[i] = uu
         c[i] = cc
         h15[i] = hh * sq
-        st[i] = 1.0 if mm == 0.0 else 0.0
+        st[i] = rest_flag(hh, mm == 0.0, h_dry)
         if i >= G and i < NX - G:
             sx = abs(uu) + cc
             if sx > ax:
@@ -81,8 +81,8 @@ def face_fluxes(h, u, c, h15, st, theta, half_gc, nu, dx, Fh, Fm):
         aL = abs(u0) + c[i]
         aR = abs(u1) + c[i + 1]
         a = aL if aL > aR else aR
-        ah = a * (1.0 - st[i] * st[i + 1])
-        fh, fm, _fn = kt_flux(hL, uL, 0.0, hR, uR, 0.0, a, ah, half_gc)
+        am, ah = face_speeds(a, st[i], st[i + 1], u0, u1)
+        fh, fm, _fn = kt_flux(hL, uL, 0.0, hR, uR, 0.0, am, ah, half_gc)
         if visc:
             cf = nu * face_coef(h15[i], h15[i + 1])
             fm -= cf * ((u1 - u0) * idx)

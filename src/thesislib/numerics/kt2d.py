@@ -32,7 +32,7 @@ import math
 import numba as nb
 import numpy as np
 
-from .core import face_coef, friction_factor, kt_flux, limited_slope
+from .core import face_coef, face_speeds, friction_factor, kt_flux, limited_slope, rest_flag
 
 G = 2  # ghost cells per side
 
@@ -77,7 +77,7 @@ def _prims_row(i, h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, rowmax):
         v[i, j] = vv
         c[i, j] = cc
         h15[i, j] = hh * sq
-        st[i, j] = 1.0 if (mm == 0.0 and nn == 0.0) else 0.0
+        st[i, j] = rest_flag(hh, mm == 0.0 and nn == 0.0, h_dry)
         if interior_row and j >= G and j < NY - G:
             sx = abs(uu) + cc
             sy = abs(vv) + cc
@@ -119,8 +119,8 @@ def _flux_row(i, h, u, v, c, h15, st, theta, half_gc, nu, dx, dy, FXh, FXm, FXn,
         aL = abs(u0) + c[i, j]
         aR = abs(u1) + c[i + 1, j]
         a = aL if aL > aR else aR
-        ah = a * (1.0 - st[i, j] * st[i + 1, j])
-        fh, fm, fn = kt_flux(hL, uL, vL, hR, uR, vR, a, ah, half_gc)
+        am, ah = face_speeds(a, st[i, j], st[i + 1, j], u0, u1)
+        fh, fm, fn = kt_flux(hL, uL, vL, hR, uR, vR, am, ah, half_gc)
         if visc:
             cf = nu * face_coef(h15[i, j], h15[i + 1, j])
             ux = (u1 - u0) * idx
@@ -149,9 +149,9 @@ def _flux_row(i, h, u, v, c, h15, st, theta, half_gc, nu, dx, dy, FXh, FXm, FXn,
             aL = abs(v0) + c[i, j]
             aR = abs(v1) + c[i, j + 1]
             a = aL if aL > aR else aR
-            ah = a * (1.0 - st[i, j] * st[i, j + 1])
+            am, ah = face_speeds(a, st[i, j], st[i, j + 1], v0, v1)
             # normal velocity v, tangential u
-            fh, fn, fm = kt_flux(hL, vL, uL, hR, vR, uR, a, ah, half_gc)
+            fh, fn, fm = kt_flux(hL, vL, uL, hR, vR, uR, am, ah, half_gc)
             if visc:
                 cf = nu * face_coef(h15[i, j], h15[i, j + 1])
                 vy = (v1 - v0) * idy
