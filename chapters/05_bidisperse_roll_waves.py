@@ -20,7 +20,7 @@
 # travelling-wave solutions for the concentration of small particles and their
 # three regimes (section 5), the viscous travelling waves of appendix A, and a
 # comparison of the predicted wave speeds with the two experimental mixtures.
-# The time-dependent simulations of section 6 follow in a later part.
+# The time-dependent simulations of section 6 (figs 5.12-5.15) are in section 8 of this notebook.
 #
 # Everything is computed by `thesislib.rollwaves`, which calls the single
 # friction implementation in `thesislib.friction`. SI units inside; figures
@@ -378,3 +378,174 @@ pd.DataFrame(
     },
     index=["u_w [m/s]", "amplitude [mm]", "mean flux [cm^2/s]"],
 )
+
+# %% [markdown]
+# ## 8. Time-dependent simulations (section 6, figures 12-15)
+#
+# **What is solved.** The full system — mass and momentum (3.9)-(3.10) with
+# $\chi = 1$, the dynamic friction law (3.12) with the mixture coefficients
+# (3.14)-(3.17) of the inflow concentration $\bar\phi_0$, the viscous term
+# $\partial_x(\nu h^{3/2}\partial_x\bar u)$, and the large-particle transport
+# equation (3.7)
+#
+# $$\partial_t(h\bar\phi) + \partial_x\bigl(h\bar u\,g(\bar\phi)\bigr) = 0,\qquad
+# g(\bar\phi) = \bar\phi - G(\bar\phi) = \bar\phi\bigl(1 - A(1 - \bar\phi)\bigr)$$
+#
+# — on $0 \le x \le 5$ m from the steady uniform state (6.1) $h_0 = 2$ mm,
+# $\bar u_0$ from the flow rule, $\bar\phi_0$, with the inflow (6.2)
+# $h(0,t) = h_0 + \delta h_1(t)$, $\bar u(0,t) = \bar u_0$, $\bar\phi(0,t) = \bar\phi_0$,
+# $\delta = h_0/100$, and free outflow at $x = 5$ m
+# (`thesislib.models.rollwaves1d`). The thesis states
+# $\nu = 0.001$ m$^{3/2}$/s for these runs (the mixture value (3.19) would be
+# $2.8\times10^{-4}$ for $\bar\phi_0 = 0.8$); we use its value.
+# The red tracer field $\bar\phi_R$ obeys the same equation from $t = 20$ s on,
+# with $\bar\phi_R = \bar\phi$ inside the tracer region and 1 elsewhere (6.3),
+# $\bar\phi_R(0,t) = 1$ (6.4): the red grains lie between $\eta_R = h\bar\phi_R$
+# and $h$. Surface particles move with $dx/dt = u_s = (1 + A)\bar u$ (6.5), the
+# linear profile (3.5) at $z = h$.
+#
+# **Numerics.** The bulk uses the shared Kurganov–Tadmor core
+# (`thesislib.numerics.KT1D`: generalised minmod with $\theta = 2$, SSP-RK2, CFL
+# 0.225, explicit viscous flux, friction as the projection of the core) with
+# Dirichlet inflow ghost cells at the stage's time. The concentrations use the
+# kernels of `thesislib.numerics.kt1d_scalars`: the face flux is the KT mass
+# flux times $g(\bar\phi)$ at the upwind reconstructed value. For $0 \le A \le 1$,
+# $g$ increases on $[0, 1]$ ($g' = 1 - A + 2A\bar\phi$), so every concentration
+# characteristic, $\bar u\,g'(\bar\phi)$, moves downslope, and the fastest is the
+# free-surface velocity $(1 + A)\bar u$. That speed exceeds $|\bar u| + c$ when
+# $(1 + A)Fr > 1 + Fr$ (for example $A = 0.5$, $Fr_0 = 2.6$), so it is included in the
+# CFL step. The update is written in increment form,
+# $\bar\phi^{new} = r + \{\dots\}/h^{new}$ with $r$ the cell's own value. It is
+# algebraically conservative, and with $A = 0$ a uniform $\bar\phi$ stays uniform bit for bit. The tests
+# (`tests/test_rollwaves1d.py`) check the steady uniform flow (bit for bit),
+# the budgets of bulk, small, large and red volume to round-off with inflow and
+# outflow, $0 \le \bar\phi \le 1$, passive advection at $A = 0$, the surface
+# speed $(1 + A)\bar u_0$, and the wave speed against the travelling wave of the
+# same flux and wavelength under grid refinement (relative error $-1.37\,\%$,
+# $-0.83\,\%$, $-0.48\,\%$ at $\Delta x = 8, 4, 2$ mm on a 4 m chute, decreasing like
+# $\Delta x^{0.8}$).
+#
+# **Differences from the thesis.** (i) The thesis uses a WENO reconstruction and a
+# Runge–Kutta–Chebyshev stepper; here it is KT with minmod and SSP-RK2. (ii) The
+# thesis describes the random perturbation only as "a random sum of Fourier modes
+# and coefficients". Here it is 16 sines with random frequencies in
+# [0.5, 3] Hz, random amplitudes and phases (seed 1), normalised so that
+# $|h_1| \le 1$. (iii) The thesis gives neither the tracer regions nor the snapshot
+# times of figure 13. Here the region is 5 cm long and ends 1 cm behind the first
+# front past $x = 2.5$ m, and the snapshots are 0, 0.6, 1.2 and 1.8 s after it is
+# introduced. In figures 14 and 15 the region is $0.2 < x < 0.4$ m at 20 s.
+# (iv) The default grid is 5000 cells ($\Delta x$ = 1 mm, 270 cells per 2 Hz
+# wave). At 20 s the last wave's wavelength is within 0.2 % of the
+# $\Delta x$ = 0.5 mm run, and its amplitude within 1.6 %. `config/paper.yaml`
+# runs the thesis's 50 000 cells.
+#
+# This notebook loads `results/ch05/rollwaves1d/<run>.npz` when present and
+# otherwise computes the runs of the active configuration here (under
+# `config/test.yaml`: 1000 cells, short runs, a few seconds in all).
+
+# %%
+import os
+
+import matplotlib.pyplot as plt
+
+from thesislib.models import rollwaves1d as rw1
+from thesislib.simulate import run_params
+
+
+def show(fig):
+    display(fig)
+    plt.close(fig)
+
+
+PDE_RUNS = ("a01", "a05", "random_phi08", "random_phi04")
+pde, computed_here = {}, []
+for r in PDE_RUNS:
+    try:
+        if os.environ.get("THESISLIB_CH05_SMALL") == "1":
+            raise FileNotFoundError(r)
+        pde[r] = ch05.load_sim(r)
+    except FileNotFoundError:
+        pde[r] = rw1.run(rw1.RollWaves1DParams.from_dict(run_params(config, "rollwaves1d", r)), progress=False)
+        computed_here.append(r)
+if computed_here:
+    print("results not found, computed here with the active configuration:", computed_here)
+for r, d in pde.items():
+    i = d["info"]
+    v0, v, b = i["initial_volumes"], i["final_volumes"], i["budget"]
+    err = (v["h"] - v0["h"] - b["in_h"] + b["out_h"]) / b["in_h"]
+    print(f"{r}: {ch05.sim_grid_label(d)}; {i['nsteps']} steps, dt {i['dt_min']:.3g}-{i['dt_max']:.3g} s, "
+          f"binding {({k: n for k, n in i['binding'].items() if n})}; mass budget error {err:.1e}")
+
+# %% [markdown]
+# ### Periodic inflow, $f$ = 2 Hz (figure 12)
+#
+# The thickness profiles of the two runs are identical (the bulk does not depend on
+# $\bar\phi$). The waves grow downslope and saturate after about 2 m into a
+# periodic train. For $A = 0.1$ the interface follows the wave (the *continuous*
+# class of section 5); for $A = 0.5$ a full internal concentration shock forms, with
+# only small grains behind it. In panels (c, d) the last wave is compared with the
+# inviscid travelling wave that has the inflow flux $q_0$, the inflow small-particle
+# flux $q_0^S$ and the forcing frequency (red): the two agree closely in both regimes,
+# as the thesis finds.
+
+# %%
+show(ch05.plot_fig5_12(pde["a01"], pde["a05"]))
+
+# %% [markdown]
+# ### Tracer region and surface particles (figure 13)
+#
+# For $A = 0.1$ the waves overtake the red region, which is compressed as a front
+# passes through it and then dilates along the wave's back; the two surface particles
+# stay a finite distance apart (the concertina effect). For $A = 0.5$ the region, which
+# starts just behind a front, is sheared forward onto the front and then travels with it.
+# Both particles reach the crest and move with the wave.
+
+# %%
+show(ch05.plot_fig5_13(pde["a01"], pde["a05"]))
+
+# %% [markdown]
+# ### Random inflow perturbation (figures 14, 15)
+#
+# Waves of different speeds and amplitudes form and merge. The large grains gather at
+# the wave fronts, and the waves are slower in the mixture with more large grains
+# ($\bar\phi_0 = 0.4$). The red region moves more slowly than the waves in both mixtures,
+# with the concertina effect. At $x = 3.25$ m the waves of $\bar\phi_0 = 0.4$ are
+# smaller, but both are larger than the measured ~1 and ~0.5 mm, as the thesis also
+# finds for its own simulations.
+
+# %%
+show(ch05.plot_fig5_14(pde["random_phi08"], pde["random_phi04"]))
+
+# %%
+show(ch05.plot_fig5_15(pde["random_phi08"], pde["random_phi04"]))
+
+# %% [markdown]
+# ### Simulated waves against the travelling waves and the experiments
+#
+# The table below (also `tables/ch05/pde_wave_comparison`) compares the simulated
+# waves with the inviscid travelling waves of `thesislib.rollwaves`. For the periodic
+# runs the reference wave has the inflow flux and the forcing frequency; for the
+# random runs it has the inflow flux and the median front spacing. The random runs
+# are also compared with the measured speeds and amplitudes. Front speeds come from
+# fronts (downward crossings of the mean thickness) tracked across the space-time
+# frames; the $\pm$ is their spread over the waves.
+
+# %%
+pde_table = ch05.pde_comparison(pde)
+pde_table
+
+# %% [markdown]
+# **Rows for the comparison table of section 7** (default configuration; the
+# computed table above gives the values of the active configuration):
+#
+# | quantity | thesis | reproduction | note |
+# |---|---|---|---|
+# | last wave vs inviscid wave, $A = 0.1$ and $0.5$ (fig. 12c, d) | "excellent agreement" | speed 0.3 % and wavelength 0.3 % below the $f$-matched wave; crest 3.5 % lower | the viscous crest is rounded; the error shrinks under refinement |
+# | concentration class at $f$ = 2 Hz | continuous ($A$ = 0.1), full internal shock ($A$ = 0.5) | same, in the PDE and the ODE | agrees |
+# | tracer kinematics (fig. 13) | concertina ($A$ = 0.1); tracer and particles carried to the front ($A$ = 0.5) | same | agrees |
+# | simulated wave speed, $\bar\phi_0 = 0.8$, random inflow | not stated | 0.49 ± 0.03 m/s | above the measured 0.42 ± 0.035 m/s, like the travelling-wave theory with $h_0$ = 2 mm (section 6) |
+# | simulated wave speed, $\bar\phi_0 = 0.4$, random inflow | not stated | 0.31 ± 0.01 m/s | slightly below the measured 0.34 ± 0.02 m/s |
+# | ordering of speeds between mixtures | slower with more large grains | same | agrees |
+# | amplitude at $x$ = 3.25 m | smaller for $\bar\phi_0 = 0.4$, both larger than the experiments | 3.4 and 2.2 mm (medians) vs ~1 and ~0.5 mm | agrees with the thesis's remark |
+# | numerical method | WENO + RKC, 50 000 cells | KT minmod + SSP-RK2, 5000 cells (paper config: 50 000) | grid study above |
+# | random perturbation | "random sum of Fourier modes" | 16 seeded sines, 0.5–3 Hz, $\lvert h_1\rvert \le 1$ | the thesis's modes are not stated |

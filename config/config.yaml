@@ -68,3 +68,107 @@ ch03:
         t_end: 145.0
         output_times: [60, 100, 145]
         probes: [[1.5, 0.0]]
+
+# Chapter 4 axisymmetric cone runs (figs 4.7, 4.8): one Snakemake job each,
+# results/ch04/cone/<run>.npz.  Any field of thesislib.models.cone.ConeParams may
+# be set (Q_cm3s in cm^3/s, lengths in m; `dt_max: 1.0e-4` restores the thesis's
+# time-step cap).  nr counts cells over the whole cone L_r = 508.4 mm as in the
+# thesis (2000 there); the stored grid starts at the gate.  The default is the
+# thesis grid too: with nr = 1000 the thin gate flow at Q <= 19 cm^3/s puts a
+# spurious Fr < beta* in the first cells behind the gate, and r_crit(Q = 10) is
+# the same to 0.1 mm at nr = 2000, 3000 and 4000 (a run takes 2-8 s).
+# The sweep runs rcrit_q* stop when the minimum Froude number reaches beta*.
+ch04:
+  simulations:
+    defaults: {material: glass_cone, R_gate: 0.085, Lr: 0.5084, Fr_gate: 1.0, nr: 2000, t_end: 60.0, stop_after_crit: 0.0}
+    runs:
+      q37: {Q_cm3s: 37, t_end: 20.0, stop_after_crit: null, output_times: [1, 2, 4, 6, 8, 10, 12, 14, 16, 20]}
+      rcrit_q10: {Q_cm3s: 10}
+      rcrit_q11: {Q_cm3s: 11}
+      rcrit_q12: {Q_cm3s: 12}
+      rcrit_q13: {Q_cm3s: 13}
+      rcrit_q14: {Q_cm3s: 14}
+      rcrit_q15: {Q_cm3s: 15}
+      rcrit_q16: {Q_cm3s: 16}
+      rcrit_q17: {Q_cm3s: 17}
+      rcrit_q18: {Q_cm3s: 18}
+      rcrit_q19: {Q_cm3s: 19}
+      rcrit_q20: {Q_cm3s: 20}
+      rcrit_q21: {Q_cm3s: 21}
+      rcrit_q22: {Q_cm3s: 22}
+      rcrit_q23: {Q_cm3s: 23}
+      rcrit_q24: {Q_cm3s: 24}
+      rcrit_q25: {Q_cm3s: 25}
+      rcrit_q26: {Q_cm3s: 26}
+      rcrit_q27: {Q_cm3s: 27}
+      rcrit_q28: {Q_cm3s: 28}
+      rcrit_q29: {Q_cm3s: 29}
+      rcrit_q30: {Q_cm3s: 30}
+      rcrit_q31: {Q_cm3s: 31}
+      rcrit_q32: {Q_cm3s: 32}
+      rcrit_q33: {Q_cm3s: 33}
+      rcrit_q34: {Q_cm3s: 34}
+      rcrit_q35: {Q_cm3s: 35}
+      rcrit_q36: {Q_cm3s: 36}
+      rcrit_q37: {Q_cm3s: 37}
+      # the two fluxes whose critical radius the text quotes (fig. 4.5: 172.2 and 302.7 mm)
+      meas_q11_93: {Q_cm3s: 11.93}
+      meas_q35_16: {Q_cm3s: 35.16}
+
+# Chapter 5 section 6: 1-D bidisperse roll-wave runs (figs 5.12-5.15), one Snakemake job each,
+# results/ch05/rollwaves1d/<run>.npz.  Any field of thesislib.models.rollwaves1d.RollWaves1DParams
+# may be set (SI units).  Default grid: 5000 cells on 5 m (dx = 1 mm, 270 cells per 2 Hz wave;
+# at t = 20 s the last wave's wavelength is within 0.2 % and its amplitude within 1.6 % of the
+# dx = 0.5 mm run, its front within 5 mm); the thesis used 50 000
+# cells (config/paper.yaml).  nu = 0.001 m^1.5/s as stated in the thesis for these runs.
+ch05:
+  simulations:
+    defaults: {phi0: 0.8, A: 0.1, h0: 0.002, nu: 0.001, Lx: 5.0, nx: 5000, delta_rel: 0.01,
+               perturbation: sine, frequency: 2.0, random_modes: 16, random_fmin: 0.5, random_fmax: 3.0,
+               random_seed: 1}
+    runs:
+      # periodic inflow, f = 2 Hz: fig 5.12 at t = 20 s; tracer region / surface particles from
+      # t = 20 s (fig 5.13), 5 cm long and ending 1 cm behind the first wave front past x = 2.5 m
+      a01:
+        A: 0.1
+        t_end: 22.0
+        output_times: [20.0, 20.6, 21.2, 21.8]
+        tracer_t: 20.0
+        tracer_front_x: 2.5
+        tracer_x: [-0.06, -0.01]
+        spacetime_start: 18.0
+        spacetime_every: 0.02
+        spacetime_x: [3.5, 5.0]
+      a05:
+        A: 0.5
+        t_end: 22.0
+        output_times: [20.0, 20.6, 21.2, 21.8]
+        tracer_t: 20.0
+        tracer_front_x: 2.5
+        tracer_x: [-0.06, -0.01]
+        spacetime_start: 18.0
+        spacetime_every: 0.02
+        spacetime_x: [3.5, 5.0]
+      # pseudo-random inflow, A = 0.1 (figs 5.14, 5.15): tracer region 0.2 < x < 0.4 m from t = 20 s
+      random_phi08:
+        phi0: 0.8
+        perturbation: random
+        t_end: 32.0
+        output_times: [20.0, 32.0]
+        tracer_t: 20.0
+        tracer_x: [0.2, 0.4]
+        spacetime_start: 20.0
+        spacetime_every: 0.05
+        spacetime_x: [1.0, 3.5]
+        probes: [3.25]
+      random_phi04:
+        phi0: 0.4
+        perturbation: random
+        t_end: 42.0
+        output_times: [20.0, 42.0]
+        tracer_t: 20.0
+        tracer_x: [0.2, 0.4]
+        spacetime_start: 20.0
+        spacetime_every: 0.05
+        spacetime_x: [1.0, 3.5]
+        probes: [3.25]

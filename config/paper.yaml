@@ -27,3 +27,13 @@ ch03:
     defaults: {material: sand, zeta_deg: 32.0, Lx: 2.5, Ly: 0.3, nx: 1000, ny: 300}
     runs:
       mangeney2007: {nx: 400, ny: 300}   # the grid of Mangeney et al. (2007) on (2.2, 0.2) m
+
+ch04:
+  simulations:
+    defaults: {nr: 2000}   # the thesis's 2000 points over L_r = 508.4 mm (dr = 0.254 mm)
+
+ch05:
+  simulations:
+    # the thesis grid: 50 000 cells on 5 m (dx = 0.1 mm); space-time frames every 10th cell, probes
+    # every 1 ms (about 27 steps)
+    defaults: {nx: 50000, spacetime_stride: 10, probe_every: 0.001}

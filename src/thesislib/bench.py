@@ -14,7 +14,8 @@ from typing import Callable
 
 _BENCHES: dict[str, Callable[[bool], dict]] = {}
 
-BENCH_MODULES = ("thesislib.friction_bench", "thesislib.channel", "thesislib.rollwaves", "thesislib.models.avalanche2d")
+BENCH_MODULES = ("thesislib.friction_bench", "thesislib.channel", "thesislib.rollwaves", "thesislib.models.avalanche2d",
+                 "thesislib.models.cone", "thesislib.models.rollwaves1d")
 
 
 def register_bench(name: str):

@@ -93,7 +93,8 @@ def _cmd_warm(args) -> int:
     fr.mu_intermediate(np.array([1e-3]), np.array([0.05]), SAND_TAKAGI2011)
     fr.mu_start(np.array([1e-3]), SAND_TAKAGI2011)
     profiles.G_bagnold_k(0.5), profiles.G_quadratic_k(0.5, 0.5)
-    for mod in ("thesislib.channel", "thesislib.numerics", "thesislib.models", "thesislib.rollwaves"):
+    for mod in ("thesislib.channel", "thesislib.numerics", "thesislib.models", "thesislib.rollwaves",
+                "thesislib.models.cone", "thesislib.models.rollwaves1d"):
         try:
             m = importlib.import_module(mod)
             if hasattr(m, "warm"):

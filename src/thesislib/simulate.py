@@ -27,10 +27,10 @@ from __future__ import annotations
 import argparse
 
 # model name -> chapter section of the config
-MODELS = {"avalanche2d": "ch03"}
+MODELS = {"avalanche2d": "ch03", "cone": "ch04", "rollwaves1d": "ch05"}
 # model name -> module providing ``simulate_from_dict(d, out, checkpoint, checkpoint_every,
 # restart, progress)`` (d: the merged run dict of :func:`run_params`)
-MODULES = {"avalanche2d": "thesislib.models.avalanche2d"}
+MODULES = {"avalanche2d": "thesislib.models.avalanche2d", "cone": "thesislib.models.cone", "rollwaves1d": "thesislib.models.rollwaves1d"}
 
 
 def run_params(config: dict, model: str, run: str) -> dict:

@@ -1,0 +1,374 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Chapter 4 — Granular fingering on a cone
+#
+# A monodisperse flow of 200–250 µm glass beads is fed at a constant volume
+# flux $Q$ onto a rough cone of slope $\zeta = 28.6^\circ$.  As it spreads, the
+# flow thins and slows down, the front decelerates and, at a critical radius
+# $r_{crit}$, portions of the front stop and the interface splits into fingers,
+# each of which then looks like a self-channelised leveed flow (chapter 3).  The
+# thesis explains the onset by frictional hysteresis: the minimum Froude number
+# behind the front decreases until it reaches $\beta_*$, where the basal
+# friction becomes velocity-weakening.  This notebook reproduces
+#
+# * table 4.1 and the cone geometry, and the developed cone (fig. 4.6);
+# * the axisymmetric depth-averaged model (3.3)–(3.4) with the gate condition
+#   (4.3), its solution at $Q = 37$ cm³/s (fig. 4.7) and the critical radius;
+# * $r_{crit}(Q)$ for $Q = 10 \ldots 37$ cm³/s and the number of fully developed
+#   fingers from (4.4)–(4.6) with the chapter 3 channel solution (fig. 4.8);
+#
+# and ends with a table of computed values against what the thesis states and
+# measures.  The model is `thesislib.models.cone` (numerics in
+# `thesislib.numerics.ktradial`), the onset and finger number are in
+# `thesislib.fingering`, the friction law and $\nu$ in `thesislib.friction`.
+
+# %%
+import dataclasses
+import math
+import time
+
+import numpy as np
+import pandas as pd
+from IPython.display import display
+
+from thesislib import data
+from thesislib import fingering as fg
+from thesislib import friction as fr
+from thesislib import tables
+from thesislib.cli import load_config as load_config_files
+from thesislib.figures import ch04 as figs
+from thesislib.materials import GLASS_CONE as M
+from thesislib.materials import rad
+from thesislib.models import cone
+from thesislib.paths import load_config, repo_root
+
+T0 = time.perf_counter()
+cfg = load_config()
+pd.set_option("display.precision", 4)
+pd.set_option("display.width", 160)
+
+# %% [markdown]
+# ## Parameters (table 4.1) and geometry
+#
+# The friction law (3.5)–(3.9) is the three-regime law of chapter 3 with
+# $\Gamma = 0$ and $\kappa = 1$: dynamic $\mu_D(h, Fr) = \mu_1 + (\mu_2-\mu_1)/(1 + h\beta/(L Fr))$
+# for $Fr \ge \beta_*$, intermediate (linear in $Fr$ between $\mu_{start}(h)$ and
+# $\mu_D(h,\beta_*)$) for $0 < Fr < \beta_*$, and static friction up to
+# $\mu_{start}(h) = \mu_3 + (\mu_2-\mu_1)/(1+h/L)$ at rest; here $\beta_* = 0.2$
+# is given directly (Russell et al. 2019).  The derived thresholds on the cone's
+# slope follow.
+
+# %%
+display(tables.get("ch04", "table4_1_parameters").func(cfg).T)
+th = fr.thresholds(M)
+print(f"h_stop = {th['h_stop'] * 1e3:.3f} mm, h* = {th['h_star'] * 1e3:.3f} mm, h_start = {th['h_start'] * 1e3:.3f} mm, "
+      f"nu = {th['nu']:.4g} m^1.5/s")
+
+# %% [markdown]
+# A circle at distance $r$ from the apex, measured along the generatrix, has
+# horizontal radius $r\cos\zeta$ and perimeter $2\pi r\cos\zeta$.  Cutting the
+# cone along a generatrix and unrolling it therefore gives a flat disk of
+# radius $L_r$ with a wedge of angle $2\pi - 2\pi\cos\zeta = 2\pi(1-\cos\zeta)$
+# removed (fig. 4.6), and the polar angle runs over $0 \le \theta \le 2\pi\cos\zeta$:
+# this is where the factor $\cos\zeta$ of the gate flux (4.2) comes from.  The
+# quoted base radius and height give a slightly different slope and slant
+# length than the quoted $\zeta$ and $L_r$ (a small inconsistency of the text,
+# kept as quoted):
+
+# %%
+display(tables.get("ch04", "cone_geometry").func(cfg))
+figs.fig4_6(cfg)
+
+# %% [markdown]
+# ## The axisymmetric model
+#
+# The cone is developable, so in $(r,\theta)$ the depth-averaged equations are
+# the planar ones in polar coordinates, with gravity $g\sin\zeta$ along $e_r$
+# and $g\cos\zeta$ normal to the bed.  With $\partial_\theta = 0$ and
+# $u_\theta = 0$ (eqs 3.3–3.4):
+#
+# $$\partial_t h + \frac{1}{r}\partial_r(r h\bar u) = 0,$$
+#
+# $$\partial_t(h\bar u) + \frac{1}{r}\partial_r(r h\bar u^2) + \partial_r\!\left(\tfrac12 g h^2\cos\zeta\right)
+#   = g h\cos\zeta\,(\tan\zeta - \mu_b(h, Fr)) + \frac{1}{r}\partial_r\!\left(r\nu h^{3/2}\partial_r\bar u\right)
+#   - \frac{\nu h^{3/2}\bar u}{r^2},$$
+#
+# $Fr = |\bar u|/\sqrt{g h\cos\zeta}$.  The two viscous terms are the radial
+# divergence of the in-plane stress, $\frac1r\partial_r(r\tau_{rr}) - \tau_{\theta\theta}/r$,
+# with $\tau_{rr} = \nu h^{3/2}\partial_r\bar u$ and $\tau_{\theta\theta} = \nu h^{3/2}\bar u/r$
+# (the strain rates of a radial flow); $\nu$ is (3.10), the same coefficient as in
+# chapter 3.  The thesis keeps them ("incorporated in our model for the radial
+# spreading"), and so do we; below we check that they hardly change $r_{crit}$.
+#
+# **Numerics.**  Multiplying by $r$ gives a conservative system for $(rh, rh\bar u)$
+# whose flux is $r$ times the planar one and whose only geometric source is the
+# hoop pressure $\tfrac12 g h^2\cos\zeta$.  It is discretised by finite volumes on
+# annuli (area $r_i\,\Delta r$ per radian), with the Kurganov–Tadmor (2000) central
+# fluxes of the shared core (generalised minmod, $\theta = 2$), SSP-RK2, CFL 0.225
+# and the friction projection of `thesislib.numerics` (a cell at rest stays at
+# exactly zero momentum unless the full discrete force exceeds
+# $\mu_{start}(h) g h\cos\zeta$).  The face radii telescope, so the volume
+# $2\pi\cos\zeta\sum_i h_i r_i\Delta r$ changes only by the boundary fluxes, and
+# a flat layer feels no net pressure.  `tests/test_cone.py` checks round-off
+# mass conservation with inflow and outflow, an exactly static pile, second-order
+# convergence to the analytic frictionless steady radial flow (mass $rh\bar u$ and
+# Bernoulli $\bar u^2/2 + gh\cos\zeta - gr\sin\zeta$ constant), the gate state and
+# the error messages.
+#
+# **Gate (4.1)–(4.3).** The flux through the gate circle is
+# $Q = 2\pi R_{gate} h_{gate}\bar u_{gate}\cos\zeta$; with $Fr = 1$ there,
+# $h\cos\zeta = \bar u^2/g$, so $Q = 2\pi R_{gate}\bar u^3/g$, i.e.
+# $\bar u_{gate} = (Q\,Fr^2 g/(2\pi R_{gate}))^{1/3}$ and
+# $h_{gate} = Q/(2\pi R_{gate}\bar u_{gate}\cos\zeta)$ — (4.3a,b).  The gate face
+# carries the physical flux of that state, so exactly $Q$ enters.
+
+# %%
+for Qc in (10, 37):
+    hg, ug = cone.gate_state(Qc * 1e-6, 0.085, M.zeta, M.g)
+    print(f"Q = {Qc} cm^3/s: h_gate = {hg * 1e3:.3f} mm, u_gate = {ug * 1e3:.1f} mm/s, "
+          f"Fr = {ug / math.sqrt(M.g * hg * math.cos(M.zeta)):.3f}, "
+          f"2 pi R h u cos(zeta) = {2 * math.pi * 0.085 * hg * ug * math.cos(M.zeta) * 1e6:.3f} cm^3/s")
+
+# %% [markdown]
+# ## Fig. 4.7: the run at $Q = 37$ cm³/s
+#
+# The cone starts empty; the domain is the cone beyond the gate, with the
+# thesis's cell width $\Delta r = L_r/n_r$.  Runs are Snakemake jobs
+# (`results/ch04/cone/<run>.npz`, defined under `ch04: simulations: runs:` of the
+# config); this notebook loads them when present and otherwise computes the run
+# of the active configuration here (config/test.yaml: $n_r = 1000$, shorter).
+
+# %%
+def load_or_compute(name):
+    src = "results" if figs.result_path(name).is_file() else "computed here"
+    d = figs.get_run(cfg, name)
+    print(f"{name}: {src}, {figs.grid_label(d)}, t_end = {d['info']['t_final']:g} s, "
+          f"steps = {d['info']['nsteps']}, dt limits: {d['info']['binding']}")
+    return d
+
+
+q37 = load_or_compute("q37")
+crit37 = fg.critical_radius(q37)
+print(f"r_crit = {crit37.r_crit * 1e3:.1f} mm at t = {crit37.t_crit:.2f} s; the minimum of Fr then lies at "
+      f"r = {crit37.r_Fr_min * 1e3:.1f} mm, {(crit37.r_crit - crit37.r_Fr_min) * 1e3:.1f} mm behind the front")
+info = q37["info"]
+print(f"volume budget: V = {info['final_volume'] * 1e6:.4f} cm^3, inflow - outflow = "
+      f"{(info['inflow_volume'] - info['outflow_volume']) * 1e6:.4f} cm^3")
+figs.plot_axisymmetric(q37, crit37)
+
+# %% [markdown]
+# As in the thesis, $h$ and $\bar u$ decrease with $r$ behind the front
+# (beyond a thin adjustment layer at the gate, where the flow thickens as it
+# decelerates), $Fr$ drops sharply from 1 at the gate, decreases to a minimum a few centimetres
+# behind the front and rises steeply at the front, where $h \to 0$ at finite
+# speed.  The minimum decreases with time; when it reaches $\beta_* = 0.2$
+# the cells there feel the velocity-weakening intermediate friction and stop,
+# the stop spreads to the front, which halts, and a deposition wave runs
+# upstream (the curves after $t_{crit}$).  With the inflow kept on, the material
+# arriving behind the deposit eventually pushes through it (last times): the
+# thesis defines $r_{crit}$ at the first stop and does not discuss this later
+# stage.  The front in these diagnostics is where the layer is one grain
+# (0.2 mm) thick; thinner cells at the tip are the scheme's wet/dry precursor,
+# and the result does not depend on that choice (below).
+
+# %%
+def monotone_before(d, crit, skip_gate=2e-3, skip_tip=1e-3):
+    """h and u decrease with r at every output before t_crit, between the end of the
+    gate adjustment (skip_gate beyond R_gate) and skip_tip behind the front."""
+    p = cone.ConeParams.from_dict(d["info"]["params"])
+    ok = []
+    for k, t in enumerate(d["t"]):
+        if t >= crit.t_crit:
+            continue
+        h = d["h"][k].astype(float)
+        wet = np.flatnonzero(h > p.h_front)
+        r_front = d["r"][wet[-1]]
+        sel = wet[(d["r"][wet] > p.R_gate + skip_gate) & (d["r"][wet] < r_front - skip_tip)]
+        u = cone.velocity(h, d["hu"][k].astype(float), p.h_dry)
+        ok.append(bool(np.all(np.diff(h[sel]) < 0) and np.all(np.diff(u[sel]) < 0)))
+    return all(ok), len(ok)
+
+
+h0 = q37["h"][0].astype(float)
+k_max = int(np.argmax(h0[:40]))
+print(f"gate adjustment: h rises from h_gate = {info['h_gate'] * 1e3:.2f} mm to {h0[k_max] * 1e3:.2f} mm over the first "
+      f"{(q37['r'][k_max] - 0.085) * 1e3:.1f} mm (Fr drops from 1 to "
+      f"{cone.froude_profile(h0, q37['hu'][0], M)[k_max]:.2f})")
+mono, nmono = monotone_before(q37, crit37)
+print(f"h(r) and u(r) strictly decreasing beyond the gate adjustment at all {nmono} outputs before t_crit: {mono}")
+
+# %% [markdown]
+# ### Convergence and sensitivity of $r_{crit}$
+#
+# On coarse grids the adjustment at the gate — a drop of $Fr$ from 1 to about
+# 0.3 within a few millimetres, thinner the smaller $Q$ (the gate layer is
+# $h_{gate} \propto Q^{2/3}$ thick) — puts a spurious $Fr < \beta_*$ in the first
+# cell behind the gate, and the "critical radius" is then a few millimetres
+# from the gate.  `fingering`/`figures.ch04` flag such a crossing
+# (`gate_crossing`).  On the thesis grid ($n_r = 2000$) no flux of the sweep has
+# it; measured on this machine, $r_{crit}(Q{=}10)$ = 129.49, 129.40, 129.49 mm at
+# $n_r$ = 2000, 3000, 4000, and $r_{crit}(Q{=}37)$ = 392.07 mm at both 1000 and
+# 2000.  Here we redo the check at $Q = 28$ cm³/s and vary the modelling choices
+# that the thesis does not pin down.
+
+# %%
+base = cone.ConeParams(Q=28e-6, nr=1000, t_end=60.0, stop_after_crit=0.0)
+variants = [
+    ("nr = 1000 (half the thesis grid)", {}),
+    ("nr = 2000 (thesis grid)", {"nr": 2000}),
+    ("gate Froude number 1.5 instead of 1", {"Fr_gate": 1.5}),
+    ("front threshold 0.1 mm instead of 0.2 mm", {"h_front": 1e-4}),
+    ("inviscid (nu = 0), first 3 mm after the gate left out", {"viscous": False, "diag_skip": 3e-3}),
+    ("inviscid (nu = 0), all cells", {"viscous": False}),
+]
+rows = []
+for lab, kw in variants:
+    p = dataclasses.replace(base, **kw)
+    c = fg.critical_radius(cone.run(p, progress=False))
+    rows.append({"variant (Q = 28 cm^3/s)": lab, "r_crit [mm]": c.r_crit * 1e3, "t_crit [s]": c.t_crit,
+                 "r of Fr_min [mm]": c.r_Fr_min * 1e3})
+sens = pd.DataFrame(rows)
+display(sens)
+
+# %% [markdown]
+# $r_{crit}$ is insensitive to the grid (once the gate is resolved), to the gate
+# Froude number ("regardless of the values set at the gate", as the thesis
+# says), to the front threshold and to the viscous terms ("the viscous terms do
+# not play an important role in the initial axisymmetric spreading").  Without
+# viscosity the drop at the gate is a jump inside the first cell, whose Fr is a
+# grid artefact (last row), so that cell must be left out of the minimum.  The
+# thesis's cap $\Delta t \le 10^{-4}$ s changes $r_{crit}(28)$ by 0.4 mm (306.15
+# instead of 305.71 mm, measured outside this notebook because the cap makes the
+# run six times longer); here the CFL and viscous limits alone set the step.
+
+# %% [markdown]
+# ## Fig. 4.8: critical radius and number of fingers
+#
+# Each flux of the sweep is its own run (`rcrit_q10` … `rcrit_q37`), stopped at
+# the crossing.  The number of fingers follows from (4.4)–(4.6): $Q = nQ_{finger}$,
+# $2\pi r_{crit}\cos\zeta = nW_{total}$, hence
+# $Q/(2\pi r_{crit}\cos\zeta) = Q_{finger}/W_{total}(Q_{finger})$, where
+# $W_{total}$ is the width of the chapter 3 steady leveed channel (moving channel
+# plus two minimal levees) on a plane at $\zeta = 28.6^\circ$, carrying
+# $Q_{finger}$.  $Q_f/W_{total}(Q_f)$ increases monotonically towards the
+# uniform-layer limit $H\bar u(H)$, so (4.6) has one root.
+
+# %%
+default_cfg = load_config_files([str(repo_root() / "config" / "config.yaml")])
+full = all(figs.result_path(r).is_file() for r in figs.sweep_runs(default_cfg))
+sweep_cfg = default_cfg if full else cfg
+print("sweep:", "results of config/config.yaml (all fluxes)" if full else
+      "active config (a few fluxes; computed here unless results/ holds them)")
+sw = figs.sweep(sweep_cfg)
+display(tables.get("ch04", "rcrit_fingers").func(sweep_cfg))
+figs.plot_rcrit_fingers(sw)
+
+# %% [markdown]
+# ## The two measured critical radii
+#
+# The text quotes $r_{crit}$ at two fluxes (fig. 4.5): 172.2 mm at 11.93 cm³/s
+# and 302.7 mm at 35.16 cm³/s.  The model runs at exactly these fluxes
+# (`meas_q11_93`, `meas_q35_16`):
+
+# %%
+meas = figs.measured_critical_radius()
+mrows = []
+for name, (_, m) in zip(("meas_q11_93", "meas_q35_16"), meas.iterrows()):
+    d = load_or_compute(name)
+    c = fg.critical_radius(d)
+    f = fg.finger_number(c.Q, c.r_crit, M)
+    fm = fg.finger_number(c.Q, float(m["critical_radius"]), M)
+    mrows.append({"Q [cm3/s]": c.Q * 1e6, "r_crit measured [mm]": m["critical_radius"] * 1e3,
+                  "r_crit model [mm]": c.r_crit * 1e3, "model/measured": c.r_crit / m["critical_radius"],
+                  "n (model r_crit)": f.n, "W_total (model r_crit) [mm]": f.W_total * 1e3,
+                  "n (measured r_crit)": fm.n, "W_total (measured r_crit) [mm]": fm.W_total * 1e3})
+mtab = pd.DataFrame(mrows)
+display(mtab)
+slope_meas = float(np.diff(mtab["r_crit measured [mm]"])[0] / np.diff(mtab["Q [cm3/s]"])[0])
+slope_model = float(np.diff(mtab["r_crit model [mm]"])[0] / np.diff(mtab["Q [cm3/s]"])[0])
+print(f"gradient dr_crit/dQ between the two fluxes: measured {slope_meas:.2f}, model {slope_model:.2f} mm/(cm^3/s)")
+
+# %% [markdown]
+# ## Comparison with the thesis
+#
+# The thesis states its model results qualitatively (the values of figs 4.7 and
+# 4.8 are not quoted), so the comparison is with its statements and with the
+# quoted measurements.
+
+# %%
+ok_sw = sw[~sw["gate_crossing"]]
+lin = fg.linear_fit(ok_sw["Q"] * 1e6, ok_sw["r_crit"] * 1e3) if len(ok_sw) >= 2 else (math.nan, math.nan)
+resid = (ok_sw["r_crit"] * 1e3 - (lin[0] * ok_sw["Q"] * 1e6 + lin[1])).abs().max() if len(ok_sw) >= 2 else math.nan
+wmeas = float(data.load("ch4_finger_width").table.iloc[0]["mean_finger_width"]) * 1e3
+gz, slant = cone.cone_slope_from_geometry(0.4464, 0.2444)
+rows = [
+    ("developed cone: removed wedge [deg]", "2 pi (1 - cos zeta) (fig. 4.6)", f"{rad(cone.removed_wedge_angle(M.zeta)):.2f}",
+     "formula checked: perimeter 2 pi r cos zeta"),
+    ("slope from base radius and height [deg]", "28.6 (quoted)", f"{rad(gz):.2f}", "quoted geometry slightly inconsistent"),
+    ("slant length [mm]", "508.4 (L_r, 'same length as the cone')", f"{slant * 1e3:.1f}", "as above"),
+    ("gate at Q = 37 cm3/s: Fr, flux", "Fr = 1, Q (4.3)",
+     f"Fr = 1, h = {info['h_gate'] * 1e3:.3f} mm, u = {info['u_gate'] * 1e3:.1f} mm/s", "exact"),
+    ("h(r), u(r) before the stop", "strictly decreasing", "yes" if mono else "no",
+     f"{nmono} outputs of run q37, beyond the first 2 mm (gate adjustment, where h rises) and the front's last 1 mm"),
+    ("Fr(r) profile", "drop from 1, minimum behind the front, -> inf at the front", "same (fig. 4.7c)", ""),
+    ("position of the Fr minimum at the onset", "'just behind' the front",
+     f"{(crit37.r_crit - crit37.r_Fr_min) * 1e3:.0f} mm behind", "Q = 37 cm3/s"),
+    ("after Fr_min = beta*", "flow stops, front halts, deposition wave", "same; later overrun by the inflow",
+     "the thesis does not describe the later stage"),
+    ("r_crit(Q)", "linear", f"linear: {lin[0]:.2f} mm per cm3/s, max residual {resid:.1f} mm",
+     f"{len(ok_sw)} fluxes"),
+    ("r_crit at Q = 11.93 cm3/s [mm]", "172.2 (measured)", f"{mtab['r_crit model [mm]'][0]:.1f}",
+     f"{(mtab['model/measured'][0] - 1) * 100:+.0f} %"),
+    ("r_crit at Q = 35.16 cm3/s [mm]", "302.7 (measured)", f"{mtab['r_crit model [mm]'][1]:.1f}",
+     f"{(mtab['model/measured'][1] - 1) * 100:+.0f} %"),
+    ("gradient dr_crit/dQ [mm per cm3/s]", f"{slope_meas:.2f} (measured, 2 points)", f"{slope_model:.2f}",
+     "thesis: model gradient 'slightly' higher"),
+    ("number of fingers n(Q)", "linear in Q, gradient above experiment", f"{ok_sw['n'].min():.0f}-{ok_sw['n'].max():.0f} "
+     f"over Q = {ok_sw['Q'].min() * 1e6:.0f}-{ok_sw['Q'].max() * 1e6:.0f} cm3/s", "measured numbers not quoted"),
+    ("finger width W_total [mm]", f"{wmeas:.0f} (measured mean)",
+     f"{ok_sw['W_total'].min() * 1e3:.1f}-{ok_sw['W_total'].max() * 1e3:.1f}", "ch. 3 channel + minimal levees"),
+]
+comparison = pd.DataFrame(rows, columns=["quantity", "thesis / experiment", "computed", "note"])
+display(comparison)
+
+# %% [markdown]
+# **Deviations and their causes.**
+#
+# * *Critical radius.*  The model reproduces the mechanism and the linear
+#   trend of $r_{crit}(Q)$, but on our implementation of (3.3)–(3.5) the radii
+#   and their gradient are larger than the two measured ones (table above);
+#   the thesis reports a "slightly" higher gradient than the experiments.  The
+#   value is converged in the grid and insensitive to the gate state, the front
+#   threshold, the viscous terms and the time-step cap, so the difference is not
+#   numerical.  What sets it is the friction law: $r_{crit}$ is where
+#   $Fr_{min}$, which decreases slowly with $r$ ($\approx 0.21$ at 350 mm for
+#   $Q = 37$), crosses $\beta_*$, so it is very sensitive to $\beta_*$ and to the
+#   flow rule; $\beta_* = 0.2$ and $\kappa = 1$ are taken from Russell et al.
+#   (2019) rather than measured on this bed.  The thesis's own curve is not
+#   quoted, so we cannot tell whether it differs from ours.
+# * *Number of fingers.*  With the model's $r_{crit}$ the predicted $Q_{finger}$
+#   is below 1 cm³/s and $W_{total} \approx 25$–31 mm, wider than the measured
+#   mean of 18 mm; with the measured $r_{crit}$ (table above) the fingers are
+#   also wider than 18 mm.  $W_{total}$ counts the minimal levees on both sides
+#   (appendix B of chapter 3): neighbouring fingers share levees, and the
+#   measured "width" may be the channel alone, so the 18 mm is not strictly the
+#   same quantity.  The measured finger numbers are not quoted in the text.
+# * *Late stage.*  After the first stop, the continuous inflow remobilises the
+#   deposit in the axisymmetric model; in the experiment the stop is local and
+#   the flow continues in fingers, which a 1-D axisymmetric model cannot
+#   represent (the thesis suggests 2-D simulations).
+
+# %%
+print(f"notebook run time: {time.perf_counter() - T0:.1f} s")

@@ -1,0 +1,608 @@
+r"""Chapter 4: axisymmetric spreading of a granular flow down a cone (eqs 3.3-3.4, gate 4.3).
+
+Geometry (ch. 4 section 3, fig. 4.6)
+    r is the distance from the apex along the generatrix of a cone of slope
+    zeta; a circle r = const has perimeter 2 pi r cos(zeta), so the developed
+    (unrolled) cone is a flat disk with a removed wedge of angle
+    2 pi (1 - cos zeta) and the polar angle runs over 0 <= theta <= 2 pi cos(zeta).
+    The cone is developable: in (r, theta) its metric is exactly the flat polar
+    one, so the depth-averaged equations are the planar ones in polar
+    coordinates with gravity g sin(zeta) along e_r and g cos(zeta) normal to the
+    surface.
+
+Equations (ch. 4 eqs 3.3-3.4, axisymmetric, u_theta = 0)
+    h_t + (1/r) (r h u)_r = 0,
+    (h u)_t + (1/r) (r h u^2)_r + (g cos(zeta) h^2/2)_r
+        = g h cos(zeta) (tan zeta - mu_b(h, Fr))
+          + (1/r) (r nu h^{3/2} u_r)_r - nu h^{3/2} u / r^2,
+    Fr = |u| / sqrt(g h cos zeta)  (3.6),
+with the three-regime basal friction mu_b of :mod:`thesislib.friction`
+("basal" law: dynamic 3.7 for Fr >= beta*, intermediate 3.8 for 0 < Fr < beta*,
+static up to mu_start(h) 3.9 at rest) and nu of
+:func:`thesislib.friction.nu` (3.10; the thesis includes the viscous terms,
+section 3: "are also incorporated in our model for the radial spreading";
+``viscous: false`` drops them).  The two viscous terms are (1/r)(r tau_rr)_r -
+tau_thth/r with the depth-averaged in-plane stresses nu h^{3/2} u_r and
+nu h^{3/2} u/r (strain rates e_rr = u_r, e_thth = u/r of a radial flow).
+Multiplying by r gives the conservative form solved by
+:mod:`thesislib.numerics.ktradial` (finite volumes on annuli, KT 2000 fluxes,
+theta = 2, SSP-RK2, CFL 0.225), where the pressure leaves the hoop source
+g cos(zeta) h^2/(2 r).
+
+Gate (ch. 4 eqs 4.1-4.3)
+    Steady mass conservation (r h u)_r = 0 and the flux through the gate circle
+    Q = 2 pi R_gate h_gate u_gate cos(zeta) (4.2), with the gate Froude number
+    Fr (= 1 in the thesis), give u_gate = (Q Fr^2 g / (2 pi R_gate))^{1/3} (4.3a),
+    h_gate = Q / (2 pi R_gate u_gate cos zeta) (4.3b).  The gate face carries
+    the physical flux of the gate state, so the volume inflow is exactly Q.
+
+Grid.  The thesis discretises the whole cone, Lr = 508.4 mm, in nr = 2000
+points; upstream of the gate the cone stays empty.  Here the cell width is the
+thesis's dr = Lr/nr and the stored grid starts at the gate, r in
+[R_gate, R_gate + n dr] with n = round((Lr - R_gate)/dr) (the outer boundary
+lies within dr/2 of Lr), so that the gate is a cell face.  The cone starts
+empty (h = u = 0, ch. 4 section 4.1).  Zero-gradient outflow at the rim.
+
+Critical radius (ch. 4 section 4.1)
+    Every step records the front r_front (outer face of the outermost cell with
+    h > h_front, default one grain diameter, 0.2 mm) and the minimum Froude
+    number of the cells thicker than h_front behind it (static cells count as
+    Fr = 0).  Cells thinner than that at the tip are the scheme's precursor of
+    the wet/dry front: just wetted by numerical diffusion, they have little
+    momentum and a spurious Fr below beta* for a step or two, whereas the
+    continuum Fr tends to infinity at the front (section 4.1).  ``diag_skip``
+    leaves the cells next to the gate out (used for the inviscid comparison,
+    where the drop from Fr = 1 at the gate is a jump inside the first cell).  The theoretical r_crit is the front position when that minimum
+    first reaches beta*; :func:`thesislib.fingering.critical_radius` extracts it
+    (linear interpolation between steps).  ``stop_after_crit`` (s) ends a run
+    that long after the crossing (the r_crit sweep of fig. 4.8 uses 0).
+
+Output: ``.npz`` with r, frames of h and hu at ``output_times``, the per-step
+diagnostics (t, r_front, Fr_min, r_Frmin, wet and static cell counts), the
+volume budget, and ``params`` (a JSON record of every parameter and of the run).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import os
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .. import friction as fr
+from ..materials import GLASS_CONE, PRESETS, Material, deg, rad
+from ..numerics import CFL_THESIS, H_DRY, THETA_THESIS
+from ..numerics import kt1d, ktradial
+from ..numerics.solver import _Base
+
+FORMAT = "thesislib.cone/1"
+MIN_CELLS_PER_GATE_RADIUS = 10  # dr <= R_gate/10: the 1/r geometry at the gate is resolved
+# the front is where the layer is one grain thick: the smallest flowing bead, 200 um
+# (data/ch4_cone_geometry.csv, flow_grain_diameter_min); thinner layers are the
+# numerical precursor of the wet/dry front (cells just wetted by the scheme's
+# diffusion, with little momentum and a spuriously low Fr), not a granular layer
+H_FRONT = 200e-6
+
+
+# ---------------------------------------------------------------------------
+# gate condition (4.3) and the developed cone (fig. 4.6)
+def gate_state(Q: float, R_gate: float, zeta: float, g: float = 9.81, Fr: float = 1.0) -> tuple[float, float]:
+    """(h_gate [m], u_gate [m/s]) of eqs (4.3a-b) for volume flux Q [m^3/s] through the gate circle."""
+    for name, v, rng in (("volume flux Q", Q, "(0, inf) m^3/s"), ("gate radius R_gate", R_gate, "(0, inf) m"),
+                         ("gate Froude number Fr", Fr, "(0, inf)")):
+        if not (math.isfinite(v) and v > 0):
+            raise ValueError(f"{name} must be > 0 (valid range {rng}), got {v!r}")
+    if not (0.0 <= zeta < 0.5 * math.pi):
+        raise ValueError(f"slope zeta must lie in [0, 90) deg, got {rad(zeta)!r} deg")
+    u = (Q * Fr * Fr * g / (2.0 * math.pi * R_gate)) ** (1.0 / 3.0)
+    h = Q / (2.0 * math.pi * R_gate * u * math.cos(zeta))
+    return h, u
+
+
+def developed_cone_angle(zeta: float) -> float:
+    """Opening angle 2 pi cos(zeta) of the developed cone (polar range of theta) [rad]."""
+    return 2.0 * math.pi * math.cos(zeta)
+
+
+def removed_wedge_angle(zeta: float) -> float:
+    """Angle 2 pi (1 - cos zeta) of the wedge removed from the flat disk (fig. 4.6) [rad]."""
+    return 2.0 * math.pi * (1.0 - math.cos(zeta))
+
+
+def cone_slope_from_geometry(base_radius: float, height: float) -> tuple[float, float]:
+    """(zeta [rad], slant length [m]) of a cone of given base radius and height."""
+    return math.atan2(height, base_radius), math.hypot(height, base_radius)
+
+
+# ---------------------------------------------------------------------------
+# the radial solver
+class KTRadial(_Base):
+    """Axisymmetric KT solver on n cells of width dr from r0 (kernels of :mod:`.ktradial`).
+
+    Shares the step-size selection, the checks and the state record of
+    :class:`thesislib.numerics.solver.KT1D`; the volume is 2 pi cos(zeta) sum h r dr
+    [m^3] and the budget counts the gate inflow and the rim outflow."""
+
+    def __init__(self, n, dr, r0, *, g=9.81, zeta=0.0, nu=0.0, law="none", params=None,
+                 theta=THETA_THESIS, cfl=CFL_THESIS, h_dry=H_DRY, dt_max=None, gate=(0.0, 0.0)):
+        if int(n) < 2:
+            raise ValueError(f"the number of cells must be >= 2, got {n}")
+        if not (dr > 0 and math.isfinite(dr)):
+            raise ValueError(f"dr must be > 0 m, got {dr!r}")
+        if not (r0 > 0 and math.isfinite(r0)):
+            raise ValueError(f"the inner radius r0 must be > 0 m (the apex r = 0 is singular), got {r0!r}")
+        self.nx, self.dr, self.r0 = int(n), float(dr), float(r0)
+        self._init_common(g, zeta, nu, law, params, theta, cfl, h_dry, dt_max)
+        self.rc = self.r0 + (np.arange(self.nx) + 0.5) * self.dr
+        self.rf = self.r0 + np.arange(self.nx + 1) * self.dr
+        P = self.nx + 4
+        self.h, self.m = np.zeros(P), np.zeros(P)
+        self._h1, self._m1 = np.zeros(P), np.zeros(P)
+        self.w = ktradial.alloc(self.nx)
+        self._cell = self.dr
+        self._inv_d2 = 1.0 / self.dr**2
+        self._inv_d = 1.0 / self.dr
+        self._src_max = 0.0
+        self._src_integral = 0.0
+        self.angle = developed_cone_angle(self.zeta)  # 2 pi cos(zeta)
+        self.set_gate(*gate)
+
+    @property
+    def shape(self):
+        return (self.nx,)
+
+    def set_gate(self, h_gate: float, u_gate: float) -> None:
+        """Gate state (ghost cells and the physical flux through the gate face)."""
+        if not (h_gate >= 0 and math.isfinite(h_gate) and math.isfinite(u_gate)):
+            raise ValueError(f"gate state must be finite with h_gate >= 0, got ({h_gate!r}, {u_gate!r})")
+        self.h_gate, self.u_gate = float(h_gate), float(u_gate)
+        self.m_gate = self.h_gate * self.u_gate
+        self.gate_fh = self.m_gate
+        self.gate_fm = self.m_gate * self.u_gate + self.half_gc * self.h_gate**2
+        self.gate_speed = abs(self.u_gate) + self.sqrt_gc * math.sqrt(self.h_gate)
+
+    def gate_flux(self) -> float:
+        """Volume inflow rate through the gate, 2 pi cos(zeta) R h_g u_g [m^3/s]."""
+        return self.angle * self.r0 * self.gate_fh
+
+    def set_state(self, h, hu=None):
+        h = np.asarray(h, dtype=np.float64)
+        if h.shape != (self.nx,):
+            raise ValueError(f"h must have shape {(self.nx,)}, got {h.shape}")
+        if np.any(h < 0) or not np.all(np.isfinite(h)):
+            raise ValueError("h must be finite and >= 0 m")
+        hu = np.zeros_like(h) if hu is None else np.asarray(hu, dtype=np.float64)
+        self.h[2:-2] = h
+        self.m[2:-2] = np.where(h <= self.h_dry, 0.0, hu)
+
+    def get_state(self):
+        return self.h[2:-2].copy(), self.m[2:-2].copy()
+
+    def volume(self) -> float:
+        """2 pi cos(zeta) sum_i h_i r_i dr [m^3] (the annulus areas of the developed cone)."""
+        return self.angle * float(np.sum(self.h[2:-2] * self.rc)) * self.dr
+
+    def _prims(self, h, m):
+        w = self.w
+        ktradial.fill_ghosts(h, m, self.h_gate, self.m_gate)
+        kt1d.primitives(h, m, self.h_dry, self.sqrt_gc, w["u"], w["c"], w["h15"], w["st"], w["rowmax"])
+
+    def _fluxes(self, h):
+        w = self.w
+        ktradial.face_fluxes(h, w["u"], w["c"], w["h15"], w["st"], self.theta, self.half_gc, self.nu, self.dr,
+                             self.gate_fh, self.gate_fm, w["Fh"], w["Fm"])
+        return self.rf[0] * float(w["Fh"][0]), self.rf[-1] * float(w["Fh"][-1])
+
+    def _update(self, h0, m0, h, m, a0, a1, dt, ho, mo):
+        w = self.w
+        ktradial.update(h0, m0, h, m, w["u"], w["h15"], w["c"], w["Fh"], w["Fm"], self.rc, self.rf, a0, a1, dt,
+                        self.dr, self.g_sin, self.gc, self.half_gc, self.nu, self.h_dry, self.law, self.p, ho, mo)
+
+    def step(self, qsrc: float = 0.0, dt_limit: float | None = None):
+        """One SSP-RK2 step; returns (dt, reason).  ``qsrc`` is unused (inflow is the gate)."""
+        self._prims(self.h, self.m)
+        ax, _, hmax = self.w["rowmax"]
+        ax = max(float(ax), self.gate_speed if self.gate_fh != 0.0 else 0.0)
+        hmax = max(float(hmax), self.h_gate if self.gate_fh != 0.0 else 0.0)
+        dt, reason = self._choose_dt(ax / self.dr, hmax, 0.0, dt_limit)
+        in0, out0 = self._fluxes(self.h)
+        self._update(self.h, self.m, self.h, self.m, 0.0, 1.0, dt, self._h1, self._m1)
+        self._prims(self._h1, self._m1)
+        in1, out1 = self._fluxes(self._h1)
+        self._update(self.h, self.m, self._h1, self._m1, 0.5, 0.5, dt, self.h, self.m)
+        self.inflow_volume += self.angle * 0.5 * dt * (in0 + in1)
+        self.outflow_volume += self.angle * 0.5 * dt * (out0 + out1)
+        self.t += dt
+        self.nsteps += 1
+        self.binding[reason] += 1
+        self.last_reason = reason
+        return dt, reason
+
+    def diagnostics(self, h_front: float | None = None, skip: int = 0) -> tuple[float, float, float, int, int]:
+        """(r_front, Fr_min behind the front, r of the minimum, cells counted, of which at rest),
+        counting the cells thicker than ``h_front`` (default h_dry) from cell ``skip`` on."""
+        d = self.w["diag"]
+        ktradial.diagnostics(self.h, self.m, self.h_dry if h_front is None else float(h_front), self.sqrt_gc,
+                             self.rf, int(skip), d)
+        return float(d[0]), float(d[1]), float(d[2]), int(d[3]), int(d[4])
+
+
+# ---------------------------------------------------------------------------
+# parameters
+@dataclass(frozen=True)
+class ConeParams:
+    """Parameters of one chapter-4 run (SI units; Q the volume flux in m^3/s)."""
+
+    material: Material = GLASS_CONE
+    Q: float = 37e-6
+    R_gate: float = 0.085
+    Fr_gate: float = 1.0
+    Lr: float = 0.5084
+    nr: int = 2000  # cells over the whole cone [0, Lr] (the thesis's nr); dr = Lr/nr
+    t_end: float = 30.0
+    output_times: tuple = ()
+    stop_after_crit: float | None = None  # end the run this long [s] after Fr_min reaches beta*; None: run to t_end
+    cfl: float = CFL_THESIS
+    theta: float = THETA_THESIS
+    h_dry: float = H_DRY
+    h_front: float = H_FRONT  # thickness that marks the front and the cells where Fr_min is sought [m]
+    dt_max: float | None = None  # the thesis's cap is 1e-4 s; None: CFL/viscous limits alone
+    viscous: bool = True
+    diag_every: int = 1  # record the front/Fr diagnostics every this many steps
+    diag_skip: float = 0.0  # leave the cells within this distance [m] of the gate out of Fr_min (0: none)
+    output_dtype: str = "float64"
+    name: str = ""
+
+    @property
+    def dr(self) -> float:
+        return self.Lr / self.nr
+
+    @property
+    def n_cells(self) -> int:
+        """Cells stored, from the gate to the rim."""
+        return int(round((self.Lr - self.R_gate) / self.dr))
+
+    @property
+    def r_outer(self) -> float:
+        return self.R_gate + self.n_cells * self.dr
+
+    def grid(self) -> np.ndarray:
+        """Cell-centre radii [m]."""
+        return self.R_gate + (np.arange(self.n_cells) + 0.5) * self.dr
+
+    def validate(self) -> None:
+        """Raise ValueError for every inconsistent parameter, before any computation."""
+        if not isinstance(self.material, Material):
+            raise ValueError(f"material must be a thesislib.materials.Material, got {type(self.material).__name__}")
+        if not (math.isfinite(self.Q) and self.Q > 0):
+            raise ValueError(f"volume flux Q must be > 0 m^3/s (valid range (0, inf)), got {self.Q!r}")
+        for pname in ("Lr", "t_end", "Fr_gate"):
+            v = getattr(self, pname)
+            if not (math.isfinite(v) and v > 0):
+                raise ValueError(f"{pname} must be a positive finite number, got {v!r}")
+        if not (math.isfinite(self.R_gate) and 0.0 < self.R_gate < self.Lr):
+            raise ValueError(f"gate radius R_gate = {self.R_gate!r} m lies outside the domain: "
+                             f"valid range (0, Lr) = (0, {self.Lr!r}) m")
+        if int(self.nr) != self.nr or self.nr < 4:
+            raise ValueError(f"nr must be an integer >= 4, got {self.nr!r}")
+        if self.dr * MIN_CELLS_PER_GATE_RADIUS > self.R_gate or self.n_cells < MIN_CELLS_PER_GATE_RADIUS:
+            raise ValueError(
+                f"the grid does not resolve the gate: dr = Lr/nr = {self.dr:.4g} m must be at most "
+                f"R_gate/{MIN_CELLS_PER_GATE_RADIUS} = {self.R_gate / MIN_CELLS_PER_GATE_RADIUS:.4g} m and the "
+                f"domain beyond the gate must hold >= {MIN_CELLS_PER_GATE_RADIUS} cells: need "
+                f"nr >= {math.ceil(MIN_CELLS_PER_GATE_RADIUS * self.Lr / min(self.R_gate, self.Lr - self.R_gate))}"
+            )
+        if not (0.0 < self.cfl <= 0.5):
+            raise ValueError(f"cfl must lie in (0, 0.5], got {self.cfl!r} (the thesis uses 0.225)")
+        if not (1.0 <= self.theta <= 2.0):
+            raise ValueError(f"theta must lie in [1, 2], got {self.theta!r}")
+        if not (self.h_dry > 0):
+            raise ValueError(f"h_dry must be > 0 m, got {self.h_dry!r}")
+        if not (self.h_front >= self.h_dry and math.isfinite(self.h_front)):
+            raise ValueError(f"h_front must lie in [h_dry, inf) = [{self.h_dry!r}, inf) m, got {self.h_front!r}")
+        if self.dt_max is not None and not (self.dt_max > 0):
+            raise ValueError(f"dt_max must be > 0 s or None, got {self.dt_max!r}")
+        if self.stop_after_crit is not None and not (self.stop_after_crit >= 0):
+            raise ValueError(f"stop_after_crit must be >= 0 s or None, got {self.stop_after_crit!r}")
+        if not (0.0 <= self.diag_skip < self.Lr - self.R_gate):
+            raise ValueError(f"diag_skip must lie in [0, Lr - R_gate) m, got {self.diag_skip!r}")
+        if int(self.diag_every) != self.diag_every or self.diag_every < 1:
+            raise ValueError(f"diag_every must be an integer >= 1, got {self.diag_every!r}")
+        for t in self.output_times:
+            if not (0.0 <= t <= self.t_end):
+                raise ValueError(f"output_times must lie in [0, t_end = {self.t_end!r}] s, got {t!r}")
+        if self.output_dtype not in ("float32", "float64"):
+            raise ValueError(f"output_dtype must be 'float32' or 'float64', got {self.output_dtype!r}")
+        if self.material.zeta3 is None:
+            raise ValueError(f"material {self.material.name!r} has no static friction law (zeta3); the cone needs it")
+        # the friction law (and nu > 0) holds for zeta1 < zeta < zeta2: ValueError naming zeta and the range
+        fr.check_slope(self.material, what="the basal friction law and nu")
+
+    def nu(self) -> float:
+        return float(fr.nu(self.material)) if self.viscous else 0.0
+
+    def gate(self) -> tuple[float, float]:
+        """(h_gate, u_gate) of eq. (4.3)."""
+        m = self.material
+        return gate_state(self.Q, self.R_gate, m.zeta, m.g, self.Fr_gate)
+
+    def to_json(self) -> dict:
+        d = {}
+        for f in dataclasses.fields(self):
+            v = getattr(self, f.name)
+            if f.name == "material":
+                v = v.as_dict(degrees=True)
+            elif isinstance(v, tuple):
+                v = list(v)
+            d[f.name] = v
+        return d
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "ConeParams":
+        """Build from a config dict: ``material`` a preset name (default ``glass_cone``) or a
+        dict of Material fields (angles in degrees), ``zeta_deg`` optional, the flux as ``Q``
+        [m^3/s] or ``Q_cm3s`` [cm^3/s], lengths in m (``R_gate_mm``, ``Lr_mm`` accepted)."""
+        d = dict(d)
+        mat = d.pop("material", "glass_cone")
+        if isinstance(mat, str):
+            if mat not in PRESETS:
+                raise ValueError(f"material must be one of {sorted(PRESETS)}, got {mat!r}")
+            mat = PRESETS[mat]
+        elif isinstance(mat, dict):
+            md = dict(mat)
+            md.pop("mu1", None), md.pop("mu2", None)
+            for k in ("zeta", "zeta1", "zeta2", "zeta3"):
+                if md.get(k) is not None:
+                    md[k] = deg(md[k])
+            mat = Material(**{k: v for k, v in md.items() if k in {f.name for f in dataclasses.fields(Material)}})
+        if "zeta_deg" in d:
+            mat = mat.at_slope(float(d.pop("zeta_deg")))
+        if "Q_cm3s" in d:
+            d["Q"] = float(d.pop("Q_cm3s")) * 1e-6
+        for k in ("R_gate", "Lr"):
+            if f"{k}_mm" in d:
+                d[k] = float(d.pop(f"{k}_mm")) * 1e-3
+        if "output_times" in d:
+            d["output_times"] = tuple(float(t) for t in d["output_times"])
+        known = {f.name for f in dataclasses.fields(cls)}
+        bad = set(d) - known
+        if bad:
+            raise ValueError(f"unknown cone parameters {sorted(bad)}; known: {sorted(known)}")
+        return cls(material=mat, **d)
+
+
+def make_solver(p: ConeParams) -> KTRadial:
+    p.validate()
+    m = p.material
+    return KTRadial(p.n_cells, p.dr, p.R_gate, g=m.g, zeta=m.zeta, nu=p.nu(), law="basal",
+                    params=fr.friction_params(m), theta=p.theta, cfl=p.cfl, h_dry=p.h_dry, dt_max=p.dt_max,
+                    gate=p.gate())
+
+
+def _atomic_savez(path: Path, **arrays) -> None:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp.npz")
+    np.savez_compressed(tmp, **arrays)
+    os.replace(tmp, path)
+
+
+def simulate_from_dict(d: dict, out, *, checkpoint=None, checkpoint_every: float = 600.0, restart=None,
+                       progress: bool = True) -> dict:
+    """The ``thesislib simulate cone`` entry point: a merged config dict of one run."""
+    return run(ConeParams.from_dict(d), out=out, checkpoint=checkpoint, checkpoint_every=checkpoint_every,
+               restart=restart, progress=progress)
+
+
+DIAG_FIELDS = ("t", "r_front", "Fr_min", "r_Fr_min", "n_wet", "n_static")
+
+
+def run(p: ConeParams, out: str | os.PathLike | None = None, *, checkpoint: str | os.PathLike | None = None,
+        checkpoint_every: float = 600.0, restart: str | os.PathLike | None = None, progress: bool = True,
+        stop_after_steps: int | None = None) -> dict:
+    """Run one simulation; returns the result dict (also written to ``out`` if given).
+
+    ``checkpoint``: file rewritten every ``checkpoint_every`` wall-clock seconds (and
+    when ``stop_after_steps`` interrupts the run); ``restart``: a checkpoint of the
+    same parameters to continue from (bit-for-bit the uninterrupted result)."""
+    solver = make_solver(p)
+    skip_cells = int(math.ceil(p.diag_skip / p.dr - 1e-9))
+    pj = json.dumps(p.to_json(), sort_keys=True)
+    out_dtype = np.dtype(p.output_dtype)
+    beta_star = p.material.beta_star
+    frames: list = []
+    budget: list = []
+    diag: list = []
+    out_times = sorted(float(t) for t in p.output_times)
+    k_out = 0
+    t_crit = math.nan
+    dt_min, dt_max_seen = math.inf, 0.0
+    if restart is not None:
+        ck = np.load(restart, allow_pickle=False)
+        if str(ck["params"]) != pj:
+            raise ValueError(f"restart file {restart} was written for different parameters")
+        solver.set_state(ck["h"], ck["hu"])
+        solver.load_state_dict(json.loads(str(ck["solver"])))
+        k_out = int(ck["k_out"])
+        frames = [tuple(f) for f in zip(ck["h_out"], ck["hu_out"])][:k_out]
+        budget = [tuple(b) for b in ck["budget"]][:k_out]
+        diag = [tuple(r) for r in ck["diag"]]
+        t_crit = float(ck["t_crit"])
+        dt_min, dt_max_seen = float(ck["dt_range"][0]), float(ck["dt_range"][1])
+
+    def record():
+        h, hu = solver.get_state()
+        frames.append((h.astype(out_dtype), hu.astype(out_dtype)))
+        budget.append((solver.t, solver.volume(), solver.inflow_volume, solver.outflow_volume))
+
+    def write_checkpoint(path):
+        e = np.zeros((0, p.n_cells), dtype=out_dtype)
+        h, hu = solver.get_state()
+        _atomic_savez(
+            Path(path), params=np.array(pj), h=h, hu=hu, k_out=np.array(k_out),
+            solver=np.array(json.dumps(solver.state_dict())),
+            h_out=np.array([f[0] for f in frames]) if frames else e,
+            hu_out=np.array([f[1] for f in frames]) if frames else e,
+            budget=np.array(budget).reshape(-1, 4), diag=np.array(diag).reshape(-1, len(DIAG_FIELDS)),
+            t_crit=np.array(t_crit), dt_range=np.array([dt_min, dt_max_seen]),
+        )
+
+    if restart is None:
+        while k_out < len(out_times) and out_times[k_out] <= solver.t:
+            record()
+            k_out += 1
+    events = sorted({float(p.t_end), *(t for t in out_times if 0.0 < t < p.t_end)})
+    t_stop = p.t_end if (p.stop_after_crit is None or not math.isfinite(t_crit)) else min(p.t_end, t_crit + p.stop_after_crit)
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=float(p.t_end), initial=solver.t, unit="s", desc=p.name or "cone",
+                   bar_format="{l_bar}{bar}| {n:.2f}/{total:.2f} s [{elapsed}<{remaining}]", mininterval=1.0)
+    wall0 = time.monotonic()
+    last_ck = wall0
+    steps_here = 0
+    while solver.t < t_stop:
+        nxt = min(float(events[int(np.searchsorted(events, solver.t, side="right"))]), t_stop)
+        t_before = solver.t
+        dt, reason = solver.step(dt_limit=nxt - solver.t)
+        if abs(nxt - solver.t) <= 1e-12 * max(1.0, nxt):
+            solver.t = nxt
+        if reason != "event":
+            dt_min, dt_max_seen = min(dt_min, dt), max(dt_max_seen, dt)
+        if solver.nsteps % p.diag_every == 0 or solver.t >= t_stop:
+            d = solver.diagnostics(p.h_front, skip_cells)
+            diag.append((solver.t, *d))
+            if not math.isfinite(t_crit) and d[1] <= beta_star:
+                t_crit = solver.t
+                if p.stop_after_crit is not None:
+                    t_stop = min(p.t_end, t_crit + p.stop_after_crit)
+        while k_out < len(out_times) and out_times[k_out] <= solver.t:
+            record()
+            k_out += 1
+        if bar is not None:
+            bar.update(solver.t - t_before)
+        steps_here += 1
+        now = time.monotonic()
+        if checkpoint is not None and now - last_ck >= checkpoint_every:
+            write_checkpoint(checkpoint)
+            last_ck = now
+        if stop_after_steps is not None and steps_here >= stop_after_steps and solver.t < t_stop:
+            if bar is not None:
+                bar.close()
+            if checkpoint is not None:
+                write_checkpoint(checkpoint)
+            return {"interrupted": True, "t": solver.t, "nsteps": solver.nsteps}
+    if bar is not None:
+        bar.close()
+    h_gate, u_gate = p.gate()
+    nt = len(frames)
+    e = np.zeros((0, p.n_cells), dtype=out_dtype)
+    b = np.array(budget).reshape(-1, 4)
+    dg = np.array(diag, dtype=np.float64).reshape(-1, len(DIAG_FIELDS))
+    info = {
+        "format": FORMAT,
+        "params": p.to_json(),
+        "nu": p.nu(),
+        "dr": p.dr,
+        "n_cells": p.n_cells,
+        "r_outer": p.r_outer,
+        "h_gate": h_gate,
+        "u_gate": u_gate,
+        "beta_star": beta_star,
+        "t_crit_step": t_crit,  # first recorded time with Fr_min <= beta*
+        "t_final": solver.t,
+        "nsteps": solver.nsteps,
+        "binding": solver.binding,
+        "dt_min": dt_min,
+        "dt_max": dt_max_seen,
+        "wall_s_this_session": time.monotonic() - wall0,
+        "final_volume": solver.volume(),
+        "inflow_volume": solver.inflow_volume,
+        "outflow_volume": solver.outflow_volume,
+    }
+    h_f, hu_f = solver.get_state()
+    res = {
+        "r": p.grid(), "t": b[:, 0].copy(),
+        "h": np.array([f[0] for f in frames]) if nt else e,
+        "hu": np.array([f[1] for f in frames]) if nt else e,
+        "volume": b[:, 1].copy(), "inflow_volume": b[:, 2].copy(), "outflow_volume": b[:, 3].copy(),
+        **{f"diag_{k}": dg[:, j].copy() for j, k in enumerate(DIAG_FIELDS)},
+        "final_h": h_f, "final_hu": hu_f,
+        "params": json.dumps(info, sort_keys=True),
+    }
+    if out is not None:
+        _atomic_savez(Path(out), **res)
+    res["info"] = info
+    return res
+
+
+def load(path) -> dict:
+    """Read a result file; ``info`` holds the parsed JSON parameter record."""
+    with np.load(path, allow_pickle=False) as z:
+        d = {k: z[k] for k in z.files}
+    d["info"] = json.loads(str(d.pop("params")))
+    return d
+
+
+def froude_profile(h, hu, material: Material, h_dry: float = H_DRY) -> np.ndarray:
+    """Fr(r) = |u|/sqrt(g h cos zeta) on wet cells, NaN on dry ones (for plots)."""
+    h = np.asarray(h, dtype=np.float64)
+    hu = np.asarray(hu, dtype=np.float64)
+    wet = h > h_dry
+    out = np.full(h.shape, np.nan)
+    out[wet] = np.abs(hu[wet] / h[wet]) / np.sqrt(material.g * math.cos(material.zeta) * h[wet])
+    return out
+
+
+def velocity(h, hu, h_dry: float = H_DRY) -> np.ndarray:
+    h = np.asarray(h, dtype=np.float64)
+    return np.where(h > h_dry, np.asarray(hu, dtype=np.float64) / np.maximum(h, h_dry), 0.0)
+
+
+# ---------------------------------------------------------------------------
+# numba caches and benchmark
+def warm() -> None:
+    """Compile/load the radial kernels once (tiny grid, basal friction, viscous)."""
+    s = make_solver(ConeParams(nr=100, R_gate=0.085, Lr=0.5084))
+    s.step(dt_limit=1e-4)
+    s.diagnostics(H_FRONT)
+
+
+try:
+    from ..bench import register_bench
+
+    @register_bench("cone")
+    def bench_cone(quick: bool) -> dict:
+        """Cell-updates/s of the radial SSP-RK2 step and the wall time of one r_crit run."""
+        p = ConeParams(Q=37e-6, nr=2000, t_end=12.0 if not quick else 3.0, stop_after_crit=0.0)
+        warm()
+        s = make_solver(p)
+        s.advance(2.0)  # a developed flow behind the front
+        h, hu = s.get_state()
+        nsteps = 200 if quick else 2000
+        best = math.inf
+        for _ in range(3):
+            s.set_state(h, hu)
+            t0 = time.perf_counter()
+            for _ in range(nsteps):
+                s.step()
+            best = min(best, time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        r = run(p, progress=False)
+        return {
+            "cone_cell_updates_per_s": p.n_cells * nsteps / best,
+            "cone_us_per_step": 1e6 * best / nsteps,
+            "cone_grid": f"nr = {p.nr} ({p.n_cells} cells from the gate)",
+            f"cone_run_Q37_to_{p.t_end:g}s_wall_s": time.perf_counter() - t0,
+            "cone_run_steps": r["info"]["nsteps"],
+            "cone_dt_binding": max(r["info"]["binding"], key=r["info"]["binding"].get),
+        }
+
+except ImportError:  # pragma: no cover
+    pass
