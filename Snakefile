@@ -84,7 +84,7 @@ rule simulate:
     params:
         configs=CONFIG_ARGS,
         checkpoint="results/{chapter}/{model}/{run}.ckpt.npz",
-    threads: workflow.cores
+    threads: lambda wildcards: workflow.cores if wildcards.model in thesis_simulate.MULTITHREADED else 1
     resources:
         runtime=720,
     log:

@@ -31,6 +31,9 @@ MODELS = {"avalanche2d": "ch03", "cone": "ch04", "rollwaves1d": "ch05"}
 # model name -> module providing ``simulate_from_dict(d, out, checkpoint, checkpoint_every,
 # restart, progress)`` (d: the merged run dict of :func:`run_params`)
 MODULES = {"avalanche2d": "thesislib.models.avalanche2d", "cone": "thesislib.models.cone", "rollwaves1d": "thesislib.models.rollwaves1d"}
+# models whose kernels run in parallel (numba prange); the others are serial, so
+# Snakemake gives each of their jobs one core and runs several at once
+MULTITHREADED = {"avalanche2d"}
 
 
 def run_params(config: dict, model: str, run: str) -> dict:

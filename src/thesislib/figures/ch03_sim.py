@@ -344,8 +344,8 @@ def plot_fig3_16(d: dict):
     af.set_xlim(-0.1 * CM, 0.1 * CM)
     af.set_xlabel("y [cm]")
     af.set_ylabel(r"$\bar u$ [m/s]")
-    af.set_ylim(0, 0.1)
-    af.legend(fontsize=5.5, loc="upper center", ncol=3)
+    af.set_ylim(0, 0.13)
+    af.legend(fontsize=5.5, loc="upper right", ncol=2)  # clear of the panel label (upper left)
     for ax, lab in ((ae, "e"), (af, "f")):
         ax.set_title(f"x = {section(d, FLUX_PROFILE_TIMES[0])['x']:.3g} m", fontsize=8)
         panel_label(ax, lab)
