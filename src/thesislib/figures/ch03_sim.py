@@ -690,7 +690,7 @@ def creep_check(d: dict, duration: float = 0.5, caps=(None, 2.5e-4)) -> pd.DataF
         h, hu, hv = s.get_state()
         sp = np.hypot(velocity(h, hu, p.h_dry), velocity(h, hv, p.h_dry))
         mov = sp > 0
-        rows.append({"dt cap [s]": "none (CFL)" if cap is None else cap, "steps": s.nsteps,
+        rows.append({"dt cap [s]": "none (CFL)" if cap is None else f"{cap:g}", "steps": s.nsteps,
                      "moving cells": int(np.count_nonzero(mov)),
                      "cells faster than 1e-12 m/s": int(np.count_nonzero(sp > 1e-12)),
                      "thickness of moving cells [mm]": (f"{h[mov].min() * MM:.2f}-{h[mov].max() * MM:.2f}" if np.any(mov) else ""),
