@@ -590,7 +590,11 @@ if "mangeney2007" in runs:
 #   scaling with the time step, and it capped the step at $10^{-4}$ s.  Here
 #   static cells are exactly static at the CFL step (about 6 times larger), and
 #   the flank cells that slump during the drainage come to rest (creep check
-#   above); nothing creeps.
+#   above) on the default grid.  On a finer 500 × 150 grid (run by hand) about
+#   130 outer-flank cells in oblique chains are left in a stationary slow motion
+#   after the drainage, up to 0.19 mm/s (0.26 % of the channel velocity), with a
+#   thickness that no longer changes: an open defect of the solver (the
+#   central scheme's dissipation between two slowly moving cells).
 # * **Moving width.** Cells at the channel edge where the BVP velocity is below
 #   ~1 % of the centre value are held static, so the moving width is a cell or so
 #   narrower than the BVP width on the default grid; the interpolated
