@@ -512,8 +512,9 @@ show(sim.plot_fig3_15(runs["qm85"], field_times=qm85_times["field_times"], drain
 # either step.  An earlier version of the solver let a few hundred flank cells
 # creep for ever at up to 1 % of the channel velocity, whatever the step: the
 # central scheme's mass diffusion at the gravity-wave speed, next to cells held
-# at rest, cancelled their mass transport.  `thesislib.numerics.core` (moving/held
-# faces) explains the change and `tests/test_numerics.py` checks slumping flanks.
+# at rest or between two slowly moving cells, cancelled their mass transport.
+# `thesislib.numerics.core` (moving/held faces, slow faces) explains the change
+# and `tests/test_numerics.py` checks slumping flanks.
 
 # %%
 if not small:
@@ -590,11 +591,10 @@ if "mangeney2007" in runs:
 #   scaling with the time step, and it capped the step at $10^{-4}$ s.  Here
 #   static cells are exactly static at the CFL step (about 6 times larger), and
 #   the flank cells that slump during the drainage come to rest (creep check
-#   above) on the default grid.  On a finer 500 × 150 grid (run by hand) about
-#   130 outer-flank cells in oblique chains are left in a stationary slow motion
-#   after the drainage, up to 0.19 mm/s (0.26 % of the channel velocity), with a
-#   thickness that no longer changes: an open defect of the solver (the
-#   central scheme's dissipation between two slowly moving cells).
+#   above) on the default grid.  On a finer 500 × 150 grid (run by hand) some
+#   outer-flank cells keep a frozen, non-zero momentum after the drainage, at
+#   most 0.3 µm/s (4e-4 % of the channel velocity), with a thickness that no
+#   longer changes, instead of exactly zero: a small open defect of the solver.
 # * **Moving width.** Cells at the channel edge where the BVP velocity is below
 #   ~1 % of the centre value are held static, so the moving width is a cell or so
 #   narrower than the BVP width on the default grid; the interpolated

@@ -558,3 +558,28 @@ def test_levee_flank_near_brink_fine_grid_comes_to_rest_to_round_off():
         s.step()
     h2 = s.get_state()[0]
     assert np.array_equal(h2, h)
+
+
+def test_face_diffusion_speeds():
+    """The face rule of numerics.core.face_speeds: no mass diffusion between two cells at
+    rest or dry; at the moving cell's own normal speed next to a held cell; between two
+    slow moving cells (Fr < fr_slow) scaled by max(Fr)/fr_slow, continuous with the KT
+    speed a at Fr = fr_slow and vanishing as the flow stops; the momentum diffusion always a."""
+    from thesislib.numerics.core import ST_DRY, ST_HELD, ST_MOVING, face_speeds
+
+    a, c, bs = 0.3, 0.2, 0.1
+    assert face_speeds(a, ST_HELD, ST_HELD, 0.0, 0.0, 0.0, 0.0, c, c, bs) == (a, 0.0)
+    assert face_speeds(a, ST_HELD, ST_DRY, 0.0, 0.0, 0.0, 0.0, c, 0.0, bs) == (a, 0.0)
+    assert face_speeds(a, ST_MOVING, ST_HELD, -2e-3, 0.0, 5e-6, 0.0, c, c, bs) == (a, 2e-3)
+    assert face_speeds(a, ST_MOVING, ST_DRY, 1e-3, 0.0, 1e-6, 0.0, c, 0.0, bs) == (a, a)  # fronts: standard KT
+    for fr_ in (0.05, 0.5):  # slow and fast pairs; u = Fr c, the other cell at half that Froude number
+        u = fr_ * c
+        am, ah = face_speeds(a, ST_MOVING, ST_MOVING, u, u / 2, u * u, u * u / 4, c, c, bs)
+        assert am == a and ah == pytest.approx(a * min(1.0, fr_ / bs), rel=1e-14)
+    just_below = face_speeds(a, ST_MOVING, ST_MOVING, 0.0, 0.0, (bs * c * (1 - 1e-12)) ** 2, 0.0, c, c, bs)[1]
+    assert just_below == pytest.approx(a, rel=1e-11)  # continuous at Fr = fr_slow
+    assert face_speeds(a, ST_MOVING, ST_MOVING, 0.0, 0.0, 1e-8, 1e-8, c, c, 0.0) == (a, a)  # rule off
+    s = KT2D(4, 4, 0.01, 0.01, zeta=SAND_TAKAGI2011.zeta, g=SAND_TAKAGI2011.g, nu=0.0, law="basal",
+             params=fr.friction_params(SAND_TAKAGI2011))
+    assert s.fr_slow == pytest.approx(SAND_TAKAGI2011.beta_star, rel=1e-15)  # the velocity-weakening range 0 < Fr < beta*
+    assert KT2D(4, 4, 0.01, 0.01, zeta=0.5, g=9.81, nu=0.0, law="none").fr_slow == 0.0

@@ -194,7 +194,7 @@ class KTRadial(_Base):
 
     def _fluxes(self, h):
         w = self.w
-        ktradial.face_fluxes(h, w["u"], w["c"], w["h15"], w["st"], self.theta, self.half_gc, self.nu, self.dr,
+        ktradial.face_fluxes(h, w["u"], w["c"], w["h15"], w["st"], self.fr_slow, self.theta, self.half_gc, self.nu, self.dr,
                              self.gate_fh, self.gate_fm, w["Fh"], w["Fm"])
         return self.rf[0] * float(w["Fh"][0]), self.rf[-1] * float(w["Fh"][-1])
 

@@ -347,7 +347,7 @@ class RollWaveSolver(KT1D):
     def _stage(self, h0, m0, phi0, phiR0, h, m, phi, phiR, a0, a1, dt, ho, mo, pho, phRo):
         """Fluxes of the stage state (h, m, phi, phiR), then the scalar and bulk updates."""
         w, ws = self.w, self.ws
-        _kt1d.face_fluxes(h, w["u"], w["c"], w["h15"], w["st"], self.theta, self.half_gc, self.nu, self.dx,
+        _kt1d.face_fluxes(h, w["u"], w["c"], w["h15"], w["st"], self.fr_slow, self.theta, self.half_gc, self.nu, self.dx,
                           w["Fh"], w["Fm"])
         Fh = w["Fh"]
         ks.scalar_fluxes(phi, Fh, self.theta, self.kind, self.A, ws["Fp"])

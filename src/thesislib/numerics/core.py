@@ -52,6 +52,16 @@ Moving/held faces
     and positivity-preserving: the moving cell's outflow is at most its upwind
     flux h u, and the held cell loses at most h |u_n|/2 per unit length.
     Faces next to dry cells (wet/dry fronts) keep the standard speed a.
+Slow faces
+    For the same reason, between two moving cells that are both slow
+    (Fr = |u|/c < fr_slow = beta*, the velocity-weakening intermediate regime
+    of the basal law, where no steady flow is stable) the mass diffusion is
+    scaled by max(Fr)/beta*: it tends continuously to the rule for static
+    faces as the flow stops and is the standard KT one from Fr = beta* up.
+    Without it, slowly slumping cells on the outer levee flanks found the same
+    spurious equilibrium between their downslope advection and a mass diffusion
+    at speed c (about 0.2 mm/s after the drainage on a 500 x 150 grid).  The
+    momentum diffusion keeps the speed a everywhere (stability).
 Friction (DESIGN.md; ch. 3 eqs 2.5-2.6)
     After the explicit part of a stage, q* = (m*, n*),
         q <- max(0, 1 - tau mu g cos(zeta) h / |q*|) q*,
@@ -144,11 +154,14 @@ def rest_flag(h, at_rest, h_dry):
 
 
 @nb.njit(inline="always", cache=True)
-def face_speeds(a, st0, st1, un0, un1):
+def face_speeds(a, st0, st1, un0, un1, q0, q1, c0, c1, fr_slow):
     """Numerical-diffusion speeds (momentum, mass) of a face (module doc, static faces).
 
     ``a``: the KT local speed; ``st0, st1``: rest flags of the two cells;
-    ``un0, un1``: their velocities normal to the face."""
+    ``un0, un1``: their velocities normal to the face; ``q0, q1``: their squared
+    speeds |u|^2 and ``c0, c1`` their wave speeds; ``fr_slow``: the Froude number
+    below which a flow is slow (beta* of the basal law; 0 switches the slow-face
+    rule off)."""
     if st0 != ST_MOVING and st1 != ST_MOVING:
         return a, 0.0  # two cells at rest (or dry): no mass diffusion
     if st0 == ST_HELD or st1 == ST_HELD:
@@ -156,6 +169,14 @@ def face_speeds(a, st0, st1, un0, un1):
         u0 = abs(un0)
         u1 = abs(un1)
         return a, (u0 if u0 > u1 else u1)
+    if st0 == ST_MOVING and st1 == ST_MOVING and fr_slow > 0.0:
+        b0 = fr_slow * c0
+        b1 = fr_slow * c1
+        if q0 < b0 * b0 and q1 < b1 * b1:
+            # two slow cells: mass diffusion scaled by max(Fr)/fr_slow
+            f0 = math.sqrt(q0) / c0
+            f1 = math.sqrt(q1) / c1
+            return a, a * ((f0 if f0 > f1 else f1) / fr_slow)
     return a, a
 
 

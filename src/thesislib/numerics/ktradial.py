@@ -65,7 +65,7 @@ def fill_ghosts(h, m, h_gate, m_gate):
 
 
 @nb.njit(**_opts)
-def face_fluxes(h, u, c, h15, st, theta, half_gc, nu, dr, gate_fh, gate_fm, Fh, Fm):
+def face_fluxes(h, u, c, h15, st, fr_slow, theta, half_gc, nu, dr, gate_fh, gate_fm, Fh, Fm):
     """Fluxes through the nr + 1 faces; face k lies between padded cells k + 1 and k + 2.
 
     Face 0 (the gate) gets the physical flux of the gate state (``gate_fh``,
@@ -90,7 +90,7 @@ def face_fluxes(h, u, c, h15, st, theta, half_gc, nu, dr, gate_fh, gate_fm, Fh, 
             aL = abs(u0) + c[i]
             aR = abs(u1) + c[i + 1]
             a = aL if aL > aR else aR
-            am, ah = face_speeds(a, st[i], st[i + 1], u0, u1)
+            am, ah = face_speeds(a, st[i], st[i + 1], u0, u1, u0 * u0, u1 * u1, c[i], c[i + 1], fr_slow)
             fh, fm, _fn = kt_flux(hL, uL, 0.0, hR, uR, 0.0, am, ah, half_gc)
         if visc:
             cf = nu * face_coef(h15[i], h15[i + 1])

@@ -84,6 +84,8 @@ class _Base:
         self.law_name = law
         self.law = LAWS[law]
         self.p = _params(law, params)
+        # slow-face rule of numerics.core.face_speeds: beta* of the basal law (off for the others)
+        self.fr_slow = float(self.p[6]) if self.law == LAWS["basal"] else 0.0
         self.theta = float(theta)
         self.cfl = float(cfl)
         self.h_dry = float(h_dry)
@@ -226,7 +228,7 @@ class KT2D(_Base):
 
     def _fluxes(self, h):
         w = self.w
-        (kt2d.face_fluxes if self._par() else kt2d.face_fluxes_serial)(h, w["u"], w["v"], w["c"], w["h15"], w["st"], self.theta, self.half_gc, self.nu,
+        (kt2d.face_fluxes if self._par() else kt2d.face_fluxes_serial)(h, w["u"], w["v"], w["c"], w["h15"], w["st"], self.fr_slow, self.theta, self.half_gc, self.nu,
                          self.dx, self.dy, w["FXh"], w["FXm"], w["FXn"], w["FYh"], w["FYm"], w["FYn"])
         FXh, FYh = w["FXh"], w["FYh"]
         return (float(np.sum(FXh[-1])) - float(np.sum(FXh[0]))) * self.dy + \
@@ -308,7 +310,7 @@ class KT1D(_Base):
 
     def _fluxes(self, h):
         w = self.w
-        kt1d.face_fluxes(h, w["u"], w["c"], w["h15"], w["st"], self.theta, self.half_gc, self.nu, self.dx,
+        kt1d.face_fluxes(h, w["u"], w["c"], w["h15"], w["st"], self.fr_slow, self.theta, self.half_gc, self.nu, self.dx,
                          w["Fh"], w["Fm"])
         return float(w["Fh"][-1]) - float(w["Fh"][0])
 
