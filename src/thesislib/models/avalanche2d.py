@@ -61,6 +61,7 @@ import numpy as np
 from .. import friction as fr
 from ..materials import PRESETS, SAND_TAKAGI2011, Material, deg
 from ..numerics import CFL_THESIS, H_DRY, KT2D, THETA_THESIS
+from .runio import RunLoop, atomic_savez, load_result
 
 FORMAT = "thesislib.avalanche2d/1"
 
@@ -246,12 +247,6 @@ def _probe_array(v, n):
     return np.array(v, dtype=np.float64).reshape(len(v), n, 3)
 
 
-def _atomic_savez(path: Path, **arrays) -> None:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp.npz")
-    np.savez_compressed(tmp, **arrays)
-    os.replace(tmp, path)
 
 
 def simulate_from_dict(d: dict, out, *, checkpoint=None, checkpoint_every: float = 600.0, restart=None,
@@ -309,7 +304,7 @@ def run(p: Avalanche2DParams, out: str | os.PathLike | None = None, *, checkpoin
     def write_checkpoint(path):
         e = np.zeros((0, p.nx, p.ny), dtype=out_dtype)
         h, hu, hv = solver.get_state()
-        _atomic_savez(
+        atomic_savez(
             Path(path), params=np.array(pj), h=h, hu=hu, hv=hv, k_out=np.array(k_out),
             solver=np.array(json.dumps(solver.state_dict())),
             h_out=np.array([f[0] for f in frames]) if frames else e,
@@ -320,15 +315,9 @@ def run(p: Avalanche2DParams, out: str | os.PathLike | None = None, *, checkpoin
         )
 
     events = _events(p)
-    bar = None
-    if progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=float(p.t_end), initial=solver.t, unit="s", desc=p.name or "avalanche2d",
-                   bar_format="{l_bar}{bar}| {n:.2f}/{total:.2f} s [{elapsed}<{remaining}]", mininterval=1.0)
-    wall0 = time.monotonic()
-    last_ck = wall0
-    steps_here = 0
+    loop = RunLoop(progress=progress, t_end=p.t_end, t0=solver.t, desc=p.name or "avalanche2d", checkpoint=checkpoint,
+                   checkpoint_every=checkpoint_every, stop_after_steps=stop_after_steps,
+                   write_checkpoint=write_checkpoint)
     while solver.t < p.t_end:
         nxt = float(events[np.searchsorted(events, solver.t, side="right")])
         qsrc = p.qm_at(solver.t) / p.material.rho
@@ -344,21 +333,9 @@ def run(p: Avalanche2DParams, out: str | os.PathLike | None = None, *, checkpoin
         while k_out < len(out_times) and out_times[k_out] <= solver.t:
             record()
             k_out += 1
-        if bar is not None:
-            bar.update(solver.t - t_before)
-        steps_here += 1
-        now = time.monotonic()
-        if checkpoint is not None and now - last_ck >= checkpoint_every:
-            write_checkpoint(checkpoint)
-            last_ck = now
-        if stop_after_steps is not None and steps_here >= stop_after_steps and solver.t < p.t_end:
-            if bar is not None:
-                bar.close()
-            if checkpoint is not None:
-                write_checkpoint(checkpoint)
+        if loop.after_step(solver.t - t_before, solver.t < p.t_end):
             return {"interrupted": True, "t": solver.t, "nsteps": solver.nsteps}
-    if bar is not None:
-        bar.close()
+    loop.close()
     x, y = p.grid()
     nt = len(frames)
     e = np.zeros((0, p.nx, p.ny), dtype=out_dtype)
@@ -372,7 +349,7 @@ def run(p: Avalanche2DParams, out: str | os.PathLike | None = None, *, checkpoin
         "dt_min": dt_min,  # over steps not shortened to land on an output/schedule time
         "dt_max": dt_max_seen,
         "threads": numba.get_num_threads(),
-        "wall_s_this_session": time.monotonic() - wall0,
+        "wall_s_this_session": loop.wall_s(),
         "initial_volume": v0,
         "final_volume": solver.volume(),
         "inflow_volume": solver.inflow_volume,
@@ -390,17 +367,12 @@ def run(p: Avalanche2DParams, out: str | os.PathLike | None = None, *, checkpoin
         "final_h": solver.get_state()[0], "final_hu": solver.get_state()[1], "final_hv": solver.get_state()[2],
     }
     if out is not None:
-        _atomic_savez(Path(out), **res)
+        atomic_savez(Path(out), **res)
     res["info"] = info
     return res
 
 
-def load(path) -> dict:
-    """Read a result file; ``info`` holds the parsed JSON parameter record."""
-    with np.load(path, allow_pickle=False) as z:
-        d = {k: z[k] for k in z.files}
-    d["info"] = json.loads(str(d.pop("params")))
-    return d
+load = load_result  # read a result file (``info``: the parsed parameter record)
 
 
 # ---------------------------------------------------------------------------

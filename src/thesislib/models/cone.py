@@ -78,7 +78,8 @@ from .. import friction as fr
 from ..materials import GLASS_CONE, PRESETS, Material, deg, rad
 from ..numerics import CFL_THESIS, H_DRY, THETA_THESIS
 from ..numerics import kt1d, ktradial
-from ..numerics.solver import _Base
+from ..numerics.solver import KT1D, _Base
+from .runio import RunLoop, atomic_savez, load_result
 
 FORMAT = "thesislib.cone/1"
 MIN_CELLS_PER_GATE_RADIUS = 10  # dr <= R_gate/10: the 1/r geometry at the gate is resolved
@@ -170,18 +171,8 @@ class KTRadial(_Base):
         """Volume inflow rate through the gate, 2 pi cos(zeta) R h_g u_g [m^3/s]."""
         return self.angle * self.r0 * self.gate_fh
 
-    def set_state(self, h, hu=None):
-        h = np.asarray(h, dtype=np.float64)
-        if h.shape != (self.nx,):
-            raise ValueError(f"h must have shape {(self.nx,)}, got {h.shape}")
-        if np.any(h < 0) or not np.all(np.isfinite(h)):
-            raise ValueError("h must be finite and >= 0 m")
-        hu = np.zeros_like(h) if hu is None else np.asarray(hu, dtype=np.float64)
-        self.h[2:-2] = h
-        self.m[2:-2] = np.where(h <= self.h_dry, 0.0, hu)
-
-    def get_state(self):
-        return self.h[2:-2].copy(), self.m[2:-2].copy()
+    set_state = KT1D.set_state  # same state layout as the 1-D solver
+    get_state = KT1D.get_state
 
     def volume(self) -> float:
         """2 pi cos(zeta) sum_i h_i r_i dr [m^3] (the annulus areas of the developed cone)."""
@@ -384,12 +375,6 @@ def make_solver(p: ConeParams) -> KTRadial:
                     gate=p.gate())
 
 
-def _atomic_savez(path: Path, **arrays) -> None:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp.npz")
-    np.savez_compressed(tmp, **arrays)
-    os.replace(tmp, path)
 
 
 def simulate_from_dict(d: dict, out, *, checkpoint=None, checkpoint_every: float = 600.0, restart=None,
@@ -443,7 +428,7 @@ def run(p: ConeParams, out: str | os.PathLike | None = None, *, checkpoint: str 
     def write_checkpoint(path):
         e = np.zeros((0, p.n_cells), dtype=out_dtype)
         h, hu = solver.get_state()
-        _atomic_savez(
+        atomic_savez(
             Path(path), params=np.array(pj), h=h, hu=hu, k_out=np.array(k_out),
             solver=np.array(json.dumps(solver.state_dict())),
             h_out=np.array([f[0] for f in frames]) if frames else e,
@@ -458,15 +443,9 @@ def run(p: ConeParams, out: str | os.PathLike | None = None, *, checkpoint: str 
             k_out += 1
     events = sorted({float(p.t_end), *(t for t in out_times if 0.0 < t < p.t_end)})
     t_stop = p.t_end if (p.stop_after_crit is None or not math.isfinite(t_crit)) else min(p.t_end, t_crit + p.stop_after_crit)
-    bar = None
-    if progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=float(p.t_end), initial=solver.t, unit="s", desc=p.name or "cone",
-                   bar_format="{l_bar}{bar}| {n:.2f}/{total:.2f} s [{elapsed}<{remaining}]", mininterval=1.0)
-    wall0 = time.monotonic()
-    last_ck = wall0
-    steps_here = 0
+    loop = RunLoop(progress=progress, t_end=p.t_end, t0=solver.t, desc=p.name or "cone", checkpoint=checkpoint,
+                   checkpoint_every=checkpoint_every, stop_after_steps=stop_after_steps,
+                   write_checkpoint=write_checkpoint)
     while solver.t < t_stop:
         nxt = min(float(events[int(np.searchsorted(events, solver.t, side="right"))]), t_stop)
         t_before = solver.t
@@ -485,21 +464,9 @@ def run(p: ConeParams, out: str | os.PathLike | None = None, *, checkpoint: str 
         while k_out < len(out_times) and out_times[k_out] <= solver.t:
             record()
             k_out += 1
-        if bar is not None:
-            bar.update(solver.t - t_before)
-        steps_here += 1
-        now = time.monotonic()
-        if checkpoint is not None and now - last_ck >= checkpoint_every:
-            write_checkpoint(checkpoint)
-            last_ck = now
-        if stop_after_steps is not None and steps_here >= stop_after_steps and solver.t < t_stop:
-            if bar is not None:
-                bar.close()
-            if checkpoint is not None:
-                write_checkpoint(checkpoint)
+        if loop.after_step(solver.t - t_before, solver.t < t_stop):
             return {"interrupted": True, "t": solver.t, "nsteps": solver.nsteps}
-    if bar is not None:
-        bar.close()
+    loop.close()
     h_gate, u_gate = p.gate()
     nt = len(frames)
     e = np.zeros((0, p.n_cells), dtype=out_dtype)
@@ -521,7 +488,7 @@ def run(p: ConeParams, out: str | os.PathLike | None = None, *, checkpoint: str 
         "binding": solver.binding,
         "dt_min": dt_min,
         "dt_max": dt_max_seen,
-        "wall_s_this_session": time.monotonic() - wall0,
+        "wall_s_this_session": loop.wall_s(),
         "final_volume": solver.volume(),
         "inflow_volume": solver.inflow_volume,
         "outflow_volume": solver.outflow_volume,
@@ -537,17 +504,12 @@ def run(p: ConeParams, out: str | os.PathLike | None = None, *, checkpoint: str 
         "params": json.dumps(info, sort_keys=True),
     }
     if out is not None:
-        _atomic_savez(Path(out), **res)
+        atomic_savez(Path(out), **res)
     res["info"] = info
     return res
 
 
-def load(path) -> dict:
-    """Read a result file; ``info`` holds the parsed JSON parameter record."""
-    with np.load(path, allow_pickle=False) as z:
-        d = {k: z[k] for k in z.files}
-    d["info"] = json.loads(str(d.pop("params")))
-    return d
+load = load_result  # read a result file (``info``: the parsed parameter record)
 
 
 def froude_profile(h, hu, material: Material, h_dry: float = H_DRY) -> np.ndarray:

@@ -71,6 +71,7 @@ from ..materials import bidisperse_mixture
 from ..numerics import CFL_THESIS, H_DRY, KT1D, THETA_THESIS
 from ..numerics import kt1d as _kt1d
 from ..numerics import kt1d_scalars as ks
+from .runio import RunLoop, atomic_savez, load_result
 
 FORMAT = "thesislib.rollwaves1d/1"
 NU_THESIS = 1e-3  # m^1.5/s, section 6
@@ -476,12 +477,6 @@ def _st_slice(p: RollWaves1DParams) -> slice:
     return slice(i0, i1, int(p.spacetime_stride))
 
 
-def _atomic_savez(path: Path, **arrays) -> None:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp.npz")
-    np.savez_compressed(tmp, **arrays)
-    os.replace(tmp, path)
 
 
 def simulate_from_dict(d: dict, out, *, checkpoint=None, checkpoint_every: float = 600.0, restart=None,
@@ -575,7 +570,7 @@ def run(p: RollWaves1DParams, out: str | os.PathLike | None = None, *, checkpoin
 
     def write_checkpoint(path):
         st = s.full_state()
-        _atomic_savez(
+        atomic_savez(
             Path(path), params=np.array(pj), solver=np.array(json.dumps(s.state_dict())),
             **{"s_" + k: v for k, v in st.items()},
             k_out=np.array(k_out), k_st=np.array(k_st),
@@ -587,15 +582,9 @@ def run(p: RollWaves1DParams, out: str | os.PathLike | None = None, *, checkpoin
         )
 
     events = _events(p)
-    bar = None
-    if progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=float(p.t_end), initial=s.t, unit="s", desc=p.name or "rollwaves1d",
-                   bar_format="{l_bar}{bar}| {n:.2f}/{total:.2f} s [{elapsed}<{remaining}]", mininterval=1.0)
-    wall0 = time.monotonic()
-    last_ck = wall0
-    steps_here = 0
+    loop = RunLoop(progress=progress, t_end=p.t_end, t0=s.t, desc=p.name or "rollwaves1d", checkpoint=checkpoint,
+                   checkpoint_every=checkpoint_every, stop_after_steps=stop_after_steps,
+                   write_checkpoint=write_checkpoint)
     while s.t < p.t_end:
         nxt = float(events[np.searchsorted(events, s.t, side="right")])
         t_before = s.t
@@ -612,21 +601,9 @@ def run(p: RollWaves1DParams, out: str | os.PathLike | None = None, *, checkpoin
                 row += [hh, mm / hh if hh > p.h_dry else 0.0, s.phi[i + 2], s.phiR[i + 2]]
             probe_v.append(tuple(row))
         record_events()
-        if bar is not None:
-            bar.update(s.t - t_before)
-        steps_here += 1
-        now = time.monotonic()
-        if checkpoint is not None and now - last_ck >= checkpoint_every:
-            write_checkpoint(checkpoint)
-            last_ck = now
-        if stop_after_steps is not None and steps_here >= stop_after_steps and s.t < p.t_end:
-            if bar is not None:
-                bar.close()
-            if checkpoint is not None:
-                write_checkpoint(checkpoint)
+        if loop.after_step(s.t - t_before, s.t < p.t_end):
             return {"interrupted": True, "t": s.t, "nsteps": s.nsteps}
-    if bar is not None:
-        bar.close()
+    loop.close()
     x = p.grid()
     fin = s.full_state()
     info = {
@@ -641,7 +618,7 @@ def run(p: RollWaves1DParams, out: str | os.PathLike | None = None, *, checkpoin
         "dt_min": dt_min,
         "dt_max": dt_max_seen,
         "threads": numba.get_num_threads(),
-        "wall_s_this_session": time.monotonic() - wall0,
+        "wall_s_this_session": loop.wall_s(),
         "initial_volumes": v0,
         "final_volumes": s.volumes(),
         "budget": dict(s.budget),
@@ -661,17 +638,12 @@ def run(p: RollWaves1DParams, out: str | os.PathLike | None = None, *, checkpoin
         "params": json.dumps(info, sort_keys=True),
     }
     if out is not None:
-        _atomic_savez(Path(out), **res)
+        atomic_savez(Path(out), **res)
     res["info"] = info
     return res
 
 
-def load(path) -> dict:
-    """Read a result file; ``info`` holds the parsed JSON parameter record."""
-    with np.load(path, allow_pickle=False) as z:
-        d = {k: z[k] for k in z.files}
-    d["info"] = json.loads(str(d.pop("params")))
-    return d
+load = load_result  # read a result file (``info``: the parsed parameter record)
 
 
 # ---------------------------------------------------------------------------

@@ -47,7 +47,8 @@ import math
 import numba as nb
 import numpy as np
 
-from .core import face_coef, face_speeds, friction_factor, kt_flux, limited_slope
+from . import kt1d
+from .core import face_coef, friction_factor
 
 G = 2
 _opts = dict(cache=True, error_model="numpy", boundscheck=False)
@@ -68,35 +69,16 @@ def fill_ghosts(h, m, h_gate, m_gate):
 def face_fluxes(h, u, c, h15, st, fr_slow, theta, half_gc, nu, dr, gate_fh, gate_fm, Fh, Fm):
     """Fluxes through the nr + 1 faces; face k lies between padded cells k + 1 and k + 2.
 
-    Face 0 (the gate) gets the physical flux of the gate state (``gate_fh``,
-    ``gate_fm``) plus the viscous flux; the others the KT flux."""
-    NX = h.shape[0]
-    nx = NX - 2 * G
-    visc = nu > 0.0
-    idr = 1.0 / dr
-    for i in range(1, nx + 2):
-        h0 = h[i]
-        h1 = h[i + 1]
-        u0 = u[i]
-        u1 = u[i + 1]
-        if i == 1:
-            fh = gate_fh
-            fm = gate_fm
-        else:
-            hL = h0 + 0.5 * limited_slope(h[i - 1], h0, h1, theta)
-            uL = u0 + 0.5 * limited_slope(u[i - 1], u0, u1, theta)
-            hR = h1 - 0.5 * limited_slope(h0, h1, h[i + 2], theta)
-            uR = u1 - 0.5 * limited_slope(u0, u1, u[i + 2], theta)
-            aL = abs(u0) + c[i]
-            aR = abs(u1) + c[i + 1]
-            a = aL if aL > aR else aR
-            am, ah = face_speeds(a, st[i], st[i + 1], u0, u1, u0 * u0, u1 * u1, c[i], c[i + 1], fr_slow)
-            fh, fm, _fn = kt_flux(hL, uL, 0.0, hR, uR, 0.0, am, ah, half_gc)
-        if visc:
-            cf = nu * face_coef(h15[i], h15[i + 1])
-            fm -= cf * ((u1 - u0) * idr)
-        Fh[i - 1] = fh
-        Fm[i - 1] = fm
+    The KT fluxes of :func:`.kt1d.face_fluxes` (the radial factors enter in
+    :func:`update`), except at face 0 (the gate), which carries the physical flux
+    of the gate state (``gate_fh``, ``gate_fm``) plus the viscous flux."""
+    kt1d.face_fluxes(h, u, c, h15, st, fr_slow, theta, half_gc, nu, dr, Fh, Fm)
+    fm = gate_fm
+    if nu > 0.0:
+        cf = nu * face_coef(h15[1], h15[2])
+        fm -= cf * ((u[2] - u[1]) * (1.0 / dr))
+    Fh[0] = gate_fh
+    Fm[0] = fm
 
 
 @nb.njit(**_opts)
