@@ -33,27 +33,13 @@ import numpy as np
 
 from . import kt1d, kt2d
 from .core import CFL_THESIS, H_DRY, LAWS, THETA_THESIS
+from .options import check_options
 
 # below this many cells the serial variants of the 2-D kernels are used (same results):
 # on small grids the start-up of the thread pool costs more than the work
 PARALLEL_MIN_CELLS = 20_000
 
 REASONS = ("cfl", "viscous", "inflow", "cap", "event")
-
-
-def _check(cfl, theta, h_dry, nu, law, dt_max):
-    if not (0.0 < cfl <= 0.5) or not math.isfinite(cfl):
-        raise ValueError(f"cfl must lie in (0, 0.5] (positivity of the KT scheme with SSP-RK2), got {cfl!r}")
-    if not (1.0 <= theta <= 2.0):
-        raise ValueError(f"theta (generalised minmod) must lie in [1, 2], got {theta!r}")
-    if not (h_dry > 0.0) or not math.isfinite(h_dry):
-        raise ValueError(f"h_dry (wet/dry threshold) must be > 0 m, got {h_dry!r}")
-    if not (nu >= 0.0) or not math.isfinite(nu):
-        raise ValueError(f"nu (viscosity coefficient) must be >= 0 m^1.5/s (valid range [0, inf)), got {nu!r}")
-    if law not in LAWS:
-        raise ValueError(f"friction law must be one of {sorted(LAWS)}, got {law!r}")
-    if dt_max is not None and not (dt_max > 0.0):
-        raise ValueError(f"dt_max must be > 0 s or None, got {dt_max!r}")
 
 
 def _params(law, params):
@@ -73,7 +59,7 @@ def _params(law, params):
 
 class _Base:
     def _init_common(self, g, zeta, nu, law, params, theta, cfl, h_dry, dt_max):
-        _check(cfl, theta, h_dry, nu, law, dt_max)
+        check_options(cfl=cfl, theta=theta, h_dry=h_dry, nu=nu, law=law, dt_max=dt_max)
         self.g = float(g)
         self.zeta = float(zeta)
         self.gc = self.g * math.cos(self.zeta)
