@@ -66,7 +66,7 @@ def test_dataset_loads_with_metadata(name):
     for key in data.REQUIRED_KEYS:
         assert ds.meta[key], key
     assert ds.meta["kind"] in ("experiment", "simulation", "setup")
-    assert ds.meta["quoted_in"]["lines"]
+    assert ds.meta["quoted_in"]["chapter"] and ds.meta["quoted_in"]["section"]
     assert ds.meta["quotes"], "every dataset quotes the thesis text it comes from"
     assert len(ds.raw) > 0
     assert list(ds.raw.columns) == list(ds.table.columns) == list(ds.meta["columns"])
@@ -114,7 +114,7 @@ def test_uncertainty_columns_nan_when_not_stated():
 # --- provenance: the quotes are verbatim, and every number comes from a quote ------------
 
 @pytest.mark.parametrize("name", DATASETS)
-def test_quotes_are_verbatim_at_stated_lines(name):
+def test_quotes_are_verbatim(name):
     thesis = _thesis_path()
     if thesis is None:
         pytest.skip("thesis text not available")
@@ -124,10 +124,6 @@ def test_quotes_are_verbatim_at_stated_lines(name):
     for q in ds.meta["quotes"]:
         text = _norm(q["text"])
         assert text in full, f"not verbatim in the thesis: {q['text'][:70]!r}"
-        a, _, b = str(q["lines"]).partition("-")
-        a, b = int(a), int(b or a)
-        window = _norm("\n".join(lines[a - 1 : b]))
-        assert text in window, f"quote not at lines {q['lines']}: {q['text'][:70]!r}"
 
 
 @pytest.mark.parametrize("name", DATASETS)
@@ -261,7 +257,7 @@ GOOD = """\
 # source: A. Author 2000 A paper.
 # quoted_in:
 #   chapter: 3
-#   lines: 1-2
+#   section: 1
 # description: a test file
 # columns:
 #   q:

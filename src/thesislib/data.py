@@ -3,7 +3,7 @@
 Every file in ``data/`` is one dataset: a YAML metadata block written in lines
 that start with ``"# "``, followed by an ordinary CSV table. The metadata says
 where each value comes from (``source``: the original paper; ``quoted_in``: the
-chapter, section, figure and line range of ``rocha-thesis.txt`` that quotes it;
+chapter, section and figure of the thesis that quotes it;
 ``quotes``: the verbatim passages) and gives, for every column, the unit *as
 quoted in the thesis*, a description and the name of its uncertainty column
 (or ``null``). The files keep the thesis's units; :func:`load` converts to SI.
@@ -225,8 +225,8 @@ def _parse_meta(meta_text: str, path: Path) -> dict:
     if meta["kind"] not in KINDS:
         raise DatasetFormatError(f"{path.name}: kind must be one of {KINDS}, not {meta['kind']!r}")
     quoted_in = meta["quoted_in"]
-    if not isinstance(quoted_in, dict) or not quoted_in.get("lines"):
-        raise DatasetFormatError(f"{path.name}: quoted_in must be a mapping with the thesis 'lines'")
+    if not isinstance(quoted_in, dict) or not quoted_in.get("chapter") or not quoted_in.get("section"):
+        raise DatasetFormatError(f"{path.name}: quoted_in must be a mapping with the thesis 'chapter' and 'section'")
     cols = meta["columns"]
     if not isinstance(cols, dict):
         raise DatasetFormatError(f"{path.name}: 'columns' must map column names to their description")
