@@ -162,7 +162,7 @@ def test_same_flux_family():
     w = fam.wave(2)
     assert w.mean_flux == pytest.approx(q0, rel=1e-10)
     f = w.frequency
-    w2 = rw.wave_at_frequency(M5, 2e-3, f, h_star_end=fam.h_star_max)
+    w2 = rw.wave_at_frequency(M5, 2e-3, f, h_star_end=fam.h_star_end)
     assert w2.h_star == pytest.approx(w.h_star, rel=1e-9)
 
 

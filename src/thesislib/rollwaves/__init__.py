@@ -4,7 +4,8 @@
 - :mod:`.families`: waves with the mean flux of a steady uniform inflow (4.23)-(4.27);
 - :mod:`.concentration`: concentration travelling waves and their three regimes (5.1)-(5.23);
 - :mod:`.phase_diagram`: classes over perturbation frequency and shear A (figure 11);
-- :mod:`.viscous`: viscous travelling waves as a boundary-value problem (A 1)-(A 10).
+- :mod:`.viscous`: viscous travelling waves as a boundary-value problem (A 1)-(A 10);
+- :mod:`.checks`: the input validation shared by all of them (ValueError naming the parameter and range).
 """
 
 from .bulk import (
@@ -51,6 +52,7 @@ from .concentration import (
 from .families import (
     DEFAULT_MAX_WAVELENGTH,
     WaveFamily,
+    h_star_at_wavelength,
     h_star_max,
     inflow_flux,
     same_flux_family,
@@ -66,3 +68,15 @@ except ImportError:  # pragma: no cover
     pass
 
 from . import bench as _bench  # noqa: F401,E402  (registers the benchmarks)
+
+__all__ = [
+    "CriticalState", "InviscidWave", "critical_slope", "critical_state", "dh_dxi_friction", "dh_dxi_thesis",
+    "froude_star", "h_max", "h_min", "h_star_min", "inviscid_wave", "jump_peak", "jump_trough", "mean_flux",
+    "q_max", "q_min", "velocity", "CONTINUOUS", "CONTINUOUS_ROOT2", "FULL_SHOCK", "KINDS", "PARTIAL_SHOCK",
+    "ConcentrationSolution", "Q2_star", "bifurcation_thickness", "concentration_roots", "continuous_solution",
+    "discriminant", "flux_matched_solution", "flux_thresholds", "full_shock_solution", "inflow_small_flux",
+    "partial_shock_solution", "regime", "root2_solution", "shear_at_bifurcation", "solution_class",
+    "DEFAULT_MAX_WAVELENGTH", "WaveFamily", "h_star_at_wavelength", "h_star_max", "inflow_flux",
+    "same_flux_family", "trough_for_flux", "wave_at_frequency", "wave_at_wavelength", "CLASSES", "NO_WAVE",
+    "PhaseDiagram", "phase_diagram", "ViscousWave", "viscous_continuation", "viscous_wave",
+]

@@ -63,6 +63,7 @@ import numpy as np
 
 from ..friction import mu_dynamic_k
 from ..materials import Material
+from .checks import check_count, check_thickness
 
 # Gauss-Legendre rule used in every sub-interval
 GL_ORDER = 8
@@ -95,8 +96,12 @@ def h_star_min(material: Material) -> float:
 
 
 def froude_star(material: Material, h_star) -> np.ndarray | float:
-    """Critical Froude number Fr* = beta h*/(L gamma) (4.12)."""
-    return material.beta * np.asarray(h_star, dtype=float) / (material.L * material.gamma)
+    """Critical Froude number Fr* = beta h*/(L gamma) (4.12); h* (scalar or array) finite and > 0 [m].
+
+    It is also the Froude number of the steady uniform flow of thickness h* in the flow rule, so
+    Fr0 = froude_star(material, h0) is the inflow's."""
+    _check_material(material)
+    return material.beta * check_thickness(h_star, "h*") / (material.L * material.gamma)
 
 
 def check_h_star(material: Material, h_star: float) -> float:
@@ -104,9 +109,10 @@ def check_h_star(material: Material, h_star: float) -> float:
     h_star = float(h_star)
     hmin = h_star_min(material)
     if not (np.isfinite(h_star) and h_star > hmin):
+        fr = material.beta * h_star / (material.L * material.gamma)
         raise ValueError(
             f"critical thickness h* = {h_star * 1e3:.6g} mm is not above h*_min = 2 L gamma/(3 beta) = "
-            f"{hmin * 1e3:.6g} mm for {material.name!r}: Fr* = {float(froude_star(material, h_star)):.4g} <= 2/3, "
+            f"{hmin * 1e3:.6g} mm for {material.name!r}: Fr* = {fr:.4g} <= 2/3, "
             f"the uniform flow is stable and there are no roll waves (valid range h* > {hmin * 1e3:.6g} mm)"
         )
     return h_star
@@ -157,14 +163,18 @@ def _t_min_k(a):
 
 
 def jump_peak(h_plus, h_star):
-    """Peak (backward) thickness h- from the trough h+ through the shock (4.9), with Q1^2/(g cos zeta) = h*^3."""
-    hp = np.asarray(h_plus, dtype=float)
+    """Peak (backward) thickness h- from the trough h+ through the shock (4.9), with Q1^2/(g cos zeta) = h*^3.
+
+    h+ (scalar or array) and h* must be finite and > 0 [m]."""
+    hp = check_thickness(h_plus, "h+")
+    check_thickness(h_star, "h*")  # validate only: h_star**3 keeps its type (float or array)
     return 0.5 * (-hp + np.sqrt(hp * hp + 8.0 * h_star**3 / hp))
 
 
 def jump_trough(h_minus, h_star):
-    """Trough (forward) thickness h+ from the peak h- through the shock (4.8)."""
-    hm = np.asarray(h_minus, dtype=float)
+    """Trough (forward) thickness h+ from the peak h- through the shock (4.8); h-, h* finite and > 0 [m]."""
+    hm = check_thickness(h_minus, "h-")
+    check_thickness(h_star, "h*")  # validate only: h_star**3 keeps its type (float or array)
     return 0.5 * (-hm + np.sqrt(hm * hm + 8.0 * h_star**3 / hm))
 
 
@@ -207,9 +217,9 @@ def h_max(material: Material, h_star: float) -> float:
 
 
 def velocity(material: Material, h_star: float, h):
-    """Depth-averaged velocity u(h) = u* (1 + 1/Fr* - h*/(Fr* h)) along a wave (4.16) [m/s]."""
+    """Depth-averaged velocity u(h) = u* (1 + 1/Fr* - h*/(Fr* h)) along a wave (4.16) [m/s]; h finite, > 0 [m]."""
     cs = critical_state(material, h_star)
-    h = np.asarray(h, dtype=float)
+    h = check_thickness(h, "h")
     return cs.u_star * (1.0 + 1.0 / cs.Fr_star - h_star / (cs.Fr_star * h))
 
 
@@ -219,9 +229,9 @@ def critical_slope(material: Material, h_star: float) -> float:
 
 
 def dh_dxi_thesis(material: Material, h_star: float, h):
-    """The ODE (4.17)-(4.19) as written in the thesis; at h = h* exactly, (4.20)."""
+    """The ODE (4.17)-(4.19) as written in the thesis; at h = h* exactly, (4.20); h finite, > 0 [m]."""
     cs = critical_state(material, h_star)
-    h = np.asarray(h, dtype=float)
+    h = check_thickness(h, "h")
     s = h / h_star
     a = 1.0 / cs.Fr_star
     f1 = s**2.5 - (1.0 + a) * s + a
@@ -233,15 +243,18 @@ def dh_dxi_thesis(material: Material, h_star: float, h):
 
 def dh_dxi_friction(material: Material, h_star: float, h):
     """The ODE (4.4) evaluated from first principles: u from (4.3), Fr from (3.13),
-    mu_b from :func:`thesislib.friction.mu_dynamic_k`.  Singular (0/0) at h = h*."""
+    mu_b from :func:`thesislib.friction.mu_dynamic_k`; h finite and > 0 [m].  At h = h* exactly,
+    where (4.4) is 0/0, the limit (4.20)."""
     cs = critical_state(material, h_star)
     m = material
-    h = np.atleast_1d(np.asarray(h, dtype=float))
+    h = np.atleast_1d(check_thickness(h, "h"))
     u = cs.speed - cs.Q1 / h
     gc = m.g * math.cos(m.zeta)
     Fr = u / np.sqrt(gc * h)
     mu = np.array([mu_dynamic_k(hi, fi, m.mu1, m.mu2, m.beta, m.L, 0.0) for hi, fi in zip(h, Fr)])
-    return gc * h**3 * (m.tan_zeta - mu) / (gc * h**3 - cs.Q1**2)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        out = gc * h**3 * (m.tan_zeta - mu) / (gc * h**3 - cs.Q1**2)
+    return np.where(h == h_star, cs.slope_critical, out)
 
 
 # ---------------------------------------------------------------------------
@@ -419,7 +432,10 @@ class InviscidWave:
         y0 = math.log(self.eps_plus)
         for i, hi in enumerate(np.minimum(h, self.h_minus)):
             y1 = self._y(hi)
-            out[i] = 0.0 if hi <= self.h_plus else _moments_k(y0, y1, *_kargs(self.state), _nsub(y0, y1, self.nsub), _GL_X, _GL_W)[0]
+            if hi <= self.h_plus:
+                out[i] = 0.0
+            else:
+                out[i] = _moments_k(y0, y1, *_kargs(self.state), _nsub(y0, y1, self.nsub), _GL_X, _GL_W)[0]
         return out if out.size > 1 else out[0]
 
     def quadrature(self, h_lo: float | None = None, h_hi: float | None = None, nsub: int | None = None):
@@ -447,8 +463,8 @@ class InviscidWave:
 
 
 def _build_wave(material: Material, cs: CriticalState, eps_plus: float, n: int, nsub: int) -> InviscidWave:
-    if int(n) < 2:
-        raise ValueError(f"n (profile points) must be >= 2, got {n!r}")
+    n = check_count(n, "n (profile points)", 2)
+    nsub = check_count(nsub, "nsub (quadrature sub-intervals)", 1)
     h_plus = cs.h_min + eps_plus
     hm = float(jump_peak(h_plus, cs.h_star))
     lam, hbar, q = wave_moments_eps(cs, eps_plus, nsub)
@@ -461,7 +477,8 @@ def _build_wave(material: Material, cs: CriticalState, eps_plus: float, n: int, 
     return InviscidWave(material, cs, h_plus, hm, eps_plus, lam, hbar, q, xi, hgrid, u, nsub)
 
 
-def inviscid_wave(material: Material, h_star: float, h_plus: float, n: int = 400, nsub: int = DEFAULT_SUBINTERVALS) -> InviscidWave:
+def inviscid_wave(material: Material, h_star: float, h_plus: float, n: int = 400,
+                  nsub: int = DEFAULT_SUBINTERVALS) -> InviscidWave:
     """The inviscid roll wave with critical thickness ``h_star`` and trough ``h_plus`` [m].
 
     The peak h- follows from the jump condition (4.9); the smooth part from
@@ -478,6 +495,7 @@ def inviscid_wave(material: Material, h_star: float, h_plus: float, n: int = 400
 def mean_flux(material: Material, h_star: float, h_plus: float, nsub: int = DEFAULT_SUBINTERVALS) -> float:
     """Mean flux q(h*, h+) over one wavelength (4.24) [m^2/s]."""
     cs = critical_state(material, h_star)
+    nsub = check_count(nsub, "nsub (quadrature sub-intervals)", 1)
     return wave_moments(cs, check_h_plus(cs, h_plus), nsub)[2]
 
 

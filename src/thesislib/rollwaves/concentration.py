@@ -46,27 +46,13 @@ import numpy as np
 from scipy.optimize import brentq
 
 from .bulk import CriticalState, InviscidWave
+from .checks import check_nonnegative, check_phi, check_shear, check_thickness
 
 CONTINUOUS = "continuous"
 FULL_SHOCK = "full internal shock"
 PARTIAL_SHOCK = "partial internal shock"
 CONTINUOUS_ROOT2 = "continuous (second root)"
 KINDS = (CONTINUOUS, FULL_SHOCK, PARTIAL_SHOCK, CONTINUOUS_ROOT2)
-
-
-def check_shear(A: float) -> float:
-    """A must lie in [0, 1] (3.5)."""
-    A = float(A)
-    if not (np.isfinite(A) and 0.0 <= A <= 1.0):
-        raise ValueError(f"shear parameter A must lie in [0, 1] (3.5), got {A!r}")
-    return A
-
-
-def check_phi(phi0: float, name: str = "phi0") -> float:
-    phi0 = float(phi0)
-    if not (np.isfinite(phi0) and 0.0 <= phi0 <= 1.0):
-        raise ValueError(f"{name} (small-particle concentration) must lie in [0, 1], got {phi0!r}")
-    return phi0
 
 
 def G_quadratic(phi, A):
@@ -80,8 +66,13 @@ def _P(wave: InviscidWave, A: float, h):
 
 
 def concentration_roots(wave: InviscidWave, A: float, Q2: float, h):
-    """(phi(1), phi(2)) at thicknesses h of the wave, (5.3)-(5.4); NaN where D < 0."""
+    """(phi(1), phi(2)) at thicknesses h of the wave, (5.3)-(5.4); NaN where D < 0 (no real root).
+
+    A in [0, 1], Q2 finite and >= 0 [m^2/s], h finite and > 0 [m].  For Q2 <= Q1 and h on the
+    wave (u > 0), D >= (P - Q1)^2 >= 0 and both roots are real."""
     A = check_shear(A)
+    Q2 = check_nonnegative(Q2, "Q2 (small-particle flux relative to the wave, 5.2)", "m^2/s")
+    h = check_thickness(h, "h")
     P = _P(wave, A, h)
     Q1 = wave.Q1
     D = (P + Q1) ** 2 - 4.0 * P * Q2
@@ -95,8 +86,9 @@ def concentration_roots(wave: InviscidWave, A: float, Q2: float, h):
 
 
 def discriminant(wave: InviscidWave, A: float, Q2: float, h):
-    """D(h) (5.5)."""
-    P = _P(wave, check_shear(A), h)
+    """D(h) (5.5); A in [0, 1], Q2 finite and >= 0 [m^2/s], h finite and > 0 [m]."""
+    Q2 = check_nonnegative(Q2, "Q2 (small-particle flux relative to the wave, 5.2)", "m^2/s")
+    P = _P(wave, check_shear(A), check_thickness(h, "h"))
     return (P + wave.Q1) ** 2 - 4.0 * P * Q2
 
 
@@ -110,8 +102,17 @@ def bifurcation_thickness(state: CriticalState | InviscidWave, A: float) -> floa
 
 
 def shear_at_bifurcation(state: CriticalState | InviscidWave, h: float) -> float:
-    """The A for which h_b = h (inverse of 5.14): A = h*/(h (1 + Fr*) - h*)."""
+    """The A for which h_b = h (inverse of 5.14): A = h*/(h (1 + Fr*) - h*).
+
+    A lies in (0, 1] (3.5) only for h >= 2 h*/(1 + Fr*), the bifurcation thickness of A = 1."""
     cs = state.state if isinstance(state, InviscidWave) else state
+    h = float(h)
+    h1 = 2.0 * cs.h_star / (1.0 + cs.Fr_star)
+    if not (math.isfinite(h) and h >= h1):
+        raise ValueError(
+            f"thickness h must lie in [2 h*/(1 + Fr*), inf) = [{h1 * 1e3:.6g} mm, inf) (finite) for the shear at "
+            f"bifurcation to lie in (0, 1], got {h!r} m"
+        )
     return cs.h_star / (h * (1.0 + cs.Fr_star) - cs.h_star)
 
 
@@ -135,7 +136,8 @@ def Q2_star(wave: InviscidWave, A: float) -> float:
 
 
 def inflow_small_flux(q0: float, phi0: float, A: float) -> float:
-    """q0S = h0 u0 phi0 - h0 u0 G(phi0) (section 5.4) [m^2/s]."""
+    """q0S = h0 u0 phi0 - h0 u0 G(phi0) (section 5.4) [m^2/s]; q0 finite and >= 0 [m^2/s]."""
+    q0 = check_nonnegative(q0, "q0 (inflow flux)", "m^2/s")
     phi0 = check_phi(phi0)
     A = check_shear(A)
     return q0 * (phi0 - A * phi0 * (1.0 - phi0))
@@ -217,9 +219,9 @@ def _int_h_phi(wave, A, Q2, branch, h_lo, h_hi):
 def small_flux(wave, A, Q2, behind, ahead, h_shock) -> float:
     """q^S = u_w <h phi> - Q2 of a (possibly shocked) solution (5.23)."""
     hs = min(max(h_shock, wave.h_plus), wave.h_minus)
-    I = _int_h_phi(wave, A, Q2, behind, None, hs) if hs > wave.h_plus else 0.0
-    I += _int_h_phi(wave, A, Q2, ahead, hs, None) if hs < wave.h_minus else 0.0
-    return wave.speed * I / wave.wavelength - Q2
+    i_hphi = _int_h_phi(wave, A, Q2, behind, None, hs) if hs > wave.h_plus else 0.0
+    i_hphi += _int_h_phi(wave, A, Q2, ahead, hs, None) if hs < wave.h_minus else 0.0
+    return wave.speed * i_hphi / wave.wavelength - Q2
 
 
 def continuous_solution(wave: InviscidWave, A: float, Q2: float) -> ConcentrationSolution:
@@ -255,7 +257,8 @@ def full_shock_solution(wave: InviscidWave, A: float, h_shock: float) -> Concent
 
 
 def partial_shock_solution(wave: InviscidWave, A: float, h_shock: float) -> ConcentrationSolution:
-    """Partial internal shock (5.22) at thickness h_shock in [h+, h-] (case 3): phi(2) behind, phi(1) ahead, Q2 = Q2*."""
+    """Partial internal shock (5.22) at thickness h_shock in [h+, h-] (case 3): phi(2) behind, phi(1) ahead,
+    Q2 = Q2*."""
     A = check_shear(A)
     if regime(wave, A) != 3:
         raise ValueError("partial internal shock solutions exist only in case 3 (h > h_b on the whole wave)")
@@ -284,7 +287,7 @@ def flux_thresholds(wave: InviscidWave, A: float) -> dict:
 
 def solution_class(wave: InviscidWave, A: float, phi0: float, q0: float | None = None) -> str:
     """Kind of the solution with the inflow small-particle flux (without constructing it)."""
-    q0 = wave.mean_flux if q0 is None else float(q0)
+    q0 = wave.mean_flux if q0 is None else check_nonnegative(q0, "q0 (inflow flux)", "m^2/s")
     qS = inflow_small_flux(q0, phi0, A)
     th = flux_thresholds(wave, A)
     if qS <= th["continuous_max"]:
@@ -303,10 +306,12 @@ def flux_matched_solution(wave: InviscidWave, A: float, phi0: float, q0: float |
     member of :func:`thesislib.rollwaves.same_flux_family`)."""
     A = check_shear(A)
     phi0 = check_phi(phi0)
-    q0 = wave.mean_flux if q0 is None else float(q0)
+    q0 = wave.mean_flux if q0 is None else check_nonnegative(q0, "q0 (inflow flux)", "m^2/s")
     qS = inflow_small_flux(q0, phi0, A)
     if not (0.0 <= qS <= wave.mean_flux * (1 + 1e-12)):
-        raise ValueError(f"inflow small-particle flux {qS:.6g} m^2/s exceeds the wave's mean flux {wave.mean_flux:.6g} m^2/s")
+        raise ValueError(
+            f"inflow small-particle flux {qS:.6g} m^2/s exceeds the wave's mean flux {wave.mean_flux:.6g} m^2/s"
+        )
     kind = solution_class(wave, A, phi0, q0)
     r = regime(wave, A)
     tol = dict(xtol=1e-16, rtol=1e-13)

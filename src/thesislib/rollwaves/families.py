@@ -14,19 +14,48 @@ increases with h*; the waves with q = q0 therefore have
 
 and, for each h* in that range, one trough h+ found by root finding.
 
-Where the reproduction departs from the thesis: the limit (4.26) is
-q_min(h*) = h_min u(h_min) (:func:`thesislib.rollwaves.bulk.q_min`), because
-the wavelength diverges like log(1/(h+ - h_min)) while the rest of the profile
-keeps a finite length.  For the chapter 5 mixtures q_min(h*) stays bounded
-(it tends to about 0.4 q0 for h0 = 2 mm, phi0 = 0.5) while q0 is fixed, so
-q_min(h*) < q0 for every h* > h0: mathematically h*_max is infinite and the
-family goes on to ever longer waves, approaching h_min ever more closely (at
-h* = 3.5 mm the trough is 1e-6 (h* - h_min) above h_min for a 1.9 m wave).  The
-thesis's finite h*_max must come from evaluating q_min at some small but finite
-h+ - h_min, which it does not state.  Here the family is cut where its
-wavelength reaches ``max_wavelength`` (default: the 3.3 m chute of the
-experiments, ch5_chute_setup), which also sets the minimum frequency of
-figure 11.  The root in h+ is sought in z = log((h+ - h_min)/(h* - h_min)).
+The exact bound h*_max (:func:`h_star_max`).  The limit (4.26) is
+q_min(h*) = h_min u(h_min) = u_w h_min - Q1 (:func:`thesislib.rollwaves.bulk.q_min`):
+as h+ -> h_min the wavelength diverges like log(1/(h+ - h_min)) while the rest
+of the profile keeps a finite length, so the mean (4.24) tends to the flux at
+h_min (slowly: q - q_min is proportional to 1/wavelength).  Since h_min is the
+second root of f1 (4.18), s = h_min/h* satisfies s (1 + 1/Fr*) - 1/Fr* = s^(5/2),
+hence
+
+    q_min(h*) = h* u* (s (1 + 1/Fr*) - 1/Fr*) = beta sqrt(g cos zeta)/(L gamma) h_min^(5/2),
+
+the flux (4.23) of the steady uniform flow of thickness h_min: the velocity
+(4.16) at h_min satisfies the flow rule (there dh/dxi has its pole, mu_b =
+tan zeta).  (4.27)'s q_min(h*_max) = q0 is therefore h_min(h*_max) = h0.
+With t = sqrt(h_min/h*) the root of t^4 + t^3 + t^2 = (t + 1)/Fr* (the cancelled
+form of f1, :mod:`.bulk`) and h_c = L gamma/beta (the flow-rule thickness with
+Fr = 1),
+
+    h_min/h_c = (1 + t)/(1 + t + t^2),   1/Fr* = t^2 (1 + t + t^2)/(1 + t),
+
+so h_min rises monotonically from h*_min = 2 h_c/3 (t = 1, Fr* = 2/3) to h_c
+(t -> 0, Fr* -> inf) as h* grows.  h_min(h*) = h0 thus has a solution only when
+the inflow's Froude number in the flow rule, Fr0 = beta h0/(L gamma) = h0/h_c,
+lies in (2/3, 1); then (1 + t)/(1 + t + t^2) = Fr0 is the quadratic
+Fr0 t^2 - (1 - Fr0) t - (1 - Fr0) = 0 and
+
+    t = ((1 - Fr0) + sqrt((1 - Fr0)(1 + 3 Fr0)))/(2 Fr0),   h*_max = h0/t^2.
+
+For Fr0 >= 1, q_min(h*) < q0 for every h* > h0 and h*_max is infinite.  At
+h0 = 2 mm, Fr0 < 1 for phi0 below about 0.278 (phi0 = 0.2: Fr0 = 0.882,
+h*_max = 10.42 mm) but not for the 40/60 (Fr0 = 1.22), 50/50 (1.45) and
+80/20 (2.59) mixtures.
+
+The chute-length cut (a choice of this repository, :func:`h_star_at_wavelength`).
+Towards h*_max (finite or not) the trough approaches h_min and the
+wavelength grows without bound (at h0 = 2 mm, phi0 = 0.5, h* = 3.5 mm, the
+trough is 1e-6 (h* - h_min) above h_min for a 1.9 m wave).  The thesis does
+not state where its families end; here a family ends at the smaller of h*_max
+and the h* whose wavelength reaches ``max_wavelength`` (default: the 3.3 m
+chute of the experiments, ch5_chute_setup), which also sets the minimum
+frequency of figure 11.  Because the wavelength diverges at h*_max, a finite
+``max_wavelength`` always gives the smaller of the two.  The root in h+ is
+sought in z = log((h+ - h_min)/(h* - h_min)).
 """
 
 from __future__ import annotations
@@ -45,9 +74,11 @@ from .bulk import (
     InviscidWave,
     _build_wave,
     critical_state,
+    froude_star,
     h_star_min,
     wave_moments_eps,
 )
+from .checks import check_count, check_positive
 
 Z_FLOOR = math.log(1e-300)
 
@@ -68,42 +99,74 @@ def inflow_flux(material: Material, h0: float) -> float:
 DEFAULT_MAX_WAVELENGTH = 3.3  # m, the length of the experimental chute (data/ch5_chute_setup.csv)
 
 
+def h_star_max(material: Material, h0: float) -> float:
+    """Exact upper bound h*_max of the critical thickness of the inflow-h0 family, q_min(h*_max) = q0 (4.27) [m].
+
+    q_min(h*) is the flux of the steady uniform flow of thickness h_min(h*), so h*_max solves
+    h_min(h*_max) = h0: with Fr0 = beta h0/(L gamma) and t = ((1 - Fr0) + sqrt((1 - Fr0)(1 + 3 Fr0)))/(2 Fr0),
+    h*_max = h0/t^2.  ``math.inf`` when Fr0 >= 1 (no finite bound; e.g. every chapter 5 mixture
+    with phi0 >= 0.28 at h0 = 2 mm).  Derivation in the module notes.  h0 must exceed h*_min."""
+    inflow_flux(material, h0)  # validates h0 > h*_min, i.e. Fr0 > 2/3
+    fr0 = float(froude_star(material, h0))
+    if fr0 >= 1.0:
+        return math.inf
+    t = ((1.0 - fr0) + math.sqrt((1.0 - fr0) * (1.0 + 3.0 * fr0))) / (2.0 * fr0)
+    return float(h0) / (t * t)
+
+
+def _reaches_h_min(cs, q0) -> bool:
+    """True when q_min(h*) >= q0: h* >= h*_max, no wave of this h* carries q0 (the limit wavelength is infinite)."""
+    return cs.speed * cs.h_min - cs.Q1 >= q0
+
+
 def _wavelength_of(material, hs, q0, nsub):
     cs = critical_state(material, hs)
+    if _reaches_h_min(cs, q0):
+        return np.inf
     eps = trough_for_flux(material, hs, q0, nsub)
     return np.inf if eps is None else wave_moments_eps(cs, eps, nsub)[0]
 
 
-def h_star_max(material: Material, h0: float, max_wavelength: float = DEFAULT_MAX_WAVELENGTH,
-               nsub: int = DEFAULT_SUBINTERVALS) -> float:
-    """Largest h* of the inflow-h0 family whose wavelength does not exceed ``max_wavelength`` [m].
+def h_star_at_wavelength(material: Material, h0: float, wavelength: float,
+                         nsub: int = DEFAULT_SUBINTERVALS) -> float:
+    """The h* of the inflow-h0 family member whose wavelength is ``wavelength`` [m] (the chute-length cut).
 
-    (The exact (4.27) bound q_min(h*_max) = q0 is infinite for these
-    materials; see the module notes.)"""
-    max_wavelength = float(max_wavelength)
-    if not (np.isfinite(max_wavelength) and max_wavelength > 0):
-        raise ValueError(f"max_wavelength must be a positive length in m, got {max_wavelength!r}")
+    A choice of this repository, not of the thesis (see the module notes): the family's wavelength
+    grows from 0 at h* -> h0 without bound towards h*_max (4.27), so every wavelength in (0, inf)
+    has one member, below h*_max; ``wavelength = inf`` returns h*_max itself (possibly ``math.inf``)."""
+    wavelength = check_positive(wavelength, "wavelength", "m", allow_inf=True)
+    nsub = check_count(nsub, "nsub (quadrature sub-intervals)", 1)
     q0 = inflow_flux(material, h0)
-    def f(hs):  # log(wavelength/max); out-of-reach troughs (wavelengths of tens of metres) clamp to +50
+    hsm = h_star_max(material, h0)
+    if wavelength == math.inf:
+        return hsm
+
+    def f(hs):  # log(wavelength/target); out-of-reach troughs (wavelengths of tens of metres) clamp to +50
+        if hs >= hsm:
+            return 50.0
         lam = _wavelength_of(material, hs, q0, nsub)
-        return min(math.log(lam / max_wavelength), 50.0)
+        return min(math.log(lam / wavelength), 50.0)
 
     lo = h0 * (1 + 1e-6)
     if f(lo) > 0:
-        raise ValueError(f"max_wavelength = {max_wavelength:.6g} m is shorter than the shortest waves of the family")
-    hi = 1.25 * h0
+        raise ValueError(f"wavelength = {wavelength:.6g} m is shorter than the shortest waves of the family "
+                         f"(valid range: longer than the member at h* = h0 (1 + 1e-6))")
+    hi = min(1.25 * h0, hsm)
     while f(hi) < 0:
-        lo, hi = hi, 1.25 * hi
+        lo, hi = hi, min(1.25 * hi, hsm)
         if hi > 1e3 * h0:
-            raise RuntimeError("h*_max not bracketed")
+            raise RuntimeError("h* of the wavelength not bracketed")
     return brentq(f, lo, hi, xtol=1e-14, rtol=1e-12)
 
 
-def trough_for_flux(material: Material, h_star: float, q0: float, nsub: int = DEFAULT_SUBINTERVALS, z_floor: float = Z_FLOOR):
+def trough_for_flux(material: Material, h_star: float, q0: float, nsub: int = DEFAULT_SUBINTERVALS,
+                    z_floor: float = Z_FLOOR):
     """eps+ = h+ - h_min of the wave with critical thickness h* and mean flux q0 (None if out of reach).
 
     Raises ValueError when q0 lies outside (q_min(h*), q_max(h*))."""
     cs = critical_state(material, h_star)
+    nsub = check_count(nsub, "nsub (quadrature sub-intervals)", 1)
+    q0 = float(q0)
     qmax = cs.h_star * cs.u_star
     qmin = cs.speed * cs.h_min - cs.Q1
     if not (qmin < q0 < qmax):
@@ -133,7 +196,8 @@ class WaveFamily:
     material: Material = field(repr=False)
     h0: float
     q0: float
-    h_star_max: float
+    h_star_max: float  # the exact bound (4.27), math.inf where none exists
+    h_star_end: float  # the last member: min(h_star_max, h* at max_wavelength)
     h_star: np.ndarray
     eps_plus: np.ndarray
     h_plus: np.ndarray
@@ -167,7 +231,7 @@ class WaveFamily:
 
 def _member(material, hs, q0, nsub):
     cs = critical_state(material, hs)
-    eps = trough_for_flux(material, hs, q0, nsub)
+    eps = None if _reaches_h_min(cs, q0) else trough_for_flux(material, hs, q0, nsub)
     if eps is None:
         return (hs, np.nan, np.nan, np.nan, cs.h_min, cs.h_max, cs.speed, np.nan, np.nan)
     lam, _, q = wave_moments_eps(cs, eps, nsub)
@@ -178,24 +242,35 @@ def _member(material, hs, q0, nsub):
 def same_flux_family(material: Material, h0: float, n: int = 40, h_star=None,
                      max_wavelength: float = DEFAULT_MAX_WAVELENGTH, nsub: int = DEFAULT_SUBINTERVALS) -> WaveFamily:
     """The waves with the mean flux of the steady uniform inflow h0 [m], for ``n`` values of
-    h* spread over (h0, h*_max] (4.27) (quadratically, denser near h0) with h*_max set by
-    ``max_wavelength``, or for the given ``h_star`` values."""
+    h* spread over (h0, h*_end] (quadratically, denser near h0), or for the given ``h_star`` values.
+
+    The family ends at h*_end = min(h*_max, h* at ``max_wavelength``): h*_max is the exact bound
+    (4.27) (:func:`h_star_max`), the wavelength cut a choice of this repository
+    (:func:`h_star_at_wavelength`).  ``max_wavelength = inf`` ends it at h*_max, which must then be
+    finite; members whose troughs lie closer to h_min than the quadrature reaches are NaN."""
     q0 = inflow_flux(material, h0)
-    hsm = h_star_max(material, h0, max_wavelength, nsub)
+    max_wavelength = check_positive(max_wavelength, "max_wavelength", "m", allow_inf=True)
+    nsub = check_count(nsub, "nsub (quadrature sub-intervals)", 1)
+    hsm = h_star_max(material, h0)
+    hse = min(hsm, h_star_at_wavelength(material, h0, max_wavelength, nsub))
+    if hse == math.inf:
+        raise ValueError(
+            f"max_wavelength = inf: the family of h0 = {h0 * 1e3:.6g} mm has no finite bound h*_max (Fr0 = "
+            f"{float(froude_star(material, h0)):.4g} >= 1); give a finite max_wavelength in (0, inf) m"
+        )
     if h_star is None:
-        if int(n) < 1:
-            raise ValueError(f"n (family members) must be >= 1, got {n!r}")
-        s = np.arange(1, int(n) + 1) / int(n)
-        h_star = h0 + (hsm - h0) * s**2  # denser near h0, where the small waves change fastest
+        n = check_count(n, "n (family members)", 1)
+        s = np.arange(1, n + 1) / n
+        h_star = h0 + (hse - h0) * s**2  # denser near h0, where the small waves change fastest
     h_star = np.atleast_1d(np.asarray(h_star, dtype=float))
-    bad = h_star[(h_star <= h0) | (h_star > hsm * (1 + 1e-12))]
+    bad = h_star[~((h_star > h0) & (h_star <= hse * (1 + 1e-12)))]
     if bad.size:
         raise ValueError(
-            f"h* = {bad[0] * 1e3:.6g} mm is outside the range (h0, h*_max) = ({h0 * 1e3:.6g}, {hsm * 1e3:.6g}) mm "
-            f"of waves with the inflow flux (4.27)"
+            f"h* = {bad[0] * 1e3:.6g} mm is outside the range (h0, h*_end] = ({h0 * 1e3:.6g}, {hse * 1e3:.6g}] mm "
+            f"of waves with the inflow flux (4.27) and wavelength <= max_wavelength"
         )
     rows = np.array([_member(material, hs, q0, nsub) for hs in h_star]).T
-    return WaveFamily(material, float(h0), q0, hsm, *rows, nsub=nsub)
+    return WaveFamily(material, float(h0), q0, hsm, hse, *rows, nsub=nsub)
 
 
 def wave_at_frequency(material: Material, h0: float, frequency: float, n: int = 400,
@@ -203,12 +278,17 @@ def wave_at_frequency(material: Material, h0: float, frequency: float, n: int = 
                       h_star_end: float | None = None) -> InviscidWave:
     """The member of the inflow-h0 family with frequency u_w/wavelength = ``frequency`` [Hz].
 
-    ``h_star_end`` (the family's h*_max, if already known) saves its computation."""
-    frequency = float(frequency)
-    if not (np.isfinite(frequency) and frequency > 0):
-        raise ValueError(f"frequency must be > 0 Hz, got {frequency!r}")
+    The family ends at the member of wavelength ``max_wavelength`` (finite, > 0 m), which sets the
+    lowest frequency; ``h_star_end`` (its h*, :func:`h_star_at_wavelength`, if already known) saves
+    its computation."""
+    frequency = check_positive(frequency, "frequency", "Hz")
     q0 = inflow_flux(material, h0)
-    hsm = h_star_max(material, h0, max_wavelength, nsub) if h_star_end is None else float(h_star_end)
+    n = check_count(n, "n (profile points)", 2)
+    nsub = check_count(nsub, "nsub (quadrature sub-intervals)", 1)
+    if h_star_end is None:
+        hsm = h_star_at_wavelength(material, h0, check_positive(max_wavelength, "max_wavelength", "m"), nsub)
+    else:
+        hsm = check_positive(h_star_end, "h_star_end", "m")
 
     def f_of(hs):
         cs = critical_state(material, hs)
@@ -233,10 +313,9 @@ def wave_at_frequency(material: Material, h0: float, frequency: float, n: int = 
 def wave_at_wavelength(material: Material, h0: float, wavelength: float, n: int = 400,
                        nsub: int = DEFAULT_SUBINTERVALS) -> InviscidWave:
     """The member of the inflow-h0 family with the given wavelength [m] (the wavelength grows along the family)."""
-    wavelength = float(wavelength)
-    if not (np.isfinite(wavelength) and wavelength > 0):
-        raise ValueError(f"wavelength must be > 0 m, got {wavelength!r}")
+    wavelength = check_positive(wavelength, "wavelength", "m")
+    n = check_count(n, "n (profile points)", 2)
     q0 = inflow_flux(material, h0)
-    hs = h_star_max(material, h0, wavelength, nsub)
+    hs = h_star_at_wavelength(material, h0, wavelength, nsub)
     cs = critical_state(material, hs)
     return _build_wave(material, cs, trough_for_flux(material, hs, q0, nsub), n, nsub)

@@ -39,6 +39,7 @@ from scipy.integrate import solve_bvp, solve_ivp
 from ..friction import mu_dynamic_k
 from ..friction import nu as nu_coefficient
 from ..materials import Material
+from .checks import check_count, check_positive
 from .families import inflow_flux
 
 
@@ -103,7 +104,9 @@ class _Problem:
             h, n = y
             Fr = max((uw - Q1 / h) / math.sqrt(self.gc * h), 0.0)
             mu = mu_dynamic_k(h, Fr, m.mu1, m.mu2, m.beta, m.L, 0.0)
-            return [n, n * n / (2 * h) + self.gc * h**1.5 / (self.nu * Q1) * ((1 - Q1**2 / (self.gc * h**3)) * n - m.tan_zeta + mu)]
+            fric = (1 - Q1**2 / (self.gc * h**3)) * n - m.tan_zeta + mu
+            dn = n * n / (2 * h) + self.gc * h**1.5 / (self.nu * Q1) * fric
+            return [n, dn]
 
         return f
 
@@ -115,7 +118,8 @@ class _Problem:
             H, N = np.ascontiguousarray(y[0]), np.ascontiguousarray(y[1])
             dH, dN, dM = np.empty_like(H), np.empty_like(H), np.empty_like(H)
             L_ = p[2] if lam is None else lam
-            _rhs_k(H, N, p[0], p[1], L_, self.h0, self.u0, self.nu, self.gc, m.tan_zeta, m.mu1, m.mu2, m.beta, m.L, dH, dN, dM)
+            _rhs_k(H, N, p[0], p[1], L_, self.h0, self.u0, self.nu, self.gc, m.tan_zeta, m.mu1, m.mu2, m.beta, m.L,
+                   dH, dN, dM)
             return np.vstack([dH, dN, dM])
 
         return f
@@ -198,14 +202,17 @@ def viscous_continuation(material: Material, h0: float, wavelength: float, nu: f
     3. then continuation in the wavelength itself (``steps`` geometric steps),
        each BVP starting from the previous solution, as in the thesis.
     Returns the waves of every step of 3 (the last has the requested wavelength)."""
-    wavelength = float(wavelength)
-    if not (np.isfinite(wavelength) and wavelength > 0):
-        raise ValueError(f"wavelength must be > 0 m, got {wavelength!r}")
-    nu = float(nu_coefficient(material)) if nu is None else float(nu)
-    if not nu > 0:
-        raise ValueError(f"nu must be > 0 m^1.5/s, got {nu!r}")
-    if int(steps) < 1:
-        raise ValueError(f"steps must be >= 1, got {steps!r}")
+    wavelength = check_positive(wavelength, "wavelength", "m")
+    nu = float(nu_coefficient(material)) if nu is None else check_positive(nu, "nu (viscosity coefficient)", "m^1.5/s")
+    steps = check_count(steps, "steps (continuation steps)", 1)
+    tol = check_positive(tol, "tol (BVP tolerance)", "")
+    max_nodes = check_count(max_nodes, "max_nodes", 2)
+    switch_ratio = check_positive(switch_ratio, "switch_ratio", "")
+    detuning = float(detuning)
+    if not (-1.0 < detuning < 0.0):
+        raise ValueError(
+            f"detuning must lie in (-1, 0) (stable limit cycles lie just below the Hopf speed), got {detuning!r}"
+        )
     pb = _Problem(material, h0, nu)
     xi, h, n, uw, Q1 = limit_cycle_guess(material, h0, nu, detuning)
     lam = xi[-1]
@@ -259,6 +266,7 @@ def _step(pb, lam_a, lam_b, res, tol, max_nodes, depth=0):
         return _step(pb, mid, lam_b, res, tol, max_nodes, depth + 1)
 
 
-def viscous_wave(material: Material, h0: float, wavelength: float, nu: float | None = None, steps: int = 8, **kw) -> ViscousWave:
+def viscous_wave(material: Material, h0: float, wavelength: float, nu: float | None = None, steps: int = 8,
+                 **kw) -> ViscousWave:
     """The viscous travelling wave of wavelength ``wavelength`` [m] with the flux of the inflow h0 [m]."""
     return viscous_continuation(material, h0, wavelength, nu, steps, **kw)[-1]
