@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
+from scipy.optimize import brentq
 
 import thesislib.rollwaves as rw
 from thesislib.friction import h_stop, mu_dynamic, u_steady
@@ -96,7 +97,8 @@ def test_profile_solves_the_ode(wave):
     target2 = 1.03 * cs.h_star
     ev2 = lambda x, y: y[0] - target2  # noqa: E731
     ev2.terminal = True
-    sol2 = solve_ivp(f, (wave.wavelength, -wave.wavelength), [wave.h_minus], method="DOP853", rtol=1e-12, atol=1e-18, events=ev2)
+    sol2 = solve_ivp(f, (wave.wavelength, -wave.wavelength), [wave.h_minus], method="DOP853", rtol=1e-12, atol=1e-18,
+                     events=ev2)
     assert sol2.t_events[0][0] == pytest.approx(wave.xi_of_h(target2), rel=1e-9)
 
 
@@ -164,6 +166,117 @@ def test_same_flux_family():
     f = w.frequency
     w2 = rw.wave_at_frequency(M5, 2e-3, f, h_star_end=fam.h_star_end)
     assert w2.h_star == pytest.approx(w.h_star, rel=1e-9)
+
+
+def _q_min_first_principles(m, hs):
+    """(4.26) from (4.12)-(4.15) and the second root of f1 (4.18), found by brentq (not the library's Newton)."""
+    c = math.sqrt(m.g * math.cos(m.zeta) * hs)
+    fr = m.beta * hs / (m.L * m.gamma)  # (4.12)
+    a = 1.0 / fr
+    s_c = ((1.0 + a) / 2.5) ** (2.0 / 3.0)  # minimum of f1, negative there for Fr* > 2/3
+    s = brentq(lambda s: s**2.5 - (1.0 + a) * s + a, 0.0, s_c, xtol=1e-17, rtol=1e-15)
+    u_w, q1 = fr * c + c, hs * c  # (4.13)-(4.15)
+    return u_w * s * hs - q1  # h_min u(h_min), since h u = h u_w - Q1 (4.3)
+
+
+def _q0_first_principles(m, h0):
+    return m.beta * math.sqrt(m.g * math.cos(m.zeta)) / (m.L * m.gamma) * h0**2.5  # (4.23)
+
+
+def test_q_min_is_the_limit_of_the_mean_flux():
+    """q(h*, h+) -> q_min(h*) = h_min u(h_min) as h+ -> h_min, with q - q_min proportional to 1/wavelength
+    (the wave spends a logarithmically growing length near h_min), and q_min is the flux (4.23) of the
+    steady uniform flow of thickness h_min."""
+    from thesislib.rollwaves.bulk import wave_moments_eps
+
+    for hs in (2.2e-3, 3e-3):
+        cs = rw.critical_state(M5, hs)
+        qm = rw.q_min(M5, hs)
+        assert qm == pytest.approx(_q_min_first_principles(M5, hs), rel=1e-13)
+        assert qm == pytest.approx(_q0_first_principles(M5, cs.h_min), rel=1e-13)
+        assert qm == pytest.approx(cs.h_min * u_steady(M5, cs.h_min), rel=1e-13)
+        prod = []
+        for e in (1e-64, 1e-128, 1e-250):
+            lam, _, q = wave_moments_eps(cs, e * (hs - cs.h_min))
+            assert q > qm
+            prod.append(lam * (q - qm) / qm)
+        assert (q - qm) / qm < 0.06
+        assert prod[2] == pytest.approx(prod[1], rel=1e-3) and prod[1] == pytest.approx(prod[0], rel=1e-3)
+
+
+@pytest.mark.parametrize("phi0", [0.1, 0.2, 0.25, 0.27])
+def test_h_star_max_solves_4_27(phi0):
+    """h*_max against an independent root of q_min(h*) = q0 (4.27) (brentq on the first-principles q_min)."""
+    m = bidisperse_mixture(phi0)
+    h0 = 2e-3
+    assert m.beta * h0 / (m.L * m.gamma) < 1.0  # Fr0 < 1: a finite bound exists
+    q0 = _q0_first_principles(m, h0)
+    assert rw.inflow_flux(m, h0) == pytest.approx(q0, rel=1e-14)
+    f = lambda hs: _q_min_first_principles(m, hs) - q0  # noqa: E731
+    lo, hi = h0, 2.0 * h0
+    assert f(lo) < 0
+    while f(hi) < 0:
+        lo, hi = hi, 2.0 * hi
+    ref = brentq(f, lo, hi, xtol=1e-18, rtol=1e-14)
+    hsm = rw.h_star_max(m, h0)
+    assert hsm == pytest.approx(ref, rel=1e-11)
+    assert rw.h_min(m, hsm) == pytest.approx(h0, rel=1e-13)  # h_min(h*_max) = h0
+    assert rw.q_min(m, hsm) == pytest.approx(q0, rel=1e-12)
+    # q_min increases with h*, so (h0, h*_max) is the whole range of (4.27)
+    hs = np.linspace(1.0001 * h0, hsm, 20)
+    assert np.all(np.diff([_q_min_first_principles(m, x) for x in hs]) > 0)
+
+
+@pytest.mark.parametrize("phi0", [0.29, 0.4, 0.5, 0.8])
+def test_h_star_max_is_infinite_when_Fr0_at_least_1(phi0):
+    """Fr0 = beta h0/(L gamma) >= 1 (at h0 = 2 mm: phi0 >= 0.2783, the 40/60, 50/50 and 80/20 mixtures):
+    q_min(h*) increases towards the flux of the flow of thickness L gamma/beta <= h0, below q0."""
+    m = bidisperse_mixture(phi0)
+    h0 = 2e-3
+    assert m.beta * h0 / (m.L * m.gamma) > 1.0
+    assert rw.h_star_max(m, h0) == math.inf
+    q0 = _q0_first_principles(m, h0)
+    qm = np.array([_q_min_first_principles(m, x) for x in np.geomspace(1.0001 * h0, 1e4 * h0, 40)])
+    assert np.all(np.diff(qm) > 0) and np.all(qm < q0)
+    hc = m.L * m.gamma / m.beta
+    assert qm[-1] < _q0_first_principles(m, hc) <= q0
+
+
+def test_h_star_max_closed_form_limits():
+    """Fr0 -> 2/3 (h0 -> h*_min): h*_max -> h0; Fr0 -> 1: h*_max -> inf; the threshold phi0 at h0 = 2 mm."""
+    m = bidisperse_mixture(0.2)
+    hc = m.L * m.gamma / m.beta
+    h0 = rw.h_star_min(m) * (1 + 1e-8)
+    assert rw.h_star_max(m, h0) == pytest.approx(h0, rel=1e-7) and rw.h_star_max(m, h0) > h0
+    big = [rw.h_star_max(m, hc * (1 - d)) for d in (1e-2, 1e-4, 1e-6)]
+    assert big[0] < big[1] < big[2] and big[2] > 1e4 * hc
+    assert rw.h_star_max(m, hc) == math.inf
+    phic = brentq(lambda p: float(rw.froude_star(bidisperse_mixture(p), 2e-3)) - 1.0, 0.2, 0.3, xtol=1e-12)
+    assert phic == pytest.approx(0.2783, abs=1e-4)
+
+
+def test_family_ends_at_the_smaller_of_h_star_max_and_the_wavelength_cut():
+    m2 = bidisperse_mixture(0.2)
+    fam = rw.same_flux_family(m2, 2e-3, n=4)
+    assert fam.h_star_max == rw.h_star_max(m2, 2e-3) == pytest.approx(10.4219e-3, rel=1e-5)  # module notes
+    assert fam.h_star_end == fam.h_star[-1] < fam.h_star_max
+    assert fam.h_star_end == rw.h_star_at_wavelength(m2, 2e-3, rw.DEFAULT_MAX_WAVELENGTH)
+    assert fam.wavelength[-1] == pytest.approx(rw.DEFAULT_MAX_WAVELENGTH, rel=1e-8)
+    # the wavelength diverges towards h*_max, so every wavelength has a member below it
+    m1 = bidisperse_mixture(0.1)
+    hsm = rw.h_star_max(m1, 2e-3)
+    hs = [rw.h_star_at_wavelength(m1, 2e-3, lam) for lam in (1.0, 10.0, 50.0)]
+    assert hs[0] < hs[1] < hs[2] < hsm
+    assert rw.wave_at_wavelength(m1, 2e-3, 50.0, n=20).wavelength == pytest.approx(50.0, rel=1e-9)
+    # max_wavelength = inf ends the family at h*_max, whose member (trough at h_min) is out of reach
+    famx = rw.same_flux_family(m2, 2e-3, n=3, max_wavelength=math.inf)
+    assert famx.h_star_end == famx.h_star[-1] == famx.h_star_max
+    assert not famx.valid[-1] and famx.valid[0]
+    assert rw.h_star_at_wavelength(m2, 2e-3, math.inf) == famx.h_star_max
+    # where no finite bound exists the family needs a finite cut (the unchanged behaviour of figures 5.7, 5.11)
+    assert rw.same_flux_family(M5, 2e-3, n=2).h_star_max == math.inf
+    with pytest.raises(ValueError, match="max_wavelength = inf.*no finite bound h\\*_max"):
+        rw.same_flux_family(M5, 2e-3, max_wavelength=math.inf)
 
 
 def test_pure_large_particles_have_no_waves_at_2mm():
@@ -244,10 +357,11 @@ def test_flux_matched_solutions(wave10, A, kind):
     fS = w.h * w.velocity(w.h) * (p - A * p * (1 - p))
     if s.kind != rw.CONTINUOUS:  # exclude the shock cell from the trapezoid
         k = np.searchsorted(w.h, s.h_shock)
-        I = np.trapezoid(fS[:k], w.xi[:k]) + np.trapezoid(fS[k:], w.xi[k:]) + 0.5 * (fS[k - 1] + fS[k]) * (w.xi[k] - w.xi[k - 1])
+        cell = 0.5 * (fS[k - 1] + fS[k]) * (w.xi[k] - w.xi[k - 1])
+        integral = np.trapezoid(fS[:k], w.xi[:k]) + np.trapezoid(fS[k:], w.xi[k:]) + cell
     else:
-        I = np.trapezoid(fS, w.xi)
-    assert I / w.wavelength == pytest.approx(qS, rel=2e-3)
+        integral = np.trapezoid(fS, w.xi)
+    assert integral / w.wavelength == pytest.approx(qS, rel=2e-3)
 
 
 def test_causality_of_internal_shocks(wave10):

@@ -78,7 +78,7 @@ def concentration_roots(wave: InviscidWave, A: float, Q2: float, h):
     D = (P + Q1) ** 2 - 4.0 * P * Q2
     # D vanishes exactly at h+ for Q2 = Q2* (5.21): clip its round-off
     D = np.where((D < 0) & (D > -1e-12 * (P + Q1) ** 2), 0.0, D)
-    with np.errstate(invalid="ignore", divide="ignore"):
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):  # phi(2) -> inf as A h u -> 0
         sD = np.sqrt(D)
         phi1 = 2.0 * Q2 / ((P + Q1) + sD)
         phi2 = ((P + Q1) + sD) / (2.0 * P)
@@ -132,7 +132,10 @@ def Q2_star(wave: InviscidWave, A: float) -> float:
     P = float(_P(wave, A, wave.h_plus))
     if P == 0.0:
         return math.inf
-    return 0.25 * P * (1.0 + wave.Q1 / P) ** 2
+    try:
+        return 0.25 * P * (1.0 + wave.Q1 / P) ** 2
+    except OverflowError:  # A so small that Q2* ~ Q1^2/(4 A h+ u+) exceeds the float range: its limit A -> 0
+        return math.inf
 
 
 def inflow_small_flux(q0: float, phi0: float, A: float) -> float:
