@@ -70,12 +70,12 @@ from ..friction import u_steady
 from ..materials import Material
 from .bulk import (
     DEFAULT_SUBINTERVALS,
-    jump_peak,
     InviscidWave,
     _build_wave,
     critical_state,
     froude_star,
     h_star_min,
+    jump_peak,
     wave_moments_eps,
 )
 from .checks import check_count, check_positive

@@ -18,7 +18,13 @@ from ..materials import Material
 from .bulk import DEFAULT_SUBINTERVALS, critical_state, wave_moments_eps
 from .checks import check_count, check_phi, check_positive, check_shear
 from .concentration import KINDS, solution_class
-from .families import DEFAULT_MAX_WAVELENGTH, h_star_at_wavelength, inflow_flux, trough_for_flux, wave_at_frequency
+from .families import (
+    DEFAULT_MAX_WAVELENGTH,
+    h_star_at_wavelength,
+    inflow_flux,
+    trough_for_flux,
+    wave_at_frequency,
+)
 
 NO_WAVE = "no travelling wave"
 CLASSES = (NO_WAVE,) + KINDS
