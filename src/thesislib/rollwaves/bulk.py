@@ -166,8 +166,14 @@ def jump_peak(h_plus, h_star):
     """Peak (backward) thickness h- from the trough h+ through the shock (4.9), with Q1^2/(g cos zeta) = h*^3.
 
     h+ (scalar or array) and h* must be finite and > 0 [m]."""
-    hp = check_thickness(h_plus, "h+")
-    check_thickness(h_star, "h*")  # validate only: h_star**3 keeps its type (float or array)
+    check_thickness(h_plus, "h+")
+    check_thickness(h_star, "h*")
+    return _jump_peak(h_plus, h_star)
+
+
+def _jump_peak(h_plus, h_star):
+    """(4.9) without the input checks (for the quadrature and root-finding loops, whose inputs are valid)."""
+    hp = np.asarray(h_plus, dtype=float)
     return 0.5 * (-hp + np.sqrt(hp * hp + 8.0 * h_star**3 / hp))
 
 
@@ -198,7 +204,7 @@ def critical_state(material: Material, h_star: float) -> CriticalState:
         speed=u_star + c,
         Q1=h_star * c,
         h_min=hmin,
-        h_max=float(jump_peak(hmin, h_star)),
+        h_max=float(_jump_peak(hmin, h_star)),
         h_zero=h_star / (1.0 + Fr),
         slope_critical=d / (2.0 * Fr * (gam + 1.0)) * (Fr - 2.0 / 3.0),
         gamma=gam,
@@ -353,7 +359,7 @@ def wave_moments_eps(cs: CriticalState, eps_plus: float, nsub: int = DEFAULT_SUB
     Taking the distance to h_min as the argument keeps waves with troughs
     closer to h_min than double precision can resolve in h+ itself."""
     h_plus = cs.h_min + eps_plus
-    hm = float(jump_peak(h_plus, cs.h_star))
+    hm = float(_jump_peak(h_plus, cs.h_star))
     y0, y1 = math.log(eps_plus), math.log(hm - cs.h_min)
     lam, mh = _moments_k(y0, y1, *_kargs(cs), _nsub(y0, y1, nsub), _GL_X, _GL_W)
     hbar = mh / lam
@@ -466,7 +472,7 @@ def _build_wave(material: Material, cs: CriticalState, eps_plus: float, n: int, 
     n = check_count(n, "n (profile points)", 2)
     nsub = check_count(nsub, "nsub (quadrature sub-intervals)", 1)
     h_plus = cs.h_min + eps_plus
-    hm = float(jump_peak(h_plus, cs.h_star))
+    hm = float(_jump_peak(h_plus, cs.h_star))
     lam, hbar, q = wave_moments_eps(cs, eps_plus, nsub)
     y = np.linspace(math.log(eps_plus), math.log(hm - cs.h_min), int(n))
     hgrid = cs.h_min + np.exp(y)

@@ -18,6 +18,10 @@ def _first_bad(x: np.ndarray, ok: np.ndarray):
 
 def check_thickness(h, name: str = "h") -> np.ndarray:
     """A thickness (scalar or array) [m]: every value finite and > 0."""
+    if isinstance(h, float):  # fast path for the scalars of the root-finding loops
+        if not (math.isfinite(h) and h > 0.0):
+            raise ValueError(f"thickness {name} must be finite and > 0 m, got {h!r}")
+        return np.asarray(h, dtype=float)
     a = np.asarray(h, dtype=float)
     ok = np.isfinite(a) & (a > 0.0)
     if not np.all(ok):

@@ -72,7 +72,11 @@ def concentration_roots(wave: InviscidWave, A: float, Q2: float, h):
     wave (u > 0), D >= (P - Q1)^2 >= 0 and both roots are real."""
     A = check_shear(A)
     Q2 = check_nonnegative(Q2, "Q2 (small-particle flux relative to the wave, 5.2)", "m^2/s")
-    h = check_thickness(h, "h")
+    return _roots(wave, A, Q2, check_thickness(h, "h"))
+
+
+def _roots(wave: InviscidWave, A: float, Q2: float, h):
+    """:func:`concentration_roots` without the input checks (for the quadrature loops, whose inputs are valid)."""
     P = _P(wave, A, h)
     Q1 = wave.Q1
     D = (P + Q1) ** 2 - 4.0 * P * Q2
@@ -167,7 +171,7 @@ class ConcentrationSolution:
         h = np.asarray(h, dtype=float)
         if name == "one":
             return np.ones_like(h)
-        p1, p2 = concentration_roots(self.wave, self.A, self.Q2, h)
+        p1, p2 = _roots(self.wave, self.A, self.Q2, h)
         if name == "root1":
             # at Q2 = Q1 (full shock) phi(1) = min(1, Q1/(A h u)) exactly (5.12)
             return p1
@@ -215,7 +219,7 @@ def _int_h_phi(wave, A, Q2, branch, h_lo, h_hi):
         return 0.0
     if branch == "one":
         return float(np.dot(w, nodes))
-    p1, p2 = concentration_roots(wave, A, Q2, nodes)
+    p1, p2 = _roots(wave, A, Q2, nodes)
     return float(np.dot(w, nodes * (p1 if branch == "root1" else p2)))
 
 

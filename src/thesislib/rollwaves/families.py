@@ -72,10 +72,10 @@ from .bulk import (
     DEFAULT_SUBINTERVALS,
     InviscidWave,
     _build_wave,
+    _jump_peak,
     critical_state,
     froude_star,
     h_star_min,
-    jump_peak,
     wave_moments_eps,
 )
 from .checks import check_count, check_positive
@@ -236,7 +236,7 @@ def _member(material, hs, q0, nsub):
         return (hs, np.nan, np.nan, np.nan, cs.h_min, cs.h_max, cs.speed, np.nan, np.nan)
     lam, _, q = wave_moments_eps(cs, eps, nsub)
     hp = cs.h_min + eps
-    return (hs, eps, hp, float(jump_peak(hp, hs)), cs.h_min, cs.h_max, cs.speed, lam, q)
+    return (hs, eps, hp, float(_jump_peak(hp, hs)), cs.h_min, cs.h_max, cs.speed, lam, q)
 
 
 def same_flux_family(material: Material, h0: float, n: int = 40, h_star=None,
