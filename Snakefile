@@ -11,8 +11,9 @@
 from pathlib import Path
 
 from thesislib import figures as thesis_figures
-from thesislib import simulate as thesis_simulate
+from thesislib import results as thesis_results
 from thesislib import tables as thesis_tables
+from thesislib.models import registry as thesis_models
 
 
 configfile: "config/config.yaml"
@@ -28,14 +29,16 @@ CONFIG_ARGS = " ".join(
 FIGURES = [f"{c}/{n}" for (c, n) in thesis_figures.registry()]
 TABLES = [f"{c}/{n}" for (c, n) in thesis_tables.registry()]
 NOTEBOOKS = sorted(p.stem for p in Path(workflow.basedir, "chapters").glob("[0-9][0-9]_*.py"))
-# every simulation is its own job: <chapter>: simulations: runs: in the config,
-# one result file results/<chapter>/<model>/<run>.npz each
-SIM_MODELS = thesis_simulate.MODELS  # model name -> chapter (thesislib.simulate)
+# every simulation is its own job: <chapter>: simulations: runs: in the config, one NetCDF
+# result file results/<chapter>/<model>/<run>.nc each (thesislib.results.result_path), for every
+# model of the registry (thesislib.models.registry)
+SIM_MODELS = thesis_models.models()  # model name -> ModelSpec (chapter, multithreaded, ...)
 SIMULATIONS = [
-    f"results/{chapter}/{model}/{run}.npz"
-    for model, chapter in SIM_MODELS.items()
-    for run in (config.get(chapter, {}).get("simulations", {}).get("runs", {}) or {})
+    str(thesis_results.result_path(spec.chapter, model, run, relative=True))
+    for model, spec in SIM_MODELS.items()
+    for run in (config.get(spec.chapter, {}).get("simulations", {}).get("runs", {}) or {})
 ]
+RESULT_SUFFIX = thesis_results.SUFFIX
 
 
 wildcard_constraints:
@@ -80,11 +83,11 @@ rule simulate:
     input:
         warm="build/numba_warm.stamp",
     output:
-        "results/{chapter}/{model}/{run}.npz",
+        "results/{chapter}/{model}/{run}" + RESULT_SUFFIX,
     params:
         configs=CONFIG_ARGS,
         checkpoint="results/{chapter}/{model}/{run}.ckpt.npz",
-    threads: lambda wildcards: workflow.cores if wildcards.model in thesis_simulate.MULTITHREADED else 1
+    threads: lambda wildcards: workflow.cores if SIM_MODELS[wildcards.model].multithreaded else 1
     resources:
         runtime=720,
     log:

@@ -437,7 +437,7 @@ display(wh)
 #   velocity, and below the threshold only the momentum is set to zero (the mass
 #   is kept), so the mass budget closes to round-off.
 #
-# Each run is one Snakemake job (`results/ch03/avalanche2d/<run>.npz`, defined
+# Each run is one Snakemake job (`results/ch03/avalanche2d/<run>.nc`, defined
 # under `ch03: simulations: runs:` in the config).  The default config uses the
 # grid 250 x 75 ($\Delta x$ = 1 cm, $\Delta y$ = 4 mm); `config/paper.yaml` uses
 # the thesis grid 1000 x 300.  This notebook loads the results when they are
@@ -449,6 +449,7 @@ import os
 
 import matplotlib.pyplot as plt
 
+from thesislib import results
 from thesislib.figures import ch03_sim as sim
 from thesislib.models import avalanche2d as av
 
@@ -467,9 +468,10 @@ if small:
     runs["qm85"] = av.run(p_small, progress=False)
     qm85_times = dict(field_times=(8.0, 25.0, 31.5), profile_times=(10.0, 13.0, 16.0, 19.0, 22.0, 25.0, 28.0))
     qm85_drain = (30.0, 31.5, 34.0)
-    print("results/ch03/avalanche2d/qm85.npz not found: SMALL VERSION of the 85 g/s run computed here "
+    qm85_file = results.result_path("ch03", "avalanche2d", "qm85", relative=True)
+    print(f"{qm85_file} not found: SMALL VERSION of the 85 g/s run computed here "
           "(1 m chute, inflow stopped at 30 s, section at x = 0.75 m, grid 80 x 30; too coarse and too close to "
-          "the source for the comparison with the steady theory: run `snakemake results/ch03/avalanche2d/qm85.npz`)")
+          f"the source for the comparison with the steady theory: run `snakemake {qm85_file}`)")
 else:
     qm85_times = dict(field_times=sim.QM85_FIELD_TIMES, profile_times=sim.QM85_PROFILE_TIMES)
     qm85_drain = sim.QM85_DRAIN_TIMES

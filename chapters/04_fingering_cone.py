@@ -47,7 +47,7 @@ from thesislib import data
 from thesislib import fingering as fg
 from thesislib import friction as fr
 from thesislib import tables
-from thesislib.cli import load_config as load_config_files
+from thesislib.config import load_config as load_config_files
 from thesislib.figures import ch04 as figs
 from thesislib.materials import GLASS_CONE as M
 from thesislib.materials import rad
@@ -146,7 +146,7 @@ for Qc in (10, 37):
 #
 # The cone starts empty; the domain is the cone beyond the gate, with the
 # thesis's cell width $\Delta r = L_r/n_r$.  Runs are Snakemake jobs
-# (`results/ch04/cone/<run>.npz`, defined under `ch04: simulations: runs:` of the
+# (`results/ch04/cone/<run>.nc`, defined under `ch04: simulations: runs:` of the
 # config); this notebook loads them when present and otherwise computes the run
 # of the active configuration here (config/test.yaml: $n_r = 1000$, shorter).
 

@@ -439,7 +439,7 @@ pd.DataFrame(
 # $\Delta x$ = 0.5 mm run, and its amplitude within 1.6 %. `config/paper.yaml`
 # runs the thesis's 50 000 cells.
 #
-# This notebook loads `results/ch05/rollwaves1d/<run>.npz` when present and
+# This notebook loads `results/ch05/rollwaves1d/<run>.nc` when present and
 # otherwise computes the runs of the active configuration here (under
 # `config/test.yaml`: 1000 cells, short runs, a few seconds in all).
 

@@ -17,6 +17,9 @@ dependencies:
   - ipykernel>=6.0
   - tqdm>=4.66
   - pyyaml>=6.0
+  - xarray>=2024.1
+  - h5netcdf>=1.3
+  - h5py>=3.10
   - pytest>=7.4
   - nbval>=0.11
   - hypothesis>=6.90

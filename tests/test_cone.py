@@ -157,7 +157,7 @@ def test_restart_is_bit_for_bit(tmp_path):
     rest = cone.run(p, restart=ck, progress=False)
     for k in ("h", "hu", "final_h", "diag_Fr_min", "diag_r_front", "volume"):
         assert np.array_equal(full[k], rest[k]), k
-    out = tmp_path / "r.npz"
+    out = tmp_path / "r.nc"
     cone.run(p, out=out, progress=False)
     d = cone.load(out)
     assert d["info"]["params"] == json.loads(json.dumps(p.to_json()))

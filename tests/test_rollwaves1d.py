@@ -144,7 +144,8 @@ def test_bagnold_flux_conserves_and_stays_bounded():
 
 def _speed_error(nx):
     Lx, te = 4.0, 12.0
-    p = rw1.RollWaves1DParams(nx=nx, Lx=Lx, A=0.1, t_end=te, output_times=tuple(np.round(np.arange(te - 2, te + 1e-9, 0.02), 6)))
+    p = rw1.RollWaves1DParams(nx=nx, Lx=Lx, A=0.1, t_end=te,
+                              output_times=tuple(np.round(np.arange(te - 2, te + 1e-9, 0.02), 6)))
     r = rw1.run(p, progress=False)
     x, F = r["x"], r["frames"][:, 0].astype(np.float64)
     v = rw1.wave_speed_from_frames(x, r["t"], F, (Lx - 1.0, Lx - 0.2))
@@ -185,7 +186,7 @@ def test_checkpoint_restart_bit_for_bit(tmp_path):
         np.testing.assert_array_equal(full[k], rest[k], err_msg=k)
     assert full["info"]["budget"] == rest["info"]["budget"]
     # the result file round-trips
-    out = tmp_path / "r.npz"
+    out = tmp_path / "r.nc"
     rw1.run(p, out=out, progress=False)
     d = rw1.load(out)
     assert d["info"]["params"] == p.to_json()

@@ -4,10 +4,11 @@
     thesislib figure CHAPTER NAME --out F.pdf F.png [--config config/config.yaml ...]
     thesislib table CHAPTER NAME --out T.csv T.tex  [--config ...]
     thesislib bench [--quick] [--only NAME ...]      benchmarks as JSON
-    thesislib warm                                   compile/load the numba caches
+    thesislib warm                                   compile/load the numba caches (numerics, every model)
+    thesislib simulate MODEL --config ... --run NAME --out F.nc   one simulation (registered models)
 
-Further subcommands (``simulate``) are added by the solver modules through
-:data:`SUBCOMMANDS`.
+Further subcommands (``simulate``) are added by their modules through :data:`SUBCOMMANDS`;
+the models are those of :mod:`thesislib.models.registry`.
 """
 
 from __future__ import annotations
@@ -18,28 +19,12 @@ import sys
 from pathlib import Path
 from typing import Callable
 
-import yaml
+from .config import load_config  # noqa: F401  (re-exported: thesislib.cli.load_config)
 
 # name -> (module, function adding a subparser); the function registers its own handler
 SUBCOMMANDS: dict[str, str] = {
     "simulate": "thesislib.simulate",
 }
-
-
-def load_config(paths: list[str] | None) -> dict:
-    """Merge YAML config files in order (later files override, recursively)."""
-
-    def merge(a: dict, b: dict) -> dict:
-        out = dict(a)
-        for k, v in b.items():
-            out[k] = merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
-        return out
-
-    cfg: dict = {}
-    for p in paths or []:
-        with open(p) as fh:
-            cfg = merge(cfg, yaml.safe_load(fh) or {})
-    return cfg
 
 
 def _cmd_list(args) -> int:
@@ -80,28 +65,24 @@ def _cmd_bench(args) -> int:
 
 
 def _cmd_warm(args) -> int:
-    """Import every module with numba kernels so their caches are written once,
-    before parallel jobs start."""
+    """Compile (or load) every numba cache once, before parallel jobs start: the friction and
+    profile kernels, :mod:`thesislib.numerics` and every registered model."""
     import numpy as np
 
+    from . import channel, numerics, profiles, rollwaves
     from . import friction as fr
-    from . import profiles
     from .materials import SAND_TAKAGI2011
+    from .models import registry
 
     fr.mu_basal(np.array([1e-3]), np.array([0.5]), SAND_TAKAGI2011)
     fr.mu_dynamic(np.array([1e-3]), np.array([0.5]), SAND_TAKAGI2011)
     fr.mu_intermediate(np.array([1e-3]), np.array([0.05]), SAND_TAKAGI2011)
     fr.mu_start(np.array([1e-3]), SAND_TAKAGI2011)
     profiles.G_bagnold_k(0.5), profiles.G_quadratic_k(0.5, 0.5)
-    for mod in ("thesislib.channel", "thesislib.numerics", "thesislib.models", "thesislib.rollwaves",
-                "thesislib.models.cone", "thesislib.models.rollwaves1d"):
-        try:
-            m = importlib.import_module(mod)
-            if hasattr(m, "warm"):
-                m.warm()
-        except ModuleNotFoundError as exc:
-            if exc.name != mod:
-                raise
+    for mod in (channel, numerics, rollwaves):  # the library's kernels outside the models
+        if hasattr(mod, "warm"):
+            mod.warm()
+    registry.warm_all()  # every registered model's warm()
     if args.stamp:
         Path(args.stamp).parent.mkdir(parents=True, exist_ok=True)
         Path(args.stamp).write_text("numba caches warmed\n")

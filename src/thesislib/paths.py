@@ -40,6 +40,6 @@ def config_files() -> list[Path]:
 
 def load_config() -> dict:
     """The active workflow configuration (see module docstring)."""
-    from .cli import load_config as _load
+    from .config import load_config as _load
 
     return _load([str(p) for p in config_files()])

@@ -1,7 +1,8 @@
 """``thesislib simulate MODEL --config ... --run NAME --out FILE``: one simulation per call.
 
-Each Snakemake simulation rule calls this once per run.  The run's parameters
-come from the merged config files:
+Each Snakemake simulation rule calls this once per run.  The models are those of
+:mod:`thesislib.models.registry` (each registered with its chapter); a run's parameters
+come from the merged config files, under the model's chapter:
 
     ch03:
       simulations:
@@ -19,32 +20,35 @@ come from the merged config files:
             output_times: [20, 60, 80, 100, 105.3, 110]
             probes: [[1.75, 0.0]]
 
-Model names map to a config section: ``avalanche2d`` -> ``ch03``.
+The result is a NetCDF file (:mod:`thesislib.results`), by convention
+``results/<chapter>/<model>/<run>.nc`` (:func:`thesislib.results.result_path`).
 """
 
 from __future__ import annotations
 
-import argparse
+from .config import load_config
+from .models import registry
 
-# model name -> chapter section of the config
-MODELS = {"avalanche2d": "ch03", "cone": "ch04", "rollwaves1d": "ch05"}
-# model name -> module providing ``simulate_from_dict(d, out, checkpoint, checkpoint_every,
-# restart, progress)`` (d: the merged run dict of :func:`run_params`)
-MODULES = {"avalanche2d": "thesislib.models.avalanche2d", "cone": "thesislib.models.cone", "rollwaves1d": "thesislib.models.rollwaves1d"}
-# models whose kernels run in parallel (numba prange); the others are serial, so
-# Snakemake gives each of their jobs one core and runs several at once
-MULTITHREADED = {"avalanche2d"}
+
+def chapter_of(model: str) -> str:
+    """The config section (and result folder) of a registered model."""
+    return registry.get(model).chapter
+
+
+def run_names(config: dict, model: str) -> list[str]:
+    """The runs defined under ``<chapter>: simulations: runs:`` of ``config`` for ``model``."""
+    sec = (config or {}).get(chapter_of(model), {}).get("simulations", {}) or {}
+    return list(sec.get("runs", {}) or {})
 
 
 def run_params(config: dict, model: str, run: str) -> dict:
     """Merged parameter dict of one run (defaults overridden by the run's entry)."""
-    if model not in MODELS:
-        raise ValueError(f"model must be one of {sorted(MODELS)}, got {model!r}")
-    sec = (config or {}).get(MODELS[model], {}).get("simulations", {})
+    chapter = chapter_of(model)
+    sec = (config or {}).get(chapter, {}).get("simulations", {}) or {}
     runs = sec.get("runs", {}) or {}
     if run not in runs:
         raise ValueError(
-            f"run {run!r} is not defined under {MODELS[model]}: simulations: runs: in the config "
+            f"run {run!r} is not defined under {chapter}: simulations: runs: in the config "
             f"(defined: {sorted(runs)})"
         )
     d = dict(sec.get("defaults", {}) or {})
@@ -54,7 +58,7 @@ def run_params(config: dict, model: str, run: str) -> dict:
 
 
 def _cmd_simulate(args) -> int:
-    from .cli import load_config
+    from pathlib import Path
 
     cfg = load_config(args.config)
     d = run_params(cfg, args.model, args.run)
@@ -62,15 +66,12 @@ def _cmd_simulate(args) -> int:
         import numba
 
         numba.set_num_threads(args.threads)
-    import importlib
-    from pathlib import Path
-
-    mod = importlib.import_module(MODULES[args.model])
     restart = None
     if args.checkpoint and args.restart and Path(args.checkpoint).exists():
         restart = args.checkpoint
-    mod.simulate_from_dict(d, out=args.out, checkpoint=args.checkpoint, checkpoint_every=args.checkpoint_every,
-                           restart=restart, progress=not args.no_progress)
+    registry.get(args.model).simulate(d, out=args.out, checkpoint=args.checkpoint,
+                                      checkpoint_every=args.checkpoint_every, restart=restart,
+                                      progress=not args.no_progress)
     if args.checkpoint:
         Path(args.checkpoint).unlink(missing_ok=True)  # the run finished: the result file is complete
     return 0
@@ -78,10 +79,10 @@ def _cmd_simulate(args) -> int:
 
 def add_subparser(subparsers) -> None:
     s = subparsers.add_parser("simulate", help="run one simulation of a model and write its result file")
-    s.add_argument("model", choices=sorted(MODELS))
+    s.add_argument("model", choices=sorted(registry.models()))
     s.add_argument("--config", nargs="*", default=[], help="workflow config files (YAML), merged in order")
     s.add_argument("--run", required=True, help="run name under <chapter>: simulations: runs:")
-    s.add_argument("--out", required=True, help="result file (.npz)")
+    s.add_argument("--out", required=True, help="result file (NetCDF, results/<chapter>/<model>/<run>.nc)")
     s.add_argument("--checkpoint", default=None, help="checkpoint file, rewritten every --checkpoint-every s")
     s.add_argument("--checkpoint-every", type=float, default=600.0, help="wall-clock seconds between checkpoints")
     s.add_argument("--restart", action="store_true", help="continue from --checkpoint if it exists")

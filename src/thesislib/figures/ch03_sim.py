@@ -2,7 +2,7 @@ r"""Chapter 3 section 4: figures 3.14-3.19, the section 4.5 Mangeney et al. (200
 comparison and the table ``ch03/simulation_comparison``, from the 2-D runs of
 :mod:`thesislib.models.avalanche2d`.
 
-Each figure reads result files ``results/ch03/avalanche2d/<run>.npz`` written by
+Each figure reads result files ``results/ch03/avalanche2d/<run>.nc`` written by
 the Snakemake rule ``simulate`` (runs ``qm85``, ``flux_change``, ``qm16``,
 ``mangeney2007`` under ``ch03: simulations: runs:`` of the active config) and
 names them through ``inputs`` so that Snakemake makes the figure depend on them.
@@ -41,7 +41,7 @@ import pandas as pd
 from .. import channel as ch
 from .. import data
 from .. import friction as fr
-from ..paths import repo_root
+from .. import results
 from ..tables import register_table
 from . import register
 from .style import CM, G_PER_S, MM, RC, panel_label
@@ -54,21 +54,16 @@ T_PERIODIC = 150.0  # start of the window in which the QM = 16 g/s period is mea
 
 # ------------------------------------------------------------------ result files
 def result_path(run: str):
-    return repo_root() / RUNS_DIR / f"{run}.npz"
+    return results.result_path("ch03", "avalanche2d", run)
 
 
 def _inputs(*runs):
-    return lambda config: [f"{RUNS_DIR}/{r}.npz" for r in runs]
+    return lambda config: [str(results.result_path("ch03", "avalanche2d", r, relative=True)) for r in runs]
 
 
 def load_run(run: str) -> dict:
-    """Load ``results/ch03/avalanche2d/<run>.npz``; FileNotFoundError names the Snakemake target."""
-    from ..models import avalanche2d as av
-
-    p = result_path(run)
-    if not p.is_file():
-        raise FileNotFoundError(f"{p} is missing: make it with `snakemake {RUNS_DIR}/{run}.npz --cores 2`")
-    return av.load(p)
+    """Load ``results/ch03/avalanche2d/<run>.nc``; FileNotFoundError names the Snakemake target."""
+    return results.load_run("ch03", "avalanche2d", run)
 
 
 def params_of(d: dict):

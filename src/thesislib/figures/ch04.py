@@ -11,7 +11,7 @@ r"""Chapter 4 (granular fingering on a cone): figures 4.6-4.8 and tables.
 * tables ``ch04/cone_geometry`` (quoted geometry and what follows from it) and
   ``ch04/rcrit_fingers`` (the sweep).
 
-Result files ``results/ch04/cone/<run>.npz`` come from the Snakemake rule
+Result files ``results/ch04/cone/<run>.nc`` come from the Snakemake rule
 ``simulate`` and are declared through ``inputs``.  When a file is missing (a
 figure made outside the workflow, or the chapter notebook under the test
 configuration) the run is computed on the spot from the active config: the
@@ -27,8 +27,8 @@ import pandas as pd
 
 from .. import data
 from .. import fingering as fg
+from .. import results
 from ..materials import rad
-from ..paths import repo_root
 from ..tables import register_table
 from . import register
 from .style import MM, new_figure, panel_label
@@ -63,27 +63,27 @@ def sweep_runs(config) -> list[str]:
 
 
 def _inputs_main(config):
-    return [f"{RUNS_DIR}/{MAIN_RUN}.npz"] if MAIN_RUN in _runs(config) else []
+    return [str(results.result_path("ch04", "cone", MAIN_RUN, relative=True))] if MAIN_RUN in _runs(config) else []
 
 
 def _inputs_sweep(config):
-    return [f"{RUNS_DIR}/{r}.npz" for r in sweep_runs(config)]
+    return [str(results.result_path("ch04", "cone", r, relative=True)) for r in sweep_runs(config)]
 
 
 def result_path(run: str):
-    return repo_root() / RUNS_DIR / f"{run}.npz"
+    return results.result_path("ch04", "cone", run)
 
 
 def get_run(config, run: str, compute_missing: bool = True) -> dict:
-    """``results/ch04/cone/<run>.npz`` if present, else (``compute_missing``) the run computed now."""
+    """``results/ch04/cone/<run>.nc`` if present, else (``compute_missing``) the run computed now."""
     from ..models import cone
     from ..simulate import run_params
 
     p = result_path(run)
     if p.is_file():
-        return cone.load(p)
+        return results.load(p)
     if not compute_missing:
-        raise FileNotFoundError(f"{p} is missing: make it with `snakemake {RUNS_DIR}/{run}.npz --cores 2`")
+        return results.load_run("ch04", "cone", run)  # raises MissingResultError naming the target
     return cone.run(cone.ConeParams.from_dict(run_params(_cfg(config), "cone", run)), out=None, progress=False)
 
 

@@ -11,6 +11,7 @@ from functools import lru_cache
 import numpy as np
 from matplotlib.colors import ListedColormap
 
+from .. import results
 from .. import rollwaves as rw
 from ..materials import bidisperse_mixture
 from . import register
@@ -297,7 +298,7 @@ def fig5_17(config=None):
 
 
 # ============================================================================ section 6: PDE runs
-# Figures 5.12-5.15 read results/ch05/rollwaves1d/<run>.npz (thesislib.models.rollwaves1d, runs a01,
+# Figures 5.12-5.15 read results/ch05/rollwaves1d/<run>.nc (thesislib.models.rollwaves1d, runs a01,
 # a05, random_phi08, random_phi04 under ch05: simulations: runs: of the active config) and name them
 # through ``inputs``.  The plot_* functions take the loaded result dicts, so the chapter notebook can
 # draw the same figures from small runs computed on the spot.  Every figure states the grid.
@@ -306,18 +307,12 @@ TRACER_RED = "#d62728"
 
 
 def _sim_inputs(*runs):
-    return lambda config: [f"{SIM_DIR}/{r}.npz" for r in runs]
+    return lambda config: [str(results.result_path("ch05", "rollwaves1d", r, relative=True)) for r in runs]
 
 
 def load_sim(run: str) -> dict:
-    """Load ``results/ch05/rollwaves1d/<run>.npz``; FileNotFoundError names the Snakemake target."""
-    from ..models import rollwaves1d as rw1
-    from ..paths import repo_root
-
-    p = repo_root() / SIM_DIR / f"{run}.npz"
-    if not p.is_file():
-        raise FileNotFoundError(f"{p} is missing: make it with `snakemake {SIM_DIR}/{run}.npz --cores 2`")
-    return rw1.load(p)
+    """Load ``results/ch05/rollwaves1d/<run>.nc``; FileNotFoundError names the Snakemake target."""
+    return results.load_run("ch05", "rollwaves1d", run)
 
 
 def sim_params(d: dict):

@@ -1,4 +1,10 @@
-"""PDE systems built on :mod:`thesislib.numerics`: ``avalanche2d`` (ch. 3).
+"""PDE systems built on :mod:`thesislib.numerics`, each one physics file plus one registration
+(:func:`thesislib.models.registry.register_model`): ``avalanche2d`` (ch. 3), ``cone`` (ch. 4),
+``rollwaves1d`` (ch. 5).  Their parameters derive from :class:`thesislib.models.base.ModelParams`
+and they run through :class:`thesislib.models.runner.Runner`.
 
-Their kernels live in :mod:`thesislib.numerics`, whose ``warm()`` compiles them.
+Importing this package registers every model.
 """
+
+from . import avalanche2d, cone, rollwaves1d  # noqa: F401  (each registers itself)
+from .registry import get, models, register_model, warm_all  # noqa: F401

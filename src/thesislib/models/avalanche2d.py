@@ -40,28 +40,29 @@ Differences from the thesis (kept honest, see the chapter notebook):
     * KT local speeds are taken from the two cells next to a face (an upper
       bound of the face values' spectral radius), avoiding square roots per face.
 
-Output: a compressed ``.npz`` with x, y, t and h, hu, hv at the requested
-times (shape (nt, nx, ny)), the volume budget at those times, optional point
-probes at every step, and ``params`` (a JSON record of every parameter and of
-the run: steps, which time-step limit bound, threads).  :func:`load` reads it.
+Output (:data:`SCHEMA`, written by :func:`thesislib.results.write` as NetCDF): x, y, t and
+h, hu, hv at the requested times (shape (nt, nx, ny)), the volume budget at those times,
+optional point probes at every step, the final state, and the run record ``info`` (every
+parameter; steps, which time-step limit bound, threads).  :func:`load` reads it.
 """
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import math
 import os
 import time
-from dataclasses import dataclass, field
-from pathlib import Path
+from dataclasses import dataclass
 
 import numpy as np
 
 from .. import friction as fr
-from ..materials import PRESETS, SAND_TAKAGI2011, Material, deg
+from .. import results
+from ..materials import SAND_TAKAGI2011, Material
 from ..numerics import CFL_THESIS, H_DRY, KT2D, THETA_THESIS
-from .runio import RunLoop, atomic_savez, load_result
+from .base import ModelParams
+from .registry import register_model
+from .runner import Frames, Runner, Series
 
 FORMAT = "thesislib.avalanche2d/1"
 
@@ -83,8 +84,11 @@ def inflow_shape(x: np.ndarray, y: np.ndarray, x0: float, R: float) -> np.ndarra
 
 
 @dataclass(frozen=True)
-class Avalanche2DParams:
+class Avalanche2DParams(ModelParams):
     """Parameters of one chapter-3 run (SI units; QM in kg/s)."""
+
+    MODEL = "avalanche2d"
+    TUPLE_FIELDS = ("schedule", "output_times", "probes")
 
     material: Material = SAND_TAKAGI2011
     Lx: float = 2.5
@@ -120,20 +124,13 @@ class Avalanche2DParams:
 
     def validate(self) -> None:
         """Raise ValueError for every inconsistent parameter, before any computation."""
-        for pname in ("Lx", "Ly", "R", "t_end"):
+        for pname in ("Lx", "Ly", "R"):
             v = getattr(self, pname)
             if not (math.isfinite(v) and v > 0):
                 raise ValueError(f"{pname} must be a positive finite number, got {v!r}")
         if int(self.nx) != self.nx or int(self.ny) != self.ny or self.nx < 4 or self.ny < 4:
             raise ValueError(f"nx and ny must be integers >= 4, got nx = {self.nx!r}, ny = {self.ny!r}")
-        if not (0.0 < self.cfl <= 0.5):
-            raise ValueError(f"cfl must lie in (0, 0.5], got {self.cfl!r} (the thesis uses 0.225)")
-        if not (1.0 <= self.theta <= 2.0):
-            raise ValueError(f"theta must lie in [1, 2], got {self.theta!r}")
-        if not (self.h_dry > 0):
-            raise ValueError(f"h_dry must be > 0 m, got {self.h_dry!r}")
-        if self.dt_max is not None and not (self.dt_max > 0):
-            raise ValueError(f"dt_max must be > 0 s or None, got {self.dt_max!r}")
+        self.check_common()  # cfl, theta, h_dry, dt_max, t_end, output_times, output_dtype
         # inflow circle inside the domain and resolved by the grid
         if self.x0 - self.R < 0 or self.x0 + self.R > self.Lx or self.R > 0.5 * self.Ly:
             raise ValueError(
@@ -155,20 +152,16 @@ class Avalanche2DParams:
         for _, q in self.schedule:
             if not (math.isfinite(q) and q >= 0):
                 raise ValueError(f"schedule mass fluxes QM must be finite and >= 0 kg/s, got {q!r}")
-        for t in self.output_times:
-            if not (0.0 <= t <= self.t_end):
-                raise ValueError(f"output_times must lie in [0, t_end = {self.t_end!r}] s, got {t!r}")
         for xy in self.probes:
             px, py = xy
             if not (0 <= px <= self.Lx and abs(py) <= 0.5 * self.Ly):
                 raise ValueError(f"probe {xy!r} lies outside the domain")
-        if self.output_dtype not in ("float32", "float64"):
-            raise ValueError(f"output_dtype must be 'float32' or 'float64', got {self.output_dtype!r}")
         # the viscous model holds only where nu > 0, i.e. zeta1 < zeta < zeta2
         if self.viscous:
             fr.nu(self.material)  # raises ValueError naming zeta and its valid range
         if self.material.zeta3 is None:
-            raise ValueError(f"material {self.material.name!r} has no static friction law (zeta3); avalanche2d needs it")
+            raise ValueError(f"material {self.material.name!r} has no static friction law (zeta3); "
+                             "avalanche2d needs it")
 
     def nu(self) -> float:
         return float(fr.nu(self.material)) if self.viscous else 0.0
@@ -180,46 +173,11 @@ class Avalanche2DParams:
                 q = qm
         return float(q)
 
-    def to_json(self) -> dict:
-        d = {}
-        for f in dataclasses.fields(self):
-            v = getattr(self, f.name)
-            if f.name == "material":
-                v = v.as_dict(degrees=True)
-            elif isinstance(v, tuple):
-                v = [list(a) if isinstance(a, (tuple, list)) else a for a in v]
-            d[f.name] = v
-        return d
-
     @classmethod
-    def from_dict(cls, d: dict) -> "Avalanche2DParams":
-        """Build from a config dict: ``material`` a preset name (``sand``, ``glass``, ...)
-        or a dict of Material fields (angles in degrees), ``zeta_deg`` optional,
-        ``schedule`` as [[t, QM_g_per_s], ...] under ``schedule_gs`` or in kg/s under ``schedule``."""
-        d = dict(d)
-        mat = d.pop("material", "sand")
-        if isinstance(mat, str):
-            if mat not in PRESETS:
-                raise ValueError(f"material must be one of {sorted(PRESETS)}, got {mat!r}")
-            mat = PRESETS[mat]
-        elif isinstance(mat, dict):
-            md = dict(mat)
-            for k in ("zeta", "zeta1", "zeta2", "zeta3"):
-                if md.get(k) is not None:
-                    md[k] = deg(md[k])
-            mat = Material(**md)
-        if "zeta_deg" in d:
-            mat = mat.at_slope(float(d.pop("zeta_deg")))
+    def _convert(cls, d: dict) -> None:
+        """``schedule_gs``: the schedule with Q_M in g/s, [[t, QM_g_per_s], ...]."""
         if "schedule_gs" in d:
             d["schedule"] = tuple((float(t), float(q) * 1e-3) for t, q in d.pop("schedule_gs"))
-        for k in ("schedule", "output_times", "probes"):
-            if k in d:
-                d[k] = tuple(tuple(a) if isinstance(a, (list, tuple)) else float(a) for a in d[k])
-        known = {f.name for f in dataclasses.fields(cls)}
-        bad = set(d) - known
-        if bad:
-            raise ValueError(f"unknown avalanche2d parameters {sorted(bad)}; known: {sorted(known)}")
-        return cls(material=mat, **d)
 
 
 def make_solver(p: Avalanche2DParams) -> KT2D:
@@ -243,10 +201,29 @@ def _probe_index(p: Avalanche2DParams):
     return [(int(np.argmin(np.abs(x - px))), int(np.argmin(np.abs(y - py)))) for px, py in p.probes]
 
 
-def _probe_array(v, n):
-    return np.array(v, dtype=np.float64).reshape(len(v), n, 3)
-
-
+# result arrays: dimensions, CF units, long names (thesislib.results)
+_V = results.Var
+SCHEMA = {
+    "x": _V(("x",), "m", "downslope position of the cell centre"),
+    "y": _V(("y",), "m", "cross-slope position of the cell centre"),
+    "t": _V(("time",), "s", "time of the output frame", name="time"),
+    "h": _V(("time", "x", "y"), "m", "flow thickness"),
+    "hu": _V(("time", "x", "y"), "m2 s-1", "downslope volume flux per unit width h u"),
+    "hv": _V(("time", "x", "y"), "m2 s-1", "cross-slope volume flux per unit width h v"),
+    "volume": _V(("time",), "m3", "volume of material on the chute"),
+    "inflow_volume": _V(("time",), "m3", "volume supplied by the inflow source since t = 0"),
+    "outflow_volume": _V(("time",), "m3", "volume that left the domain since t = 0"),
+    "probe_xy": _V(("probe", "xy"), axis=1, parts=(("probe_x", "m", "downslope position of the probe"),
+                                                   ("probe_y", "m", "cross-slope position of the probe"))),
+    "probe_t": _V(("probe_time",), "s", "time of the probe record (end of every step)", name="probe_time"),
+    "probe_v": _V(("probe_time", "probe", "field"), axis=2, parts=(
+        ("probe_h", "m", "flow thickness at the probe"),
+        ("probe_hu", "m2 s-1", "downslope volume flux per unit width at the probe"),
+        ("probe_hv", "m2 s-1", "cross-slope volume flux per unit width at the probe"))),
+    "final_h": _V(("x", "y"), "m", "flow thickness at the end of the run"),
+    "final_hu": _V(("x", "y"), "m2 s-1", "downslope volume flux per unit width at the end of the run"),
+    "final_hv": _V(("x", "y"), "m2 s-1", "cross-slope volume flux per unit width at the end of the run"),
+}
 
 
 def simulate_from_dict(d: dict, out, *, checkpoint=None, checkpoint_every: float = 600.0, restart=None,
@@ -265,114 +242,54 @@ def run(p: Avalanche2DParams, out: str | os.PathLike | None = None, *, checkpoin
     (and when ``stop_after_steps`` interrupts the run); ``restart``: a
     checkpoint of the same parameters to continue from.  A restarted run gives
     bit-for-bit the result of an uninterrupted one (same thread count)."""
-    import numba
-
     solver = make_solver(p)
-    pj = json.dumps(p.to_json(), sort_keys=True)
     out_dtype = np.dtype(p.output_dtype)
-    frames: list = []
-    budget: list = []
-    probe_t: list = []
-    probe_v: list = []
-    out_times = sorted(float(t) for t in p.output_times)
-    k_out = 0
     pidx = _probe_index(p)
-    dt_min, dt_max_seen = math.inf, 0.0
-    if restart is not None:
-        ck = np.load(restart, allow_pickle=False)
-        if str(ck["params"]) != pj:
-            raise ValueError(f"restart file {restart} was written for different parameters")
-        solver.set_state(ck["h"], ck["hu"], ck["hv"])
-        solver.load_state_dict(json.loads(str(ck["solver"])))
-        k_out = int(ck["k_out"])
-        frames = [tuple(f) for f in zip(ck["h_out"], ck["hu_out"], ck["hv_out"])][:k_out]
-        budget = [tuple(b) for b in ck["budget"]][:k_out]
-        probe_t = list(ck["probe_t"])
-        probe_v = list(ck["probe_v"])
-        dt_min, dt_max_seen = float(ck["dt_range"][0]), float(ck["dt_range"][1])
+    pi = np.array([i for i, _ in pidx], dtype=np.intp) + 2
+    pj = np.array([j for _, j in pidx], dtype=np.intp) + 2
     v0 = 0.0  # the run starts from an empty chute (h = 0, m = 0), ch. 3 section 4.1
 
-    def record():
+    def frame():
         h, hu, hv = solver.get_state()
-        frames.append((h.astype(out_dtype), hu.astype(out_dtype), hv.astype(out_dtype)))
-        budget.append((solver.t, solver.volume(), solver.inflow_volume, solver.outflow_volume))
+        return {"t": solver.t, "h": h.astype(out_dtype), "hu": hu.astype(out_dtype), "hv": hv.astype(out_dtype),
+                "volume": solver.volume(), "inflow_volume": solver.inflow_volume,
+                "outflow_volume": solver.outflow_volume}
 
-    while k_out < len(out_times) and out_times[k_out] <= solver.t:
-        record()
-        k_out += 1
+    def probe():
+        return np.stack([solver.h[pi, pj], solver.m[pi, pj], solver.n[pi, pj]], axis=1)
 
-    def write_checkpoint(path):
-        e = np.zeros((0, p.nx, p.ny), dtype=out_dtype)
-        h, hu, hv = solver.get_state()
-        atomic_savez(
-            Path(path), params=np.array(pj), h=h, hu=hu, hv=hv, k_out=np.array(k_out),
-            solver=np.array(json.dumps(solver.state_dict())),
-            h_out=np.array([f[0] for f in frames]) if frames else e,
-            hu_out=np.array([f[1] for f in frames]) if frames else e,
-            hv_out=np.array([f[2] for f in frames]) if frames else e,
-            budget=np.array(budget).reshape(-1, 4), probe_t=np.array(probe_t),
-            probe_v=_probe_array(probe_v, len(pidx)), dt_range=np.array([dt_min, dt_max_seen]),
-        )
-
-    events = _events(p)
-    loop = RunLoop(progress=progress, t_end=p.t_end, t0=solver.t, desc=p.name or "avalanche2d", checkpoint=checkpoint,
-                   checkpoint_every=checkpoint_every, stop_after_steps=stop_after_steps,
-                   write_checkpoint=write_checkpoint)
-    while solver.t < p.t_end:
-        nxt = float(events[np.searchsorted(events, solver.t, side="right")])
-        qsrc = p.qm_at(solver.t) / p.material.rho
-        t_before = solver.t
-        dt, reason = solver.step(qsrc=qsrc, dt_limit=nxt - solver.t)
-        if abs(nxt - solver.t) <= 1e-12 * max(1.0, nxt):
-            solver.t = nxt
-        if reason != "event":  # steps shortened to land on an event are not representative
-            dt_min, dt_max_seen = min(dt_min, dt), max(dt_max_seen, dt)
-        if pidx:
-            probe_t.append(solver.t)
-            probe_v.append([(solver.h[i + 2, j + 2], solver.m[i + 2, j + 2], solver.n[i + 2, j + 2]) for i, j in pidx])
-        while k_out < len(out_times) and out_times[k_out] <= solver.t:
-            record()
-            k_out += 1
-        if loop.after_step(solver.t - t_before, solver.t < p.t_end):
-            return {"interrupted": True, "t": solver.t, "nsteps": solver.nsteps}
-    loop.close()
+    grid = (p.nx, p.ny)
+    frames = Frames("frames", p.output_times, record=frame, items={
+        "t": ((), np.float64), "h": (grid, out_dtype), "hu": (grid, out_dtype), "hv": (grid, out_dtype),
+        "volume": ((), np.float64), "inflow_volume": ((), np.float64), "outflow_volume": ((), np.float64)})
+    probes = Series("probes", probe, (len(pidx), 3), t_key="probe_t", v_key="probe_v", enabled=bool(pidx))
+    runner = Runner(solver, p, trackers=[probes, frames], events=_events(p), desc=p.name or "avalanche2d",
+                    step=lambda r, dt_limit: solver.step(qsrc=p.qm_at(solver.t) / p.material.rho, dt_limit=dt_limit))
+    if not runner.run(checkpoint=checkpoint, checkpoint_every=checkpoint_every, restart=restart, progress=progress,
+                      stop_after_steps=stop_after_steps):
+        return runner.interruption()
     x, y = p.grid()
-    nt = len(frames)
-    e = np.zeros((0, p.nx, p.ny), dtype=out_dtype)
-    b = np.array(budget).reshape(-1, 4)
-    info = {
-        "format": FORMAT,
-        "params": p.to_json(),
+    info = runner.info(FORMAT)
+    info.update({
         "nu": p.nu(),
-        "nsteps": solver.nsteps,
-        "binding": solver.binding,
-        "dt_min": dt_min,  # over steps not shortened to land on an output/schedule time
-        "dt_max": dt_max_seen,
-        "threads": numba.get_num_threads(),
-        "wall_s_this_session": loop.wall_s(),
         "initial_volume": v0,
         "final_volume": solver.volume(),
         "inflow_volume": solver.inflow_volume,
         "outflow_volume": solver.outflow_volume,
-    }
-    res = {
-        "x": x, "y": y, "t": b[:, 0].copy(),
-        "h": np.array([f[0] for f in frames]) if nt else e,
-        "hu": np.array([f[1] for f in frames]) if nt else e,
-        "hv": np.array([f[2] for f in frames]) if nt else e,
-        "volume": b[:, 1].copy(), "inflow_volume": b[:, 2].copy(), "outflow_volume": b[:, 3].copy(),
-        "probe_xy": np.array(p.probes, dtype=float).reshape(-1, 2),
-        "probe_t": np.array(probe_t), "probe_v": _probe_array(probe_v, len(pidx)),
-        "params": json.dumps(info, sort_keys=True),
-        "final_h": solver.get_state()[0], "final_hu": solver.get_state()[1], "final_hv": solver.get_state()[2],
-    }
+    })
+    h_f, hu_f, hv_f = solver.get_state()
+    res = {"x": x, "y": y, **runner.results(), "probe_xy": np.array(p.probes, dtype=float).reshape(-1, 2),
+           "final_h": h_f, "final_hu": hu_f, "final_hv": hv_f, "params": json.dumps(info, sort_keys=True)}
     if out is not None:
-        atomic_savez(Path(out), **res)
+        results.write(out, res, info, SCHEMA, model="avalanche2d")
     res["info"] = info
     return res
 
 
-load = load_result  # read a result file (``info``: the parsed parameter record)
+load = results.load  # read a result file (``info``: the parsed run record)
+
+register_model("avalanche2d", chapter="ch03", params=Avalanche2DParams, simulate=simulate_from_dict,
+               multithreaded=True)  # its kernels live in thesislib.numerics, warmed by numerics.warm()
 
 
 # ---------------------------------------------------------------------------

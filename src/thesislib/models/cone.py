@@ -52,34 +52,36 @@ Critical radius (ch. 4 section 4.1)
     momentum and a spurious Fr below beta* for a step or two, whereas the
     continuum Fr tends to infinity at the front (section 4.1).  ``diag_skip``
     leaves the cells next to the gate out (used for the inviscid comparison,
-    where the drop from Fr = 1 at the gate is a jump inside the first cell).  The theoretical r_crit is the front position when that minimum
+    where the drop from Fr = 1 at the gate is a jump inside the first cell).
+    The theoretical r_crit is the front position when that minimum
     first reaches beta*; :func:`thesislib.fingering.critical_radius` extracts it
     (linear interpolation between steps).  ``stop_after_crit`` (s) ends a run
     that long after the crossing (the r_crit sweep of fig. 4.8 uses 0).
 
-Output: ``.npz`` with r, frames of h and hu at ``output_times``, the per-step
-diagnostics (t, r_front, Fr_min, r_Frmin, wet and static cell counts), the
-volume budget, and ``params`` (a JSON record of every parameter and of the run).
+Output (:data:`SCHEMA`, written by :func:`thesislib.results.write` as NetCDF): r, frames of
+h and hu at ``output_times``, the per-step diagnostics (t, r_front, Fr_min, r_Frmin, wet and
+static cell counts), the volume budget, the final state, and the run record ``info``.
 """
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import math
 import os
 import time
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
 from .. import friction as fr
-from ..materials import GLASS_CONE, PRESETS, Material, deg, rad
+from .. import results
+from ..materials import GLASS_CONE, Material, rad
 from ..numerics import CFL_THESIS, H_DRY, THETA_THESIS
 from ..numerics import kt1d, ktradial
 from ..numerics.solver import KT1D, _Base
-from .runio import RunLoop, atomic_savez, load_result
+from .base import ModelParams
+from .registry import register_model
+from .runner import Frames, Runner, Series
 
 FORMAT = "thesislib.cone/1"
 MIN_CELLS_PER_GATE_RADIUS = 10  # dr <= R_gate/10: the 1/r geometry at the gate is resolved
@@ -226,8 +228,10 @@ class KTRadial(_Base):
 # ---------------------------------------------------------------------------
 # parameters
 @dataclass(frozen=True)
-class ConeParams:
+class ConeParams(ModelParams):
     """Parameters of one chapter-4 run (SI units; Q the volume flux in m^3/s)."""
+
+    MODEL = "cone"
 
     material: Material = GLASS_CONE
     Q: float = 37e-6
@@ -272,7 +276,8 @@ class ConeParams:
             raise ValueError(f"material must be a thesislib.materials.Material, got {type(self.material).__name__}")
         if not (math.isfinite(self.Q) and self.Q > 0):
             raise ValueError(f"volume flux Q must be > 0 m^3/s (valid range (0, inf)), got {self.Q!r}")
-        for pname in ("Lr", "t_end", "Fr_gate"):
+        self.check_common()  # cfl, theta, h_dry, dt_max, t_end, output_times, output_dtype
+        for pname in ("Lr", "Fr_gate"):
             v = getattr(self, pname)
             if not (math.isfinite(v) and v > 0):
                 raise ValueError(f"{pname} must be a positive finite number, got {v!r}")
@@ -288,27 +293,14 @@ class ConeParams:
                 f"domain beyond the gate must hold >= {MIN_CELLS_PER_GATE_RADIUS} cells: need "
                 f"nr >= {math.ceil(MIN_CELLS_PER_GATE_RADIUS * self.Lr / min(self.R_gate, self.Lr - self.R_gate))}"
             )
-        if not (0.0 < self.cfl <= 0.5):
-            raise ValueError(f"cfl must lie in (0, 0.5], got {self.cfl!r} (the thesis uses 0.225)")
-        if not (1.0 <= self.theta <= 2.0):
-            raise ValueError(f"theta must lie in [1, 2], got {self.theta!r}")
-        if not (self.h_dry > 0):
-            raise ValueError(f"h_dry must be > 0 m, got {self.h_dry!r}")
         if not (self.h_front >= self.h_dry and math.isfinite(self.h_front)):
             raise ValueError(f"h_front must lie in [h_dry, inf) = [{self.h_dry!r}, inf) m, got {self.h_front!r}")
-        if self.dt_max is not None and not (self.dt_max > 0):
-            raise ValueError(f"dt_max must be > 0 s or None, got {self.dt_max!r}")
         if self.stop_after_crit is not None and not (self.stop_after_crit >= 0):
             raise ValueError(f"stop_after_crit must be >= 0 s or None, got {self.stop_after_crit!r}")
         if not (0.0 <= self.diag_skip < self.Lr - self.R_gate):
             raise ValueError(f"diag_skip must lie in [0, Lr - R_gate) m, got {self.diag_skip!r}")
         if int(self.diag_every) != self.diag_every or self.diag_every < 1:
             raise ValueError(f"diag_every must be an integer >= 1, got {self.diag_every!r}")
-        for t in self.output_times:
-            if not (0.0 <= t <= self.t_end):
-                raise ValueError(f"output_times must lie in [0, t_end = {self.t_end!r}] s, got {t!r}")
-        if self.output_dtype not in ("float32", "float64"):
-            raise ValueError(f"output_dtype must be 'float32' or 'float64', got {self.output_dtype!r}")
         if self.material.zeta3 is None:
             raise ValueError(f"material {self.material.name!r} has no static friction law (zeta3); the cone needs it")
         # the friction law (and nu > 0) holds for zeta1 < zeta < zeta2: ValueError naming zeta and the range
@@ -322,49 +314,14 @@ class ConeParams:
         m = self.material
         return gate_state(self.Q, self.R_gate, m.zeta, m.g, self.Fr_gate)
 
-    def to_json(self) -> dict:
-        d = {}
-        for f in dataclasses.fields(self):
-            v = getattr(self, f.name)
-            if f.name == "material":
-                v = v.as_dict(degrees=True)
-            elif isinstance(v, tuple):
-                v = list(v)
-            d[f.name] = v
-        return d
-
     @classmethod
-    def from_dict(cls, d: dict) -> "ConeParams":
-        """Build from a config dict: ``material`` a preset name (default ``glass_cone``) or a
-        dict of Material fields (angles in degrees), ``zeta_deg`` optional, the flux as ``Q``
-        [m^3/s] or ``Q_cm3s`` [cm^3/s], lengths in m (``R_gate_mm``, ``Lr_mm`` accepted)."""
-        d = dict(d)
-        mat = d.pop("material", "glass_cone")
-        if isinstance(mat, str):
-            if mat not in PRESETS:
-                raise ValueError(f"material must be one of {sorted(PRESETS)}, got {mat!r}")
-            mat = PRESETS[mat]
-        elif isinstance(mat, dict):
-            md = dict(mat)
-            md.pop("mu1", None), md.pop("mu2", None)
-            for k in ("zeta", "zeta1", "zeta2", "zeta3"):
-                if md.get(k) is not None:
-                    md[k] = deg(md[k])
-            mat = Material(**{k: v for k, v in md.items() if k in {f.name for f in dataclasses.fields(Material)}})
-        if "zeta_deg" in d:
-            mat = mat.at_slope(float(d.pop("zeta_deg")))
+    def _convert(cls, d: dict) -> None:
+        """The flux as ``Q_cm3s`` [cm^3/s], lengths as ``R_gate_mm``, ``Lr_mm`` [mm]."""
         if "Q_cm3s" in d:
             d["Q"] = float(d.pop("Q_cm3s")) * 1e-6
         for k in ("R_gate", "Lr"):
             if f"{k}_mm" in d:
                 d[k] = float(d.pop(f"{k}_mm")) * 1e-3
-        if "output_times" in d:
-            d["output_times"] = tuple(float(t) for t in d["output_times"])
-        known = {f.name for f in dataclasses.fields(cls)}
-        bad = set(d) - known
-        if bad:
-            raise ValueError(f"unknown cone parameters {sorted(bad)}; known: {sorted(known)}")
-        return cls(material=mat, **d)
 
 
 def make_solver(p: ConeParams) -> KTRadial:
@@ -386,6 +343,26 @@ def simulate_from_dict(d: dict, out, *, checkpoint=None, checkpoint_every: float
 
 DIAG_FIELDS = ("t", "r_front", "Fr_min", "r_Fr_min", "n_wet", "n_static")
 
+# result arrays: dimensions, CF units, long names (thesislib.results)
+_V = results.Var
+SCHEMA = {
+    "r": _V(("r",), "m", "distance from the apex along the generatrix (cell centre)"),
+    "t": _V(("time",), "s", "time of the output frame", name="time"),
+    "h": _V(("time", "r"), "m", "flow thickness"),
+    "hu": _V(("time", "r"), "m2 s-1", "radial volume flux per unit length of circle h u"),
+    "volume": _V(("time",), "m3", "volume of material on the cone"),
+    "inflow_volume": _V(("time",), "m3", "volume supplied through the gate since t = 0"),
+    "outflow_volume": _V(("time",), "m3", "volume that left the cone at the rim since t = 0"),
+    "diag_t": _V(("diag_time",), "s", "time of the front diagnostics (end of the step)", name="diag_time"),
+    "diag_r_front": _V(("diag_time",), "m", "front position: outer face of the outermost cell with h > h_front"),
+    "diag_Fr_min": _V(("diag_time",), "1", "minimum Froude number behind the front (static cells count as 0)"),
+    "diag_r_Fr_min": _V(("diag_time",), "m", "position of the minimum Froude number"),
+    "diag_n_wet": _V(("diag_time",), "1", "number of cells thicker than h_front behind the front"),
+    "diag_n_static": _V(("diag_time",), "1", "number of those cells at rest"),
+    "final_h": _V(("r",), "m", "flow thickness at the end of the run"),
+    "final_hu": _V(("r",), "m2 s-1", "radial volume flux per unit length of circle at the end of the run"),
+}
+
 
 def run(p: ConeParams, out: str | os.PathLike | None = None, *, checkpoint: str | os.PathLike | None = None,
         checkpoint_every: float = 600.0, restart: str | os.PathLike | None = None, progress: bool = True,
@@ -397,84 +374,42 @@ def run(p: ConeParams, out: str | os.PathLike | None = None, *, checkpoint: str 
     same parameters to continue from (bit-for-bit the uninterrupted result)."""
     solver = make_solver(p)
     skip_cells = int(math.ceil(p.diag_skip / p.dr - 1e-9))
-    pj = json.dumps(p.to_json(), sort_keys=True)
     out_dtype = np.dtype(p.output_dtype)
     beta_star = p.material.beta_star
-    frames: list = []
-    budget: list = []
-    diag: list = []
-    out_times = sorted(float(t) for t in p.output_times)
-    k_out = 0
-    t_crit = math.nan
-    dt_min, dt_max_seen = math.inf, 0.0
-    if restart is not None:
-        ck = np.load(restart, allow_pickle=False)
-        if str(ck["params"]) != pj:
-            raise ValueError(f"restart file {restart} was written for different parameters")
-        solver.set_state(ck["h"], ck["hu"])
-        solver.load_state_dict(json.loads(str(ck["solver"])))
-        k_out = int(ck["k_out"])
-        frames = [tuple(f) for f in zip(ck["h_out"], ck["hu_out"])][:k_out]
-        budget = [tuple(b) for b in ck["budget"]][:k_out]
-        diag = [tuple(r) for r in ck["diag"]]
-        t_crit = float(ck["t_crit"])
-        dt_min, dt_max_seen = float(ck["dt_range"][0]), float(ck["dt_range"][1])
 
-    def record():
+    def frame():
         h, hu = solver.get_state()
-        frames.append((h.astype(out_dtype), hu.astype(out_dtype)))
-        budget.append((solver.t, solver.volume(), solver.inflow_volume, solver.outflow_volume))
+        return {"t": solver.t, "h": h.astype(out_dtype), "hu": hu.astype(out_dtype), "volume": solver.volume(),
+                "inflow_volume": solver.inflow_volume, "outflow_volume": solver.outflow_volume}
 
-    def write_checkpoint(path):
-        e = np.zeros((0, p.n_cells), dtype=out_dtype)
-        h, hu = solver.get_state()
-        atomic_savez(
-            Path(path), params=np.array(pj), h=h, hu=hu, k_out=np.array(k_out),
-            solver=np.array(json.dumps(solver.state_dict())),
-            h_out=np.array([f[0] for f in frames]) if frames else e,
-            hu_out=np.array([f[1] for f in frames]) if frames else e,
-            budget=np.array(budget).reshape(-1, 4), diag=np.array(diag).reshape(-1, len(DIAG_FIELDS)),
-            t_crit=np.array(t_crit), dt_range=np.array([dt_min, dt_max_seen]),
-        )
+    def crossing(row, run):
+        """The first recorded time with Fr_min <= beta* (and the end of the run stop_after_crit later)."""
+        if not math.isfinite(run.record["t_crit"]) and row[1] <= beta_star:
+            run.record["t_crit"] = solver.t
+            if p.stop_after_crit is not None:
+                run.t_stop = min(p.t_end, solver.t + p.stop_after_crit)
 
-    if restart is None:
-        while k_out < len(out_times) and out_times[k_out] <= solver.t:
-            record()
-            k_out += 1
-    events = sorted({float(p.t_end), *(t for t in out_times if 0.0 < t < p.t_end)})
-    t_stop = p.t_end if (p.stop_after_crit is None or not math.isfinite(t_crit)) else min(p.t_end, t_crit + p.stop_after_crit)
-    loop = RunLoop(progress=progress, t_end=p.t_end, t0=solver.t, desc=p.name or "cone", checkpoint=checkpoint,
-                   checkpoint_every=checkpoint_every, stop_after_steps=stop_after_steps,
-                   write_checkpoint=write_checkpoint)
-    while solver.t < t_stop:
-        nxt = min(float(events[int(np.searchsorted(events, solver.t, side="right"))]), t_stop)
-        t_before = solver.t
-        dt, reason = solver.step(dt_limit=nxt - solver.t)
-        if abs(nxt - solver.t) <= 1e-12 * max(1.0, nxt):
-            solver.t = nxt
-        if reason != "event":
-            dt_min, dt_max_seen = min(dt_min, dt), max(dt_max_seen, dt)
-        if solver.nsteps % p.diag_every == 0 or solver.t >= t_stop:
-            d = solver.diagnostics(p.h_front, skip_cells)
-            diag.append((solver.t, *d))
-            if not math.isfinite(t_crit) and d[1] <= beta_star:
-                t_crit = solver.t
-                if p.stop_after_crit is not None:
-                    t_stop = min(p.t_end, t_crit + p.stop_after_crit)
-        while k_out < len(out_times) and out_times[k_out] <= solver.t:
-            record()
-            k_out += 1
-        if loop.after_step(solver.t - t_before, solver.t < t_stop):
-            return {"interrupted": True, "t": solver.t, "nsteps": solver.nsteps}
-    loop.close()
+    class Diagnostics(Series):
+        def start(self, run):  # after a restart past the crossing: the shortened end again
+            t_crit = run.record["t_crit"]
+            if p.stop_after_crit is not None and math.isfinite(t_crit):
+                run.t_stop = min(p.t_end, t_crit + p.stop_after_crit)
+
+    n = p.n_cells
+    frames = Frames("frames", p.output_times, record=frame, items={
+        "t": ((), np.float64), "h": ((n,), out_dtype), "hu": ((n,), out_dtype),
+        "volume": ((), np.float64), "inflow_volume": ((), np.float64), "outflow_volume": ((), np.float64)})
+    diag = Diagnostics("diag", lambda: solver.diagnostics(p.h_front, skip_cells), (len(DIAG_FIELDS) - 1,),
+                       t_key="diag_t", v_key="diag_v", every_steps=p.diag_every, at_stop=True, on_record=crossing)
+    events = {float(p.t_end), *(float(t) for t in p.output_times if 0.0 < t < p.t_end)}
+    runner = Runner(solver, p, trackers=[diag, frames], events=events, record={"t_crit": math.nan},
+                    desc=p.name or "cone")
+    if not runner.run(checkpoint=checkpoint, checkpoint_every=checkpoint_every, restart=restart, progress=progress,
+                      stop_after_steps=stop_after_steps):
+        return runner.interruption()
     h_gate, u_gate = p.gate()
-    nt = len(frames)
-    e = np.zeros((0, p.n_cells), dtype=out_dtype)
-    b = np.array(budget).reshape(-1, 4)
-    dg = np.array(diag, dtype=np.float64).reshape(-1, len(DIAG_FIELDS))
-    info = {
-        "format": FORMAT,
-        "params": p.to_json(),
+    info = runner.info(FORMAT)
+    info.update({
         "nu": p.nu(),
         "dr": p.dr,
         "n_cells": p.n_cells,
@@ -482,34 +417,25 @@ def run(p: ConeParams, out: str | os.PathLike | None = None, *, checkpoint: str 
         "h_gate": h_gate,
         "u_gate": u_gate,
         "beta_star": beta_star,
-        "t_crit_step": t_crit,  # first recorded time with Fr_min <= beta*
+        "t_crit_step": runner.record["t_crit"],  # first recorded time with Fr_min <= beta*
         "t_final": solver.t,
-        "nsteps": solver.nsteps,
-        "binding": solver.binding,
-        "dt_min": dt_min,
-        "dt_max": dt_max_seen,
-        "wall_s_this_session": loop.wall_s(),
         "final_volume": solver.volume(),
         "inflow_volume": solver.inflow_volume,
         "outflow_volume": solver.outflow_volume,
-    }
+    })
+    rec = runner.results()
+    dv = rec.pop("diag_v")
+    diag_cols = {f"diag_{k}": dv[:, j - 1].copy() for j, k in enumerate(DIAG_FIELDS) if j > 0}
     h_f, hu_f = solver.get_state()
-    res = {
-        "r": p.grid(), "t": b[:, 0].copy(),
-        "h": np.array([f[0] for f in frames]) if nt else e,
-        "hu": np.array([f[1] for f in frames]) if nt else e,
-        "volume": b[:, 1].copy(), "inflow_volume": b[:, 2].copy(), "outflow_volume": b[:, 3].copy(),
-        **{f"diag_{k}": dg[:, j].copy() for j, k in enumerate(DIAG_FIELDS)},
-        "final_h": h_f, "final_hu": hu_f,
-        "params": json.dumps(info, sort_keys=True),
-    }
+    res = {"r": p.grid(), **rec, **diag_cols, "final_h": h_f, "final_hu": hu_f,
+           "params": json.dumps(info, sort_keys=True)}
     if out is not None:
-        atomic_savez(Path(out), **res)
+        results.write(out, res, info, SCHEMA, model="cone")
     res["info"] = info
     return res
 
 
-load = load_result  # read a result file (``info``: the parsed parameter record)
+load = results.load  # read a result file (``info``: the parsed run record)
 
 
 def froude_profile(h, hu, material: Material, h_dry: float = H_DRY) -> np.ndarray:
@@ -534,6 +460,10 @@ def warm() -> None:
     s = make_solver(ConeParams(nr=100, R_gate=0.085, Lr=0.5084))
     s.step(dt_limit=1e-4)
     s.diagnostics(H_FRONT)
+
+
+register_model("cone", chapter="ch04", params=ConeParams, simulate=simulate_from_dict, multithreaded=False,
+               warm=warm)
 
 
 try:

@@ -45,33 +45,34 @@ amplitudes and phases (seeded), normalised by the sum of the amplitudes so
 that |h1| <= 1 (the thesis states only "a random sum of Fourier modes and
 coefficients").
 
-Output: a compressed ``.npz`` with x and the frames (h, hu, phi, phi_R) at
+Output (:data:`SCHEMA`, written by :func:`thesislib.results.write` as NetCDF): x and the frames (h, hu, phi, phi_R) at
 ``output_times``, space-time frames (h, phi, phi_R every ``spacetime_every``
 seconds from ``spacetime_start`` on ``spacetime_x`` with stride
 ``spacetime_stride``), probe time series (h, u, phi, phi_R at ``probes``
 every step, or every ``probe_every`` seconds), surface-particle positions at every frame, the budgets of
-volume, small- and red-particle volume (inflow and outflow separately) and
-``params`` (JSON: every parameter, the run record).  :func:`load` reads it.
+volume, small- and red-particle volume (inflow and outflow separately), the final state and
+the run record ``info`` (every parameter, steps, budgets).  :func:`load` reads it.
 """
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import math
 import os
 import time
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
 from .. import friction as fr
+from .. import results
 from ..materials import bidisperse_mixture
 from ..numerics import CFL_THESIS, H_DRY, KT1D, THETA_THESIS
 from ..numerics import kt1d as _kt1d
 from ..numerics import kt1d_scalars as ks
-from .runio import RunLoop, atomic_savez, load_result
+from .base import ModelParams
+from .registry import register_model
+from .runner import Callback, Frames, Runner, Series
 
 FORMAT = "thesislib.rollwaves1d/1"
 NU_THESIS = 1e-3  # m^1.5/s, section 6
@@ -80,8 +81,11 @@ PERTURBATIONS = ("sine", "random", "none")
 
 
 @dataclass(frozen=True)
-class RollWaves1DParams:
+class RollWaves1DParams(ModelParams):
     """Parameters of one chapter-5 run (SI units)."""
+
+    MODEL = "rollwaves1d"
+    TUPLE_FIELDS = ("output_times", "spacetime_x", "tracer_x", "particles_x", "probes")
 
     phi0: float = 0.8  # inflow small-particle concentration (and the friction mixture, 3.14-3.17)
     A: float = 0.1  # shear parameter of the linear profile (3.5), in [0, 1]
@@ -160,7 +164,8 @@ class RollWaves1DParams:
             raise ValueError(f"flux must be one of {sorted(ks.FLUXES)}, got {self.flux!r}")
         if not (math.isfinite(self.A) and 0.0 <= self.A <= 1.0):
             raise ValueError(f"shear parameter A must lie in [0, 1] (linear profile 3.5), got {self.A!r}")
-        for pname in ("Lx", "t_end", "h0"):
+        self.check_common()  # cfl, theta, h_dry, dt_max, t_end, output_times, output_dtype
+        for pname in ("Lx", "h0"):
             v = getattr(self, pname)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
                 raise ValueError(f"{pname} must be a positive finite number, got {v!r}")
@@ -179,14 +184,6 @@ class RollWaves1DParams:
                 raise ValueError(f"need 0 < random_fmin <= random_fmax, got {self.random_fmin!r}, {self.random_fmax!r}")
             if int(self.random_modes) != self.random_modes or self.random_modes < 1:
                 raise ValueError(f"random_modes must be an integer >= 1, got {self.random_modes!r}")
-        if not (0.0 < self.cfl <= 0.5):
-            raise ValueError(f"cfl must lie in (0, 0.5], got {self.cfl!r} (the thesis uses 0.225)")
-        if not (1.0 <= self.theta <= 2.0):
-            raise ValueError(f"theta must lie in [1, 2], got {self.theta!r}")
-        if not (self.h_dry > 0):
-            raise ValueError(f"h_dry must be > 0 m, got {self.h_dry!r}")
-        if self.dt_max is not None and not (self.dt_max > 0):
-            raise ValueError(f"dt_max must be > 0 s or None, got {self.dt_max!r}")
         m = self.material  # slope and mixture
         fr.check_slope(m, None, "the chapter-5 model (nu > 0, steady uniform inflow)")
         # the inflow must be a steady uniform flow of the dynamic law: h0 >= h* (u_steady raises otherwise)
@@ -198,9 +195,6 @@ class RollWaves1DParams:
                 f"must span at least {MIN_CELLS_PER_WAVELENGTH} cells (dx <= {lam / MIN_CELLS_PER_WAVELENGTH:.4g} m, "
                 f"nx >= {math.ceil(MIN_CELLS_PER_WAVELENGTH * self.Lx / lam)}); got dx = {self.dx:.4g} m"
             )
-        for t in self.output_times:
-            if not (0.0 <= t <= self.t_end):
-                raise ValueError(f"output_times must lie in [0, t_end = {self.t_end!r}] s, got {t!r}")
         if self.tracer_t is not None:
             if not (0.0 <= self.tracer_t <= self.t_end):
                 raise ValueError(f"tracer_t must lie in [0, t_end] s, got {self.tracer_t!r}")
@@ -222,8 +216,6 @@ class RollWaves1DParams:
         for x in tuple(self.probes) + tuple(self.particles_x):
             if not (0.0 <= x <= self.Lx):
                 raise ValueError(f"probe/particle position {x!r} lies outside [0, Lx = {self.Lx}] m")
-        if self.output_dtype not in ("float32", "float64"):
-            raise ValueError(f"output_dtype must be 'float32' or 'float64', got {self.output_dtype!r}")
 
     # --------------------------------------------------------------- inflow
     def random_modes_table(self) -> np.ndarray:
@@ -247,27 +239,6 @@ class RollWaves1DParams:
         amp = tab[:, 1]
         ph = tab[:, 2]
         return lambda t: float(np.dot(amp, np.sin(om * t + ph)))
-
-    # ------------------------------------------------------------ (de)serialise
-    def to_json(self) -> dict:
-        d = {}
-        for f in dataclasses.fields(self):
-            v = getattr(self, f.name)
-            d[f.name] = list(v) if isinstance(v, tuple) else v
-        return d
-
-    @classmethod
-    def from_dict(cls, d: dict) -> "RollWaves1DParams":
-        """Build from a config dict (any field; tuples as lists)."""
-        d = dict(d)
-        for k in ("output_times", "spacetime_x", "tracer_x", "particles_x", "probes"):
-            if k in d and d[k] is not None:
-                d[k] = tuple(float(a) for a in d[k])
-        known = {f.name for f in dataclasses.fields(cls)}
-        bad = set(d) - known
-        if bad:
-            raise ValueError(f"unknown rollwaves1d parameters {sorted(bad)}; known: {sorted(known)}")
-        return cls(**d)
 
 
 # ---------------------------------------------------------------------------
@@ -449,7 +420,8 @@ def tracer_region(p: RollWaves1DParams, x: np.ndarray, h: np.ndarray) -> tuple:
     xf = float(fr_[0])
     a, b = xf + x0, xf + x1
     if not (0.0 <= a and b <= p.Lx):
-        raise ValueError(f"the tracer region ({a:.4g}, {b:.4g}) m anchored at the front x = {xf:.4g} m leaves the domain")
+        raise ValueError(f"the tracer region ({a:.4g}, {b:.4g}) m anchored at the front x = {xf:.4g} m "
+                         "leaves the domain")
     return a, b
 
 
@@ -486,8 +458,46 @@ def simulate_from_dict(d: dict, out, *, checkpoint=None, checkpoint_every: float
                restart=restart, progress=progress)
 
 
-def _stack(rows, shape_tail, dtype):
-    return np.array(rows, dtype=dtype) if rows else np.zeros((0, *shape_tail), dtype=dtype)
+# result arrays: dimensions, CF units, long names (thesislib.results); volumes are per unit width
+_V = results.Var
+_FIELDS = (("h", "m", "flow thickness"), ("hu", "m2 s-1", "volume flux per unit width h u"),
+           ("phi", "1", "depth-averaged small-particle concentration"),
+           ("phi_R", "1", "depth-averaged concentration of the non-red particles (red tracer 1 - phi_R)"))
+_BUDGET = (("budget_time", "s", "time of the budget record"),
+           ("volume", "m2", "bulk volume per unit width"),
+           ("inflow_volume", "m2", "bulk volume in through x = 0 since t = 0"),
+           ("outflow_volume", "m2", "bulk volume out through x = Lx since t = 0"),
+           ("small_volume", "m2", "small-particle volume h phi per unit width"),
+           ("small_inflow_volume", "m2", "small-particle volume in through x = 0"),
+           ("small_outflow_volume", "m2", "small-particle volume out through x = Lx"),
+           ("red_volume", "m2", "red-particle volume h (1 - phi_R) per unit width"),
+           ("red_inflow_volume", "m2", "red-particle volume in through x = 0"),
+           ("red_outflow_volume", "m2", "red-particle volume out through x = Lx"))
+SCHEMA = {
+    "x": _V(("x",), "m", "downslope position of the cell centre"),
+    "x_spacetime": _V(("x_spacetime",), "m", "downslope position of the space-time cells"),
+    "t": _V(("time",), "s", "time of the output frame", name="time"),
+    "frames": _V(("time", "field", "x"), axis=1, parts=_FIELDS),
+    "particles": _V(("time", "particle"), "m", "surface-particle position (NaN: not released)",
+                    name="particle_x"),
+    "st_t": _V(("spacetime_time",), "s", "time of the space-time frame", name="spacetime_time"),
+    "st_frames": _V(("spacetime_time", "field", "x_spacetime"), axis=1, parts=tuple(
+        (f"spacetime_{n}", u, ln) for n, u, ln in (_FIELDS[0], _FIELDS[2], _FIELDS[3]))),
+    "st_particles": _V(("spacetime_time", "particle"), "m", "surface-particle position at the space-time frames",
+                       name="spacetime_particle_x"),
+    "budget_rows": _V(("time", "budget"), axis=1, parts=_BUDGET),
+    "probe_x": _V(("probe",), "m", "position of the probe cell centre"),
+    "probe_t": _V(("probe_time",), "s", "time of the probe record", name="probe_time"),
+    "probe_v": _V(("probe_time", "probe", "field"), axis=2, parts=(
+        ("probe_h", "m", "flow thickness at the probe"), ("probe_u", "m s-1", "depth-averaged velocity at the probe"),
+        ("probe_phi", "1", "small-particle concentration at the probe"),
+        ("probe_phi_R", "1", "non-red concentration phi_R at the probe"))),
+    "final_h": _V(("x",), "m", "flow thickness at the end of the run"),
+    "final_hu": _V(("x",), "m2 s-1", "volume flux per unit width at the end of the run"),
+    "final_phi": _V(("x",), "1", "small-particle concentration at the end of the run"),
+    "final_phiR": _V(("x",), "1", "non-red concentration phi_R at the end of the run"),
+    "final_particles": _V(("final_particle",), "m", "surface-particle positions at the end of the run"),
+}
 
 
 def run(p: RollWaves1DParams, out: str | os.PathLike | None = None, *, checkpoint: str | os.PathLike | None = None,
@@ -498,152 +508,80 @@ def run(p: RollWaves1DParams, out: str | os.PathLike | None = None, *, checkpoin
     ``checkpoint``: file rewritten every ``checkpoint_every`` wall-clock seconds (and when
     ``stop_after_steps`` interrupts the run); ``restart``: a checkpoint of the same
     parameters to continue from, giving bit-for-bit the uninterrupted result."""
-    import numba
-
     s = RollWaveSolver(p)
-    pj = json.dumps(p.to_json(), sort_keys=True)
     odt = np.dtype(p.output_dtype)
     nxp = len(p.particles_x) + 2 if p.tracer_t is not None else 0
-    out_times = sorted(float(t) for t in p.output_times)
-    st_times = _spacetime_times(p)
     sl = _st_slice(p)
-    probes_i = [int(min(p.nx - 1, max(0, round(x / p.dx - 0.5)))) for x in p.probes]
-    frames, frame_t, frame_xp = [], [], []
-    st_frames, st_t, st_xp = [], [], []
-    budget_rows = []
-    probe_t, probe_v = [], []
-    k_out = k_st = 0
-    tracer_xy = (math.nan, math.nan)
-    dt_min, dt_max_seen = math.inf, 0.0
-    v0 = s.volumes()
-    if restart is not None:
-        ck = np.load(restart, allow_pickle=False)
-        if str(ck["params"]) != pj:
-            raise ValueError(f"restart file {restart} was written for different parameters")
-        s.restore({k: ck["s_" + k] for k in ("h", "hu", "phi", "phiR", "xp")})
-        s.load_state_dict(json.loads(str(ck["solver"])))
-        k_out, k_st = int(ck["k_out"]), int(ck["k_st"])
-        frames = list(ck["frames"])
-        frame_t = list(ck["frame_t"])
-        frame_xp = list(ck["frame_xp"])
-        st_frames = list(ck["st_frames"])
-        st_t = list(ck["st_t"])
-        st_xp = list(ck["st_xp"])
-        budget_rows = [tuple(b) for b in ck["budget_rows"]]
-        probe_t = list(ck["probe_t"])
-        probe_v = [tuple(r) for r in ck["probe_v"]]
-        tracer_xy = tuple(float(a) for a in ck["tracer_xy"])
-        dt_min, dt_max_seen = float(ck["dt_range"][0]), float(ck["dt_range"][1])
-        v0 = json.loads(str(ck["v0"]))
+    n_st = len(range(p.nx)[sl])
+    probes_i = np.array([int(min(p.nx - 1, max(0, round(x / p.dx - 0.5)))) for x in p.probes], dtype=np.intp)
+    pc = probes_i + 2
 
     def xp_row():
         r = np.full(nxp, np.nan)
         r[: s.xp.size] = s.xp
         return r
 
-    def budget_row():
-        v = s.volumes()
-        b = s.budget
-        return (s.t, v["h"], b["in_h"], b["out_h"], v["small"], b["in_s"], b["out_s"], v["red"], b["in_r"], b["out_r"])
-
-    def record_events():
-        nonlocal k_out, k_st, tracer_xy
-        if p.tracer_t is not None and not s.tracer_on and s.t >= p.tracer_t:
-            x = p.grid()
-            x0, x1 = tracer_region(p, x, s.h[2:-2])
-            s.start_tracer(x0, x1, p.particles_x)
-            tracer_xy = (x0, x1)
-        while k_out < len(out_times) and out_times[k_out] <= s.t:
-            st = s.full_state()
-            frames.append(np.stack([st["h"], st["hu"], st["phi"], st["phiR"]]).astype(odt))
-            frame_t.append(s.t)
-            frame_xp.append(xp_row())
-            budget_rows.append(budget_row())
-            k_out += 1
-        while k_st < len(st_times) and st_times[k_st] <= s.t * (1 + 1e-12) + 1e-12:
-            st_frames.append(np.stack([s.h[2:-2][sl], s.phi[2:-2][sl], s.phiR[2:-2][sl]]).astype(odt))
-            st_t.append(s.t)
-            st_xp.append(xp_row())
-            k_st += 1
-
-    record_events()
-
-    def write_checkpoint(path):
+    def frame():
         st = s.full_state()
-        atomic_savez(
-            Path(path), params=np.array(pj), solver=np.array(json.dumps(s.state_dict())),
-            **{"s_" + k: v for k, v in st.items()},
-            k_out=np.array(k_out), k_st=np.array(k_st),
-            frames=_stack(frames, (4, p.nx), odt), frame_t=np.array(frame_t), frame_xp=_stack(frame_xp, (nxp,), float),
-            st_frames=_stack(st_frames, (3, len(range(p.nx)[sl])), odt), st_t=np.array(st_t),
-            st_xp=_stack(st_xp, (nxp,), float), budget_rows=_stack(budget_rows, (10,), float),
-            probe_t=np.array(probe_t), probe_v=_stack(probe_v, (4 * len(probes_i),), float),
-            tracer_xy=np.array(tracer_xy), dt_range=np.array([dt_min, dt_max_seen]), v0=np.array(json.dumps(v0)),
-        )
+        v, b = s.volumes(), s.budget
+        return {"t": s.t, "frames": np.stack([st["h"], st["hu"], st["phi"], st["phiR"]]).astype(odt),
+                "particles": xp_row(), "budget_rows": (s.t, v["h"], b["in_h"], b["out_h"], v["small"], b["in_s"],
+                                                       b["out_s"], v["red"], b["in_r"], b["out_r"])}
 
-    events = _events(p)
-    loop = RunLoop(progress=progress, t_end=p.t_end, t0=s.t, desc=p.name or "rollwaves1d", checkpoint=checkpoint,
-                   checkpoint_every=checkpoint_every, stop_after_steps=stop_after_steps,
-                   write_checkpoint=write_checkpoint)
-    while s.t < p.t_end:
-        nxt = float(events[np.searchsorted(events, s.t, side="right")])
-        t_before = s.t
-        dt, reason = s.step(dt_limit=nxt - s.t)
-        if abs(nxt - s.t) <= 1e-12 * max(1.0, nxt):
-            s.t = nxt
-        if reason != "event":
-            dt_min, dt_max_seen = min(dt_min, dt), max(dt_max_seen, dt)
-        if probes_i and (not probe_t or s.t >= probe_t[-1] + p.probe_every):
-            probe_t.append(s.t)
-            row = []
-            for i in probes_i:
-                hh, mm = s.h[i + 2], s.m[i + 2]
-                row += [hh, mm / hh if hh > p.h_dry else 0.0, s.phi[i + 2], s.phiR[i + 2]]
-            probe_v.append(tuple(row))
-        record_events()
-        if loop.after_step(s.t - t_before, s.t < p.t_end):
-            return {"interrupted": True, "t": s.t, "nsteps": s.nsteps}
-    loop.close()
+    def st_frame():
+        return {"st_t": s.t, "st_frames": np.stack([s.h[2:-2][sl], s.phi[2:-2][sl], s.phiR[2:-2][sl]]).astype(odt),
+                "st_particles": xp_row()}
+
+    def probe():
+        hh, mm = s.h[pc], s.m[pc]
+        u = np.divide(mm, hh, out=np.zeros_like(hh), where=hh > p.h_dry)
+        return np.stack([hh, u, s.phi[pc], s.phiR[pc]], axis=1)
+
+    def tracer(run):
+        if p.tracer_t is not None and not s.tracer_on and s.t >= p.tracer_t:
+            x0, x1 = tracer_region(p, p.grid(), s.h[2:-2])
+            s.start_tracer(x0, x1, p.particles_x)
+            run.record["tracer_xy"] = [x0, x1]
+
+    trackers = [
+        Series("probes", probe, (len(probes_i), 4), t_key="probe_t", v_key="probe_v", every_s=p.probe_every,
+               enabled=bool(len(probes_i))),
+        Callback("tracer", tracer),
+        Frames("frames", p.output_times, record=frame, items={
+            "t": ((), np.float64), "frames": ((4, p.nx), odt), "particles": ((nxp,), np.float64),
+            "budget_rows": ((10,), np.float64)}),
+        Frames("spacetime", _spacetime_times(p), slack=True, record=st_frame, items={
+            "st_t": ((), np.float64), "st_frames": ((3, n_st), odt), "st_particles": ((nxp,), np.float64)}),
+    ]
+    runner = Runner(s, p, trackers=trackers, events=_events(p), state=(s.full_state, s.restore),
+                    record={"v0": s.volumes(), "tracer_xy": [math.nan, math.nan]}, desc=p.name or "rollwaves1d")
+    if not runner.run(checkpoint=checkpoint, checkpoint_every=checkpoint_every, restart=restart, progress=progress,
+                      stop_after_steps=stop_after_steps):
+        return runner.interruption()
     x = p.grid()
     fin = s.full_state()
-    info = {
-        "format": FORMAT,
-        "params": p.to_json(),
+    info = runner.info(FORMAT)
+    info.update({
         "u0": s.u_in,
         "nu": s.nu,
         "nu_3_19": float(fr.nu(p.material)),
         "q0": p.h0 * s.u_in,
-        "nsteps": s.nsteps,
-        "binding": s.binding,
-        "dt_min": dt_min,
-        "dt_max": dt_max_seen,
-        "threads": numba.get_num_threads(),
-        "wall_s_this_session": loop.wall_s(),
-        "initial_volumes": v0,
+        "initial_volumes": runner.record["v0"],
         "final_volumes": s.volumes(),
         "budget": dict(s.budget),
-        "tracer_region": list(tracer_xy),
+        "tracer_region": list(runner.record["tracer_xy"]),
         "phi_clipped_cells": s.clipped,
-    }
-    res = {
-        "x": x, "x_spacetime": x[sl],
-        "t": np.array(frame_t), "frames": _stack(frames, (4, p.nx), odt), "particles": _stack(frame_xp, (nxp,), float),
-        "st_t": np.array(st_t), "st_frames": _stack(st_frames, (3, len(x[sl])), odt),
-        "st_particles": _stack(st_xp, (nxp,), float),
-        "budget_rows": _stack(budget_rows, (10,), float),
-        "probe_x": np.array([x[i] for i in probes_i]), "probe_t": np.array(probe_t),
-        "probe_v": _stack(probe_v, (4 * len(probes_i),), float).reshape(len(probe_t), len(probes_i), 4),
-        "final_h": fin["h"], "final_hu": fin["hu"], "final_phi": fin["phi"], "final_phiR": fin["phiR"],
-        "final_particles": fin["xp"],
-        "params": json.dumps(info, sort_keys=True),
-    }
+    })
+    res = {"x": x, "x_spacetime": x[sl], **runner.results(), "probe_x": x[probes_i],
+           "final_h": fin["h"], "final_hu": fin["hu"], "final_phi": fin["phi"], "final_phiR": fin["phiR"],
+           "final_particles": fin["xp"], "params": json.dumps(info, sort_keys=True)}
     if out is not None:
-        atomic_savez(Path(out), **res)
+        results.write(out, res, info, SCHEMA, model="rollwaves1d")
     res["info"] = info
     return res
 
 
-load = load_result  # read a result file (``info``: the parsed parameter record)
+load = results.load  # read a result file (``info``: the parsed run record)
 
 
 # ---------------------------------------------------------------------------
@@ -727,6 +665,10 @@ def warm() -> None:
         s = RollWaveSolver(RollWaves1DParams(nx=16, Lx=0.2, perturbation="none", flux=flux))
         s.start_tracer(0.05, 0.1)
         s.step()
+
+
+register_model("rollwaves1d", chapter="ch05", params=RollWaves1DParams, simulate=simulate_from_dict,
+               multithreaded=False, warm=warm)
 
 
 # ---------------------------------------------------------------------------

@@ -1,0 +1,138 @@
+"""The one parameter base of the time-dependent models: config parsing and the shared options.
+
+Every model's parameter dataclass (``Avalanche2DParams``, ``ConeParams``,
+``RollWaves1DParams``) derives from :class:`ModelParams`, which gives it
+
+* :meth:`ModelParams.from_dict` - a config dict of one run to parameters: the material as a
+  preset name of :data:`thesislib.materials.PRESETS` or a dict of
+  :class:`~thesislib.materials.Material` fields (angles in degrees), the slope ``zeta_deg``,
+  the model's unit-converting keys (:meth:`ModelParams._convert`), sequences to tuples; an
+  unknown key at any level (top level or inside the material dict) is refused with one line
+  naming it and listing the valid keys, a renamed key (:data:`RENAMED`) with the key that
+  replaces it;
+* :meth:`ModelParams.check_common` - the numerical options (``cfl``, ``theta``, ``h_dry``,
+  ``dt_max`` through :func:`thesislib.numerics.options.check_options`), ``t_end``,
+  ``output_times`` and ``output_dtype``, validated in one place;
+* :meth:`ModelParams.to_json` - the JSON parameter record stored in result files and
+  checked on restart (material as a dict with angles in degrees, tuples as lists).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import ClassVar
+
+from ..materials import PRESETS, Material, deg
+from ..numerics.options import check_options
+
+# keys of another notation (the thesis's symbols, other codes) -> the parameter that holds the value
+RENAMED = {
+    "zeta": "zeta_deg",  # the slope is given in degrees
+    "slope_deg": "zeta_deg",
+    "dt_cap": "dt_max",
+    "phi_0": "phi0",
+    "CFL": "cfl",
+}
+MATERIAL_FIELDS = tuple(f.name for f in dataclasses.fields(Material))
+MATERIAL_ANGLES = ("zeta", "zeta1", "zeta2", "zeta3")
+OUTPUT_DTYPES = ("float32", "float64")
+
+
+def _refuse_unknown(what: str, keys, known, renamed: dict | None = None) -> None:
+    bad = sorted(set(keys) - set(known))
+    if not bad:
+        return
+    for k in bad:
+        new = (renamed or {}).get(k)
+        if new is not None and new in known:
+            raise ValueError(f"unknown {what} parameter {k!r}: it is now called {new!r}")
+    raise ValueError(f"unknown {what} parameters {bad}; valid: {sorted(known)}")
+
+
+def parse_material(mat) -> Material:
+    """A :class:`Material` from a preset name, a dict of Material fields (angles in degrees) or a Material."""
+    if isinstance(mat, Material):
+        return mat
+    if isinstance(mat, str):
+        if mat not in PRESETS:
+            raise ValueError(f"material must be one of {sorted(PRESETS)}, got {mat!r}")
+        return PRESETS[mat]
+    if isinstance(mat, dict):
+        _refuse_unknown("material", mat, MATERIAL_FIELDS)
+        md = dict(mat)
+        for k in MATERIAL_ANGLES:
+            if md.get(k) is not None:
+                md[k] = deg(md[k])
+        return Material(**md)
+    raise ValueError(f"material must be a preset name {sorted(PRESETS)} or a dict of {list(MATERIAL_FIELDS)}, "
+                     f"got {type(mat).__name__}")
+
+
+def _as_tuple(v):
+    if v is None:
+        return None
+    return tuple(tuple(a) if isinstance(a, (list, tuple)) else float(a) for a in v)
+
+
+def _jsonable(v):
+    if isinstance(v, Material):
+        return v.as_dict(degrees=True)
+    if isinstance(v, (tuple, list)):
+        return [_jsonable(a) for a in v]
+    return v
+
+
+@dataclasses.dataclass(frozen=True)
+class ModelParams:
+    """Base of the models' frozen parameter dataclasses (fields are declared by each model).
+
+    Every model declares ``t_end``, ``output_times``, ``cfl``, ``theta``, ``h_dry``, ``dt_max``,
+    ``output_dtype`` and ``name``; a model with a ``material`` field gets the material parsing
+    and ``zeta_deg`` of :meth:`from_dict`."""
+
+    MODEL: ClassVar[str] = "model"
+    TUPLE_FIELDS: ClassVar[tuple] = ("output_times",)  # config sequences stored as tuples
+
+    # ------------------------------------------------------------ config dict
+    @classmethod
+    def _convert(cls, d: dict) -> None:
+        """Model-specific keys in other units (e.g. ``Q_cm3s``), converted in place to fields."""
+
+    @classmethod
+    def field_names(cls) -> tuple:
+        return tuple(f.name for f in dataclasses.fields(cls))
+
+    @classmethod
+    def from_dict(cls, d: dict):
+        """Parameters from a config dict of one run (see the module docstring)."""
+        d = dict(d or {})
+        fields = {f.name: f for f in dataclasses.fields(cls)}
+        extra = {}
+        if "material" in fields:
+            mat = parse_material(d.pop("material", fields["material"].default))
+            if "zeta_deg" in d and "zeta_deg" not in fields:
+                mat = mat.at_slope(float(d.pop("zeta_deg")))
+            extra["material"] = mat
+        cls._convert(d)
+        for k in cls.TUPLE_FIELDS:
+            if k in d:
+                d[k] = _as_tuple(d[k])
+        _refuse_unknown(cls.MODEL, d, fields, RENAMED)
+        return cls(**extra, **d)
+
+    def to_json(self) -> dict:
+        """JSON record of every field (material as a dict with angles in degrees, tuples as lists)."""
+        return {f.name: _jsonable(getattr(self, f.name)) for f in dataclasses.fields(self)}
+
+    # ------------------------------------------------------------- validation
+    def check_common(self) -> None:
+        """The options every model shares: ValueError naming the parameter and its valid range."""
+        check_options(cfl=self.cfl, theta=self.theta, h_dry=self.h_dry, dt_max=self.dt_max)
+        if not (isinstance(self.t_end, (int, float)) and math.isfinite(self.t_end) and self.t_end > 0):
+            raise ValueError(f"t_end must be a positive finite number of seconds, got {self.t_end!r}")
+        for t in self.output_times:
+            if not (0.0 <= t <= self.t_end):
+                raise ValueError(f"output_times must lie in [0, t_end = {self.t_end!r}] s, got {t!r}")
+        if self.output_dtype not in OUTPUT_DTYPES:
+            raise ValueError(f"output_dtype must be one of {OUTPUT_DTYPES}, got {self.output_dtype!r}")

@@ -1,0 +1,35 @@
+"""The one model registry (thesislib.models.registry), read by simulate, the CLI and the Snakefile."""
+
+from __future__ import annotations
+
+import pytest
+
+from thesislib import cli, simulate
+from thesislib.models import avalanche2d, cone, registry, rollwaves1d
+
+
+def test_every_model_is_registered_with_its_chapter():
+    m = registry.models()
+    assert {k: v.chapter for k, v in m.items()} == {"avalanche2d": "ch03", "cone": "ch04", "rollwaves1d": "ch05"}
+    assert m["avalanche2d"].params is avalanche2d.Avalanche2DParams and m["avalanche2d"].multithreaded
+    assert m["cone"].simulate is cone.simulate_from_dict and not m["cone"].multithreaded
+    assert m["rollwaves1d"].warm is rollwaves1d.warm
+
+
+def test_simulate_and_cli_read_the_registry():
+    sub = [a for a in cli.build_parser()._actions if a.dest == "command"][0]
+    choices = sub.choices["simulate"]._actions
+    model_arg = [a for a in choices if a.dest == "model"][0]
+    assert sorted(model_arg.choices) == sorted(registry.models())
+    with pytest.raises(ValueError, match=r"model must be one of \['avalanche2d', 'cone', 'rollwaves1d'\]"):
+        simulate.run_params({}, "nope", "r")
+
+
+def test_registering_a_name_twice_from_another_module_is_refused():
+    spec = registry.get("cone")
+
+    def simulate_other(d, out, **kw):
+        return None
+
+    with pytest.raises(ValueError, match="already registered"):
+        registry.register_model("cone", chapter="ch04", params=spec.params, simulate=simulate_other)
