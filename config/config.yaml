@@ -26,7 +26,7 @@ figures:
     viscous_wavelength_m: 0.3
 
 # Chapter 3 time-dependent simulations (figs 3.14-3.19, section 4.5): one
-# Snakemake job each, results/ch03/avalanche2d/<run>.npz.  Any field of
+# Snakemake job each, results/ch03/avalanche2d/<run>.nc.  Any field of
 # thesislib.models.avalanche2d.Avalanche2DParams may be set; `dt_max: 1.0e-4`
 # restores the thesis's time-step cap.  Default grid: 250 x 75 (dx = 1 cm,
 # dy = 4 mm); the thesis used 1000 x 300 (config/paper.yaml).
@@ -70,7 +70,7 @@ ch03:
         probes: [[1.5, 0.0]]
 
 # Chapter 4 axisymmetric cone runs (figs 4.7, 4.8): one Snakemake job each,
-# results/ch04/cone/<run>.npz.  Any field of thesislib.models.cone.ConeParams may
+# results/ch04/cone/<run>.nc.  Any field of thesislib.models.cone.ConeParams may
 # be set (Q_cm3s in cm^3/s, lengths in m; `dt_max: 1.0e-4` restores the thesis's
 # time-step cap).  nr counts cells over the whole cone L_r = 508.4 mm as in the
 # thesis (2000 there); the stored grid starts at the gate.  The default is the
@@ -116,7 +116,7 @@ ch04:
       meas_q35_16: {Q_cm3s: 35.16}
 
 # Chapter 5 section 6: 1-D bidisperse roll-wave runs (figs 5.12-5.15), one Snakemake job each,
-# results/ch05/rollwaves1d/<run>.npz.  Any field of thesislib.models.rollwaves1d.RollWaves1DParams
+# results/ch05/rollwaves1d/<run>.nc.  Any field of thesislib.models.rollwaves1d.RollWaves1DParams
 # may be set (SI units).  Default grid: 5000 cells on 5 m (dx = 1 mm, 270 cells per 2 Hz wave;
 # at t = 20 s the last wave's wavelength is within 0.2 % and its amplitude within 1.6 % of the
 # dx = 0.5 mm run, its front within 5 mm); the thesis used 50 000

@@ -26,6 +26,18 @@ def test_unknown_top_level_key_names_it_and_lists_the_valid_ones(cls):
 def test_renamed_key_names_the_new_one(cls):
     with pytest.raises(ValueError, match="'dt_cap': it is now called 'dt_max'"):
         cls.from_dict({"dt_cap": 1e-4})
+    with pytest.raises(ValueError, match="'zeta': it is now called 'zeta_deg'"):
+        cls.from_dict({"zeta": 30.0})
+
+
+def test_converted_config_keys_are_listed_as_valid():
+    with pytest.raises(ValueError, match=r"valid: \[.*'Q_cm3s'.*'zeta_deg'"):
+        cone.ConeParams.from_dict({"Qx": 1})
+    with pytest.raises(ValueError, match=r"valid: \[.*'schedule_gs'.*'zeta_deg'"):
+        av.Avalanche2DParams.from_dict({"schedul": 1})
+    # Q_cm3s = 37 cm^3/s = 3.7e-5 m^3/s, R_gate_mm = 85 mm = 0.085 m
+    p = cone.ConeParams.from_dict({"Q_cm3s": 37, "R_gate_mm": 85})
+    assert p.Q == pytest.approx(3.7e-5, rel=1e-15) and p.R_gate == pytest.approx(0.085, rel=1e-15)
 
 
 @pytest.mark.parametrize("cls", [av.Avalanche2DParams, cone.ConeParams])
@@ -64,6 +76,7 @@ def test_unknown_preset_lists_the_presets():
     ({"t_end": -1.0}, "t_end must be a positive"),
     ({"output_dtype": "float16"}, "output_dtype must be one of"),
     ({"output_times": (0.5, 1e9)}, r"output_times must lie in \[0, t_end"),
+    ({"name": 3}, "name .*must be a string"),
 ])
 def test_shared_options_are_validated_once_for_every_model(cls, kw, match):
     with pytest.raises(ValueError, match=match):

@@ -89,6 +89,7 @@ class Avalanche2DParams(ModelParams):
 
     MODEL = "avalanche2d"
     TUPLE_FIELDS = ("schedule", "output_times", "probes")
+    CONFIG_KEYS = ("schedule_gs",)
 
     material: Material = SAND_TAKAGI2011
     Lx: float = 2.5

@@ -93,6 +93,7 @@ class ModelParams:
 
     MODEL: ClassVar[str] = "model"
     TUPLE_FIELDS: ClassVar[tuple] = ("output_times",)  # config sequences stored as tuples
+    CONFIG_KEYS: ClassVar[tuple] = ()  # config keys converted by _convert (e.g. in other units)
 
     # ------------------------------------------------------------ config dict
     @classmethod
@@ -100,14 +101,19 @@ class ModelParams:
         """Model-specific keys in other units (e.g. ``Q_cm3s``), converted in place to fields."""
 
     @classmethod
-    def field_names(cls) -> tuple:
-        return tuple(f.name for f in dataclasses.fields(cls))
+    def config_keys(cls) -> tuple:
+        """Every key a config dict of this model may hold: the fields and the converted keys."""
+        names = [f.name for f in dataclasses.fields(cls)]
+        if "material" in names and "zeta_deg" not in names:
+            names.append("zeta_deg")
+        return tuple(names) + tuple(k for k in cls.CONFIG_KEYS if k not in names)
 
     @classmethod
     def from_dict(cls, d: dict):
         """Parameters from a config dict of one run (see the module docstring)."""
         d = dict(d or {})
         fields = {f.name: f for f in dataclasses.fields(cls)}
+        _refuse_unknown(cls.MODEL, d, cls.config_keys(), RENAMED)
         extra = {}
         if "material" in fields:
             mat = parse_material(d.pop("material", fields["material"].default))
@@ -118,7 +124,6 @@ class ModelParams:
         for k in cls.TUPLE_FIELDS:
             if k in d:
                 d[k] = _as_tuple(d[k])
-        _refuse_unknown(cls.MODEL, d, fields, RENAMED)
         return cls(**extra, **d)
 
     def to_json(self) -> dict:
@@ -136,3 +141,7 @@ class ModelParams:
                 raise ValueError(f"output_times must lie in [0, t_end = {self.t_end!r}] s, got {t!r}")
         if self.output_dtype not in OUTPUT_DTYPES:
             raise ValueError(f"output_dtype must be one of {OUTPUT_DTYPES}, got {self.output_dtype!r}")
+        if not isinstance(self.name, str):
+            raise ValueError(f"name (the run's name) must be a string, got {self.name!r}")
+        if not isinstance(getattr(self, "viscous", True), bool):
+            raise ValueError(f"viscous must be true or false, got {self.viscous!r}")

@@ -232,6 +232,7 @@ class ConeParams(ModelParams):
     """Parameters of one chapter-4 run (SI units; Q the volume flux in m^3/s)."""
 
     MODEL = "cone"
+    CONFIG_KEYS = ("Q_cm3s", "R_gate_mm", "Lr_mm")
 
     material: Material = GLASS_CONE
     Q: float = 37e-6
