@@ -255,3 +255,20 @@ def test_run_stops_at_the_onset_with_the_minimum_behind_the_front():
     assert r["info"]["t_final"] == pytest.approx(c.t_crit, abs=2 * r["info"]["dt_max"])
     assert p.R_gate + 0.05 < c.r_Fr_min < c.r_crit  # behind the front, away from the gate
     assert np.all(np.diff(r["diag_r_front"]) >= 0)  # the front only advances before the onset
+
+
+def test_restart_after_the_onset_keeps_the_shortened_end(tmp_path):
+    """Interrupted after Fr_min first reached beta*, a run with ``stop_after_crit`` ends, after
+    the restart, stop_after_crit after that crossing, bit for bit as the uninterrupted run."""
+    p = cone.ConeParams(Q=30e-6, nr=400, t_end=60.0, stop_after_crit=0.3)
+    full = cone.run(p, progress=False)
+    t_crit = full["info"]["t_crit_step"]
+    assert full["info"]["t_final"] == pytest.approx(t_crit + 0.3, abs=1e-12)
+    n_crit = int(np.searchsorted(full["diag_t"], t_crit)) + 1  # steps up to the crossing (diag_every = 1)
+    ck = tmp_path / "ck.npz"
+    part = cone.run(p, checkpoint=ck, progress=False, stop_after_steps=n_crit + 5)
+    assert part["interrupted"] and part["t"] < full["info"]["t_final"]
+    rest = cone.run(p, restart=ck, progress=False)
+    assert rest["info"]["t_final"] == full["info"]["t_final"] and rest["info"]["t_crit_step"] == t_crit
+    for k in ("final_h", "final_hu", "diag_t", "diag_Fr_min", "diag_r_front"):
+        assert np.array_equal(full[k], rest[k]), k

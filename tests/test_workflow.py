@@ -30,7 +30,8 @@ def test_every_chapter2_figure_is_registered():
 
 def test_parameter_tables_are_registered():
     reg = tables.registry()
-    for key in [("ch02", "derived_thresholds"), ("ch03", "table3_1_parameters"), ("ch04", "table4_1_parameters"), ("ch05", "table5_1_parameters")]:
+    for key in [("ch02", "derived_thresholds"), ("ch03", "table3_1_parameters"), ("ch04", "table4_1_parameters"),
+                ("ch05", "table5_1_parameters")]:
         assert key in reg
 
 
@@ -38,7 +39,8 @@ def test_figures_are_deterministic(tmp_path):
     out = []
     for i in range(2):
         paths = [tmp_path / f"{i}.pdf", tmp_path / f"{i}.png", tmp_path / f"{i}.svg"]
-        figures.save(figures.make("ch02", "fig2f_segregation_flux", config={"figures": {"ch02": {"n_points": 50}}}), paths)
+        fig = figures.make("ch02", "fig2f_segregation_flux", config={"figures": {"ch02": {"n_points": 50}}})
+        figures.save(fig, paths)
         out.append([hashlib.sha256(p.read_bytes()).hexdigest() for p in paths])
     assert out[0] == out[1]
     assert b"CreationDate" not in (tmp_path / "0.pdf").read_bytes()
@@ -88,20 +90,32 @@ def test_snakemake_dry_run_lists_every_target():
     assert counts.get("figure") == n_fig
     assert counts.get("table") == n_tab
     assert counts.get("notebook") == n_nb
+    # one simulate job per run of every registered model, each writing its NetCDF result file
+    from thesislib import results
+    from thesislib.models import registry
+    from thesislib.simulate import run_names
+
+    cfg = load_config([str(ROOT / "config/config.yaml")])
+    targets = [results.result_path(spec.chapter, m, r, relative=True)
+               for m, spec in registry.models().items() for r in run_names(cfg, m)]
+    assert counts.get("simulate") == len(targets) > 0
+    assert all(str(t).endswith(".nc") for t in targets)
 
 
 def test_thesis_resolution_config_overrides_the_default():
     # the commands that the rules run must merge config/config.yaml first, then --configfile,
     # so that `snakemake --configfile config/paper.yaml` really runs at the thesis's resolution
     res = subprocess.run(
-        [sys.executable, "-m", "snakemake", "-n", "-p", "--forceall", "--cores", "1", "--configfile", "config/paper.yaml"],
+        [sys.executable, "-m", "snakemake", "-n", "-p", "--forceall", "--cores", "1",
+         "--configfile", "config/paper.yaml"],
         cwd=ROOT,
         capture_output=True,
         text=True,
         timeout=300,
     )
     assert res.returncode == 0, res.stderr
-    cmds = [ln for ln in (res.stdout + res.stderr).splitlines() if "thesislib simulate" in ln or "thesislib figure" in ln]
+    cmds = [ln for ln in (res.stdout + res.stderr).splitlines()
+            if "thesislib simulate" in ln or "thesislib figure" in ln]
     assert cmds
     for ln in cmds:
         cfgs = ln.split("--config ")[1].split(" --")[0].split()

@@ -365,6 +365,30 @@ SCHEMA = {
 }
 
 
+class FrontDiagnostics(Series):
+    """The front diagnostics (r_front, Fr_min, r_Fr_min, n_wet, n_static) every ``diag_every`` steps
+    and at the last step; the first time Fr_min <= beta* is the run's ``t_crit`` (record), and with
+    ``stop_after_crit`` the run ends that long after it (also after a restart past the crossing)."""
+
+    def __init__(self, p: ConeParams, record, beta_star: float):
+        super().__init__("diag", record, (len(DIAG_FIELDS) - 1,), t_key="diag_t", v_key="diag_v",
+                         every_steps=p.diag_every, at_stop=True, on_record=self._crossing)
+        self.p, self.beta_star = p, beta_star
+
+    def _stop_after(self, run, t_crit: float) -> None:
+        if self.p.stop_after_crit is not None:
+            run.t_stop = min(self.p.t_end, t_crit + self.p.stop_after_crit)
+
+    def start(self, run):
+        if math.isfinite(run.record["t_crit"]):
+            self._stop_after(run, run.record["t_crit"])
+
+    def _crossing(self, row, run):
+        if not math.isfinite(run.record["t_crit"]) and row[1] <= self.beta_star:
+            run.record["t_crit"] = run.solver.t
+            self._stop_after(run, run.solver.t)
+
+
 def run(p: ConeParams, out: str | os.PathLike | None = None, *, checkpoint: str | os.PathLike | None = None,
         checkpoint_every: float = 600.0, restart: str | os.PathLike | None = None, progress: bool = True,
         stop_after_steps: int | None = None) -> dict:
@@ -383,25 +407,11 @@ def run(p: ConeParams, out: str | os.PathLike | None = None, *, checkpoint: str 
         return {"t": solver.t, "h": h.astype(out_dtype), "hu": hu.astype(out_dtype), "volume": solver.volume(),
                 "inflow_volume": solver.inflow_volume, "outflow_volume": solver.outflow_volume}
 
-    def crossing(row, run):
-        """The first recorded time with Fr_min <= beta* (and the end of the run stop_after_crit later)."""
-        if not math.isfinite(run.record["t_crit"]) and row[1] <= beta_star:
-            run.record["t_crit"] = solver.t
-            if p.stop_after_crit is not None:
-                run.t_stop = min(p.t_end, solver.t + p.stop_after_crit)
-
-    class Diagnostics(Series):
-        def start(self, run):  # after a restart past the crossing: the shortened end again
-            t_crit = run.record["t_crit"]
-            if p.stop_after_crit is not None and math.isfinite(t_crit):
-                run.t_stop = min(p.t_end, t_crit + p.stop_after_crit)
-
     n = p.n_cells
     frames = Frames("frames", p.output_times, record=frame, items={
         "t": ((), np.float64), "h": ((n,), out_dtype), "hu": ((n,), out_dtype),
         "volume": ((), np.float64), "inflow_volume": ((), np.float64), "outflow_volume": ((), np.float64)})
-    diag = Diagnostics("diag", lambda: solver.diagnostics(p.h_front, skip_cells), (len(DIAG_FIELDS) - 1,),
-                       t_key="diag_t", v_key="diag_v", every_steps=p.diag_every, at_stop=True, on_record=crossing)
+    diag = FrontDiagnostics(p, lambda: solver.diagnostics(p.h_front, skip_cells), beta_star)
     events = {float(p.t_end), *(float(t) for t in p.output_times if 0.0 < t < p.t_end)}
     runner = Runner(solver, p, trackers=[diag, frames], events=events, record={"t_crit": math.nan},
                     desc=p.name or "cone")
