@@ -175,7 +175,7 @@ def load(path) -> dict:
                                                   np.asarray(var.values)))
             else:
                 out[key] = np.asarray(var.values)
-        info = json.loads(ds.attrs["info"])
+        info = json.loads(ds.attrs.get("info", "{}"))
     for key, ps in parts.items():
         ps.sort(key=lambda p: p[0])
         out[key] = np.stack([p[2] for p in ps], axis=ps[0][1])

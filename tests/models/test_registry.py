@@ -13,7 +13,8 @@ def test_every_model_is_registered_with_its_chapter():
     assert {k: v.chapter for k, v in m.items()} == {"avalanche2d": "ch03", "cone": "ch04", "rollwaves1d": "ch05"}
     assert m["avalanche2d"].params is avalanche2d.Avalanche2DParams and m["avalanche2d"].multithreaded
     assert m["cone"].simulate is cone.simulate_from_dict and not m["cone"].multithreaded
-    assert m["rollwaves1d"].warm is rollwaves1d.warm
+    assert callable(m["rollwaves1d"].warm) and callable(m["cone"].warm) and m["avalanche2d"].warm is None
+    assert rollwaves1d.simulate_from_dict is m["rollwaves1d"].simulate
 
 
 def test_simulate_and_cli_read_the_registry():
@@ -33,3 +34,10 @@ def test_registering_a_name_twice_from_another_module_is_refused():
 
     with pytest.raises(ValueError, match="already registered"):
         registry.register_model("cone", chapter="ch04", params=spec.params, simulate=simulate_other)
+
+
+def test_warm_all_runs_every_registered_warm(monkeypatch):
+    calls = []
+    monkeypatch.setattr(cone, "warm", lambda: calls.append("cone"))
+    monkeypatch.setattr(rollwaves1d, "warm", lambda: calls.append("rollwaves1d"))
+    assert registry.warm_all() == ["cone", "rollwaves1d"] and calls == ["cone", "rollwaves1d"]

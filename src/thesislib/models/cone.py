@@ -448,6 +448,9 @@ def run(p: ConeParams, out: str | os.PathLike | None = None, *, checkpoint: str 
 
 load = results.load  # read a result file (``info``: the parsed run record)
 
+register_model("cone", chapter="ch04", params=ConeParams, simulate=simulate_from_dict, multithreaded=False,
+               warm=lambda: warm())  # warm(): below, with the numba-cache helpers
+
 
 def froude_profile(h, hu, material: Material, h_dry: float = H_DRY) -> np.ndarray:
     """Fr(r) = |u|/sqrt(g h cos zeta) on wet cells, NaN on dry ones (for plots)."""
@@ -471,10 +474,6 @@ def warm() -> None:
     s = make_solver(ConeParams(nr=100, R_gate=0.085, Lr=0.5084))
     s.step(dt_limit=1e-4)
     s.diagnostics(H_FRONT)
-
-
-register_model("cone", chapter="ch04", params=ConeParams, simulate=simulate_from_dict, multithreaded=False,
-               warm=warm)
 
 
 try:

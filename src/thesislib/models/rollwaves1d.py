@@ -583,6 +583,9 @@ def run(p: RollWaves1DParams, out: str | os.PathLike | None = None, *, checkpoin
 
 load = results.load  # read a result file (``info``: the parsed run record)
 
+register_model("rollwaves1d", chapter="ch05", params=RollWaves1DParams, simulate=simulate_from_dict,
+               multithreaded=False, warm=lambda: warm())  # warm(): below, with the measurements
+
 
 # ---------------------------------------------------------------------------
 # measurements on the results (one definition each: figures, notebook and tests use them)
@@ -665,10 +668,6 @@ def warm() -> None:
         s = RollWaveSolver(RollWaves1DParams(nx=16, Lx=0.2, perturbation="none", flux=flux))
         s.start_tracer(0.05, 0.1)
         s.step()
-
-
-register_model("rollwaves1d", chapter="ch05", params=RollWaves1DParams, simulate=simulate_from_dict,
-               multithreaded=False, warm=warm)
 
 
 # ---------------------------------------------------------------------------
