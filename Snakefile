@@ -132,10 +132,26 @@ rule table:
         "--out {output.csv} {output.tex} > {log} 2>&1"
 
 
+# MathJax for the rendered chapters, from the installed jupyter-server-mathjax: the pages load
+# build/chapters/mathjax/MathJax.js by a relative URL, so that a copy of build/ reads offline
+rule mathjax:
+    output:
+        directory("build/chapters/mathjax"),
+    log:
+        "build/logs/mathjax.log",
+    conda:
+        "envs/thesislib.yaml"
+    shell:
+        "thesislib mathjax build/chapters > {log} 2>&1"
+
+
+# the same code (thesislib.render) as tests/test_notebook_render.py: executed with the
+# inline backend, figures inline as PNG, math by the local MathJax, no CDN script
 rule notebook:
     input:
         source="chapters/{nb}.py",
         warm="build/numba_warm.stamp",
+        mathjax="build/chapters/mathjax",
         results=SIMULATIONS,  # notebooks read the simulation results when present
     output:
         ipynb="build/notebooks/{nb}.ipynb",
@@ -147,7 +163,5 @@ rule notebook:
     conda:
         "envs/thesislib.yaml"
     shell:
-        "(export THESISLIB_ROOT=$PWD THESISLIB_CONFIG='{params.configs}'; "
-        "jupytext --to ipynb --output {output.ipynb} {input.source} && "
-        "jupyter nbconvert --to html --execute --ExecutePreprocessor.timeout=1800 "
-        "--output-dir build/chapters {output.ipynb}) > {log} 2>&1"
+        "thesislib render-notebook {input.source} --root . --config {params.configs} --timeout 1800 "
+        "--ipynb {output.ipynb} --html {output.html} > {log} 2>&1"

@@ -14,6 +14,7 @@ dependencies:
   - snakemake-minimal>=8.0
   - jupytext>=1.16
   - nbconvert>=7.0
+  - nbclient>=0.7
   - ipykernel>=6.0
   - tqdm>=4.66
   - pyyaml>=6.0
@@ -22,4 +23,5 @@ dependencies:
   - hypothesis>=6.90
   - pip
   - pip:
+      - jupyter-server-mathjax>=0.2.6  # MathJax for the rendered chapters (PyPI)
       - -e ..

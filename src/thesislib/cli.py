@@ -6,8 +6,8 @@
     thesislib bench [--quick] [--only NAME ...]      benchmarks as JSON
     thesislib warm                                   compile/load the numba caches
 
-Further subcommands (``simulate``) are added by the solver modules through
-:data:`SUBCOMMANDS`.
+Further subcommands (``simulate``; ``render-notebook`` and ``mathjax``) are added
+by their modules (thesislib.simulate, thesislib.render) through :data:`SUBCOMMANDS`.
 """
 
 from __future__ import annotations
@@ -23,6 +23,7 @@ import yaml
 # name -> (module, function adding a subparser); the function registers its own handler
 SUBCOMMANDS: dict[str, str] = {
     "simulate": "thesislib.simulate",
+    "render-notebook": "thesislib.render",  # also adds ``mathjax``
 }
 
 
@@ -109,7 +110,9 @@ def _cmd_warm(args) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="thesislib", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = argparse.ArgumentParser(
+        prog="thesislib", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     sub = p.add_subparsers(dest="command", required=True)
 
     s = sub.add_parser("list", help="list every figure and table")
