@@ -37,6 +37,7 @@ from thesislib import profiles as pr
 from thesislib.figures import ch02
 from thesislib.materials import GLASS_FELIX2004, GLASS_MANGENEY2007, SAND_TAKAGI2011, rad
 from thesislib.paths import load_config
+from thesislib.render import show
 from thesislib.tables import derived_thresholds
 
 config = load_config()
@@ -57,7 +58,7 @@ print("configuration:", config.get("resolution"))
 # $I_0 = 0.279$) as an illustration.
 
 # %%
-ch02.fig2a_mu_of_I(config)
+show(ch02.fig2a_mu_of_I(config))
 
 # %% [markdown]
 # ## 2. Shallow flow: lithostatic pressure and the Bagnold profile
@@ -80,7 +81,7 @@ ch02.fig2a_mu_of_I(config)
 # parameter $A\in[0,1]$. All are normalised, $\int_0^1 f\,d\hat z = 1$.
 
 # %%
-ch02.fig2b_velocity_profiles(config)
+show(ch02.fig2b_velocity_profiles(config))
 
 # %%
 lam = pr.exponential_lambda(2.35)
@@ -141,7 +142,7 @@ assert abs(lam - 2.05) < 0.005
 # $h\bar\tau = \tfrac12\nu h^{3/2}(\nabla\bar{\boldsymbol u} + \nabla\bar{\boldsymbol u}^T)$ (2.2.5).
 
 # %%
-ch02.fig2e_nu(config)
+show(ch02.fig2e_nu(config))
 
 # %%
 # An independent check of (2.1.61): for Gamma = 0 the flow rule gives u = C h^{3/2}, and
@@ -185,10 +186,10 @@ except ValueError as err:
 # is the hysteresis that lets static levees coexist with a flowing channel.
 
 # %%
-ch02.fig2c_friction_law(config)
+show(ch02.fig2c_friction_law(config))
 
 # %%
-ch02.fig2d_hstop_hstart(config)
+show(ch02.fig2d_hstop_hstart(config))
 
 # %%
 # Steady uniform flow on the flow rule balances gravity for every h >= h*:
@@ -216,7 +217,7 @@ for mat in (SAND_TAKAGI2011, GLASS_FELIX2004):
 # $A/3 = \int_0^1 f_B(2\hat z-1)\,d\hat z = 2/7$.
 
 # %%
-ch02.fig2f_segregation_flux(config)
+show(ch02.fig2f_segregation_flux(config))
 
 # %%
 phi = np.linspace(0, 1, 201)

@@ -45,6 +45,7 @@ from thesislib.materials import GLASS_FELIX2004 as GLASS
 from thesislib.materials import GLASS_MANGENEY2007, rad
 from thesislib.materials import SAND_TAKAGI2011 as SAND
 from thesislib.paths import load_config
+from thesislib.render import show
 
 cfg = load_config()
 pd.set_option("display.precision", 4)
@@ -66,7 +67,7 @@ derived = figs.table_derived(cfg)
 display(derived.set_index("material").T)
 
 # %%
-figs.fig3_6(cfg)
+show(figs.fig3_6(cfg))
 
 # %% [markdown]
 # ## The steady problem in the channel (section 3.1)
@@ -98,7 +99,7 @@ figs.fig3_6(cfg)
 # $dh/dy = \mp\sqrt{\mu_{start}(h)^2 - \tan^2\zeta}$, (B 4)).
 
 # %%
-figs.fig3_7(cfg)
+show(figs.fig3_7(cfg))
 
 # %%
 hs, hst = fr.h_star(GLASS), fr.h_start(GLASS)
@@ -181,7 +182,7 @@ for Q in (0.01, 0.05, 0.25):
 # *decreases* towards $H_{min}$.
 
 # %%
-figs.fig3_8(cfg)
+show(figs.fig3_8(cfg))
 
 # %% [markdown]
 # ### An independent check: the boundary-value problem solved directly
@@ -232,7 +233,7 @@ for m, Q in ((SAND, 0.02), (GLASS, 0.005)):
 # gravity + friction is a check, not a definition.
 
 # %%
-figs.fig3_9(cfg)
+show(figs.fig3_9(cfg))
 
 # %%
 s150 = ch.steady_channel(SAND, 0.15, n=2001)
@@ -255,10 +256,10 @@ print(f"sand, W_inner = {s150.W_inner * 100:.3f} cm, W_outer = {s150.W_outer * 1
 # runs parallel to the exact width, about $2W_{inner}$ narrower.
 
 # %%
-figs.fig3_10(cfg)
+show(figs.fig3_10(cfg))
 
 # %%
-figs.fig3_11(cfg)
+show(figs.fig3_11(cfg))
 
 # %% [markdown]
 # The surface velocity uses the exponential profile (A 2) with $u_s = 2.35\bar u$,
@@ -278,10 +279,10 @@ print(f"lambda(u_s/u = 2.35) = {lam:.4f};  lambda(2.7) = {profiles.exponential_l
 # theory only.
 
 # %%
-figs.fig3_12(cfg)
+show(figs.fig3_12(cfg))
 
 # %%
-figs.fig3_13(cfg)
+show(figs.fig3_13(cfg))
 
 # %% [markdown]
 # ## The red-sand channels of figures 3.1–3.4
@@ -293,7 +294,7 @@ figs.fig3_13(cfg)
 
 # %%
 display(data.load("ch3_red_sand_channels").raw)
-figs.fig_red_sand(cfg)
+show(figs.fig_red_sand(cfg))
 
 # %% [markdown]
 # ## The $\kappa = 10^{-3}$ check
@@ -304,7 +305,7 @@ figs.fig_red_sand(cfg)
 # (section 3.5.1; section 4.5 for the law of Mangeney et al. 2007, where $h_* = h_{stop}$).
 
 # %%
-figs.fig_kappa(cfg)
+show(figs.fig_kappa(cfg))
 kc = figs.kappa_check_rows((1.0, 1e-3))
 display(kc)
 
@@ -447,16 +448,8 @@ display(wh)
 # %%
 import os
 
-import matplotlib.pyplot as plt
-
 from thesislib.figures import ch03_sim as sim
 from thesislib.models import avalanche2d as av
-
-
-def show(fig):
-    display(fig)
-    plt.close(fig)
-
 
 runs = {r: sim.load_run(r) for r in sim.SIM_RUNS if sim.result_path(r).is_file()}
 small = "qm85" not in runs or os.environ.get("THESISLIB_CH03_SMALL") == "1"

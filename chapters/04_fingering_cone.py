@@ -53,6 +53,7 @@ from thesislib.materials import GLASS_CONE as M
 from thesislib.materials import rad
 from thesislib.models import cone
 from thesislib.paths import load_config, repo_root
+from thesislib.render import show
 
 T0 = time.perf_counter()
 cfg = load_config()
@@ -89,7 +90,7 @@ print(f"h_stop = {th['h_stop'] * 1e3:.3f} mm, h* = {th['h_star'] * 1e3:.3f} mm, 
 
 # %%
 display(tables.get("ch04", "cone_geometry").func(cfg))
-figs.fig4_6(cfg)
+show(figs.fig4_6(cfg))
 
 # %% [markdown]
 # ## The axisymmetric model
@@ -166,7 +167,7 @@ print(f"r_crit = {crit37.r_crit * 1e3:.1f} mm at t = {crit37.t_crit:.2f} s; the 
 info = q37["info"]
 print(f"volume budget: V = {info['final_volume'] * 1e6:.4f} cm^3, inflow - outflow = "
       f"{(info['inflow_volume'] - info['outflow_volume']) * 1e6:.4f} cm^3")
-figs.plot_axisymmetric(q37, crit37)
+show(figs.plot_axisymmetric(q37, crit37))
 
 # %% [markdown]
 # As in the thesis, $h$ and $\bar u$ decrease with $r$ behind the front
@@ -273,7 +274,7 @@ print("sweep:", "results of config/config.yaml (all fluxes)" if full else
       "active config (a few fluxes; computed here unless results/ holds them)")
 sw = figs.sweep(sweep_cfg)
 display(tables.get("ch04", "rcrit_fingers").func(sweep_cfg))
-figs.plot_rcrit_fingers(sw)
+show(figs.plot_rcrit_fingers(sw))
 
 # %% [markdown]
 # ## The two measured critical radii

@@ -38,6 +38,7 @@ from thesislib.data import load
 from thesislib.figures import ch05
 from thesislib.materials import bidisperse_mixture
 from thesislib.paths import load_config
+from thesislib.render import show
 from thesislib.tables import get as get_table
 
 config = load_config()
@@ -162,7 +163,7 @@ pd.Series(
 # zero at $h_{min}$).
 
 # %%
-ch05.fig5_6(config)
+show(ch05.fig5_6(config))
 
 # %% [markdown]
 # ## 3. Waves with the flux of a steady uniform inflow (section 4.2)
@@ -192,7 +193,7 @@ pd.DataFrame(
 )
 
 # %%
-ch05.fig5_7(config)
+show(ch05.fig5_7(config))
 
 # %% [markdown]
 # Figure 8: larger waves travel faster and are longer; for a given amplitude
@@ -201,7 +202,7 @@ ch05.fig5_7(config)
 # exceeds $h_0 = 2$ mm (table above).
 
 # %%
-ch05.fig5_8(config)
+show(ch05.fig5_8(config))
 
 # %% [markdown]
 # ## 4. Concentration travelling waves (section 5)
@@ -220,7 +221,7 @@ ch05.fig5_8(config)
 # and $\bar\phi^{(1)}$ ahead.
 
 # %%
-ch05.fig5_9(config)
+show(ch05.fig5_9(config))
 
 # %% [markdown]
 # The three regimes (figure 10) on the wave $h^* = 2.05$ mm, $h^+ = 1.38$ mm,
@@ -260,7 +261,7 @@ for A in (0.2, 0.6, 0.9):
 pd.DataFrame(rows)
 
 # %%
-ch05.fig5_10(config)
+show(ch05.fig5_10(config))
 
 # %% [markdown]
 # Figure 11: each frequency $f = u_w/\Lambda$ selects one member of the $h_0 = 2$ mm
@@ -272,7 +273,7 @@ ch05.fig5_10(config)
 # the 3.3 m cut of the family) there is no bulk wave.
 
 # %%
-ch05.fig5_11(config)
+show(ch05.fig5_11(config))
 
 # %%
 pdg = rw.phase_diagram(m8, 2e-3, 0.8, [2.0], [0.1, 0.5])
@@ -300,10 +301,10 @@ pdg = rw.phase_diagram(m8, 2e-3, 0.8, [2.0], [0.1, 0.5])
 # section 6 use $10^{-3}$ m$^{3/2}$/s).
 
 # %%
-ch05.fig5_16(config)
+show(ch05.fig5_16(config))
 
 # %%
-ch05.fig5_17(config)
+show(ch05.fig5_17(config))
 
 # %% [markdown]
 # ## 6. Wave speeds against the experiments
@@ -446,16 +447,8 @@ pd.DataFrame(
 # %%
 import os
 
-import matplotlib.pyplot as plt
-
 from thesislib.models import rollwaves1d as rw1
 from thesislib.simulate import run_params
-
-
-def show(fig):
-    display(fig)
-    plt.close(fig)
-
 
 PDE_RUNS = ("a01", "a05", "random_phi08", "random_phi04")
 pde, computed_here = {}, []

@@ -54,6 +54,9 @@ def _cmd_list(args) -> int:
 
 
 def _cmd_figure(args) -> int:
+    import matplotlib
+
+    matplotlib.use("Agg")  # files only: the figure modules leave the backend to their caller (a notebook: inline)
     from . import figures
 
     cfg = load_config(args.config)
