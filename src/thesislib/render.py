@@ -41,8 +41,10 @@ _TEMPLATE = """{%- extends 'index.html.j2' -%}
 {%- block html_head_js_mathjax -%}
 {{ super() }}
 <script type="text/x-mathjax-config">
-MathJax.Hub.Config({"HTML-CSS": {availableFonts: [], webFont: "STIX-Web", imageFont: null, linebreaks: {automatic: true}},
-                    SVG: {font: "STIX-Web", linebreaks: {automatic: true}}});
+MathJax.Hub.Config({
+    "HTML-CSS": {availableFonts: [], webFont: "STIX-Web", imageFont: null, linebreaks: {automatic: true}},
+    SVG: {font: "STIX-Web", linebreaks: {automatic: true}}
+});
 </script>
 {%- endblock html_head_js_mathjax -%}
 """
