@@ -7,8 +7,9 @@
     thesislib warm                                   compile/load the numba caches (numerics, every model)
     thesislib simulate MODEL --config ... --run NAME --out F.nc   one simulation (registered models)
 
-Further subcommands (``simulate``) are added by their modules through :data:`SUBCOMMANDS`;
-the models are those of :mod:`thesislib.models.registry`.
+Further subcommands (``simulate``; ``render-notebook`` and ``mathjax``) are added by their
+modules (thesislib.simulate, thesislib.render) through :data:`SUBCOMMANDS`; the models are those
+of :mod:`thesislib.models.registry`.
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ from .config import load_config  # noqa: F401  (re-exported: thesislib.cli.load_
 # name -> (module, function adding a subparser); the function registers its own handler
 SUBCOMMANDS: dict[str, str] = {
     "simulate": "thesislib.simulate",
+    "render-notebook": "thesislib.render",  # also adds ``mathjax``
 }
 
 
@@ -38,6 +40,9 @@ def _cmd_list(args) -> int:
 
 
 def _cmd_figure(args) -> int:
+    import matplotlib
+
+    matplotlib.use("Agg")  # files only: the figure modules leave the backend to their caller (a notebook: inline)
     from . import figures
 
     cfg = load_config(args.config)
@@ -90,7 +95,9 @@ def _cmd_warm(args) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="thesislib", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = argparse.ArgumentParser(
+        prog="thesislib", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     sub = p.add_subparsers(dest="command", required=True)
 
     s = sub.add_parser("list", help="list every figure and table")
