@@ -40,6 +40,7 @@ from thesislib import channel as ch
 from thesislib import data
 from thesislib import friction as fr
 from thesislib import profiles, tables
+from thesislib.analysis import ch03 as an3
 from thesislib.figures import ch03 as figs
 from thesislib.materials import GLASS_FELIX2004 as GLASS
 from thesislib.materials import GLASS_MANGENEY2007, rad
@@ -62,7 +63,7 @@ pd.set_option("display.width", 160)
 
 # %%
 display(tables.get("ch03", "table3_1_parameters").func(cfg))
-derived = figs.table_derived(cfg)
+derived = tables.get("ch03", "derived_steady").func(cfg)
 display(derived.set_index("material").T)
 
 # %%
@@ -188,33 +189,16 @@ figs.fig3_8(cfg)
 #
 # `scipy.integrate.solve_bvp` on (3.5)–(3.8) over the half channel, with $H$ and
 # $W$ as unknown parameters and $\mu_b$ from `thesislib.friction.mu_basal`
-# (the test-suite repeats this at five fluxes for each material).
+# (`thesislib.channel.bvp.direct_bvp`; the test-suite repeats this at five fluxes for each material).
 
 # %%
-from scipy.integrate import cumulative_trapezoid, solve_bvp  # noqa: E402
 from scipy.optimize import brentq  # noqa: E402
 
-
-def direct_bvp(m, Q, H0, W0):
-    nu, g, cz, tz = fr.nu(m), m.g, math.cos(m.zeta), m.tan_zeta
-    s = np.linspace(0, 1, 400)
-    u = float(fr.u_steady(m, H0)) * np.sin(0.5 * np.pi * np.minimum(1.5 * s, 1)) ** 2
-    Y = np.vstack([u, np.gradient(u, s) / (W0 / 2), cumulative_trapezoid(u, s, initial=0) * W0 / 2])
-
-    def f(s, Y, p):
-        H, W = p
-        mu = fr.mu_basal(H, np.abs(Y[0]) / np.sqrt(g * H * cz), m)
-        return np.vstack([W / 2 * Y[1], W / 2 * 2 * g * cz / (nu * np.sqrt(H)) * (mu - tz), W / 2 * Y[0]])
-
-    def bc(Ya, Yb, p):
-        return np.array([Ya[0], Ya[1], Ya[2], Yb[1], 2 * m.rho * p[0] * Yb[2] - Q])
-
-    return solve_bvp(f, bc, s, Y, p=[H0, W0], tol=1e-6, max_nodes=100000)
-
+from thesislib.channel.bvp import direct_bvp  # noqa: E402
 
 for m, Q in ((SAND, 0.02), (GLASS, 0.005)):
     s = ch.steady_channel(m, Q)
-    r = direct_bvp(m, Q, 1.002 * s.H, 1.1 * s.W)
+    r = direct_bvp(m, [Q], 1.002 * s.H, 1.1 * s.W)[0]
     print(f"{m.name:34s} Q = {Q * 1e3:4.1f} g/s: semi-analytic H = {s.H * 1e3:.6f} mm, W = {s.W * 100:.4f} cm; "
           f"solve_bvp H = {r.p[0] * 1e3:.6f} mm, W = {r.p[1] * 100:.4f} cm (rel. diff {r.p[0] / s.H - 1:+.1e}, {r.p[1] / s.W - 1:+.1e})")
 
@@ -305,7 +289,7 @@ figs.fig_red_sand(cfg)
 
 # %%
 figs.fig_kappa(cfg)
-kc = figs.kappa_check_rows((1.0, 1e-3))
+kc = an3.kappa_check_rows((1.0, 1e-3))
 display(kc)
 
 # %% [markdown]
@@ -458,7 +442,7 @@ def show(fig):
     plt.close(fig)
 
 
-runs = {r: sim.load_run(r) for r in sim.SIM_RUNS if sim.result_path(r).is_file()}
+runs = {r: an3.load_run(r) for r in an3.SIM_RUNS if an3.result_path(r).is_file()}
 small = "qm85" not in runs or os.environ.get("THESISLIB_CH03_SMALL") == "1"
 if small:
     p_small = av.Avalanche2DParams(
@@ -473,8 +457,8 @@ if small:
 else:
     qm85_times = dict(field_times=sim.QM85_FIELD_TIMES, profile_times=sim.QM85_PROFILE_TIMES)
     qm85_drain = sim.QM85_DRAIN_TIMES
-missing = [r for r in sim.SIM_RUNS if r not in runs]
-print("runs loaded:", {r: sim.grid_label(d) for r, d in runs.items()})
+missing = [r for r in an3.SIM_RUNS if r not in runs]
+print("runs loaded:", {r: an3.grid_label(d) for r, d in runs.items()})
 if missing:
     print("missing (their figures are skipped; make them with snakemake):", missing)
 for r, d in runs.items():
@@ -518,7 +502,7 @@ show(sim.plot_fig3_15(runs["qm85"], field_times=qm85_times["field_times"], drain
 
 # %%
 if not small:
-    display(sim.creep_check(runs["qm85"], duration=12.0))
+    display(an3.creep_check(runs["qm85"], duration=12.0))
 
 # %% [markdown]
 # ### Narrowing and widening of the channel (fig. 3.16)
@@ -553,7 +537,7 @@ if "qm16" in runs:
     show(sim.plot_fig3_17_18(runs["qm16"], "u"))
     show(sim.plot_fig3_17_18(runs["qm16"], "h"))
     show(sim.plot_fig3_19(runs["qm16"]))
-    per = sim.wave_period(*sim.probe_series(runs["qm16"]))
+    per = an3.wave_period(*an3.probe_series(runs["qm16"]))
     print(f"period {per['period']:.3f} s (mean {per['period_mean']:.3f} +- {per['period_std']:.3f} s over {per['n_waves']} waves)")
     print("steady theory at 16 g/s:", ch.steady_channel(SAND, 0.016, n=2).regime, "channel, Q_min =",
           f"{ch.Q_min(SAND) * 1e3:.2f} g/s")
@@ -609,7 +593,7 @@ if "mangeney2007" in runs:
 #   (78 s in the caption, "approximately 90 s" in the text).
 
 # %%
-sim_cmp = pd.DataFrame(sim.comparison_rows(runs))
+sim_cmp = pd.DataFrame(an3.comparison_rows(runs))
 if small:
     print("qm85 rows come from the SMALL VERSION (grid 80 x 30, 1 m chute): not a test of the theory")
 display(sim_cmp)

@@ -47,6 +47,8 @@ from thesislib import data
 from thesislib import fingering as fg
 from thesislib import friction as fr
 from thesislib import tables
+from thesislib.analysis import ch04 as an4
+from thesislib.analysis import velocity
 from thesislib.cli import load_config as load_config_files
 from thesislib.figures import ch04 as figs
 from thesislib.materials import GLASS_CONE as M
@@ -152,9 +154,9 @@ for Qc in (10, 37):
 
 # %%
 def load_or_compute(name):
-    src = "results" if figs.result_path(name).is_file() else "computed here"
-    d = figs.get_run(cfg, name)
-    print(f"{name}: {src}, {figs.grid_label(d)}, t_end = {d['info']['t_final']:g} s, "
+    src = "results" if an4.result_path(name).is_file() else "computed here"
+    d = an4.get_run(cfg, name, compute_missing=True)
+    print(f"{name}: {src}, {an4.grid_label(d)}, t_end = {d['info']['t_final']:g} s, "
           f"steps = {d['info']['nsteps']}, dt limits: {d['info']['binding']}")
     return d
 
@@ -187,7 +189,7 @@ figs.plot_axisymmetric(q37, crit37)
 def monotone_before(d, crit, skip_gate=2e-3, skip_tip=1e-3):
     """h and u decrease with r at every output before t_crit, between the end of the
     gate adjustment (skip_gate beyond R_gate) and skip_tip behind the front."""
-    p = cone.ConeParams.from_dict(d["info"]["params"])
+    p = an4.params_of(d)
     ok = []
     for k, t in enumerate(d["t"]):
         if t >= crit.t_crit:
@@ -196,7 +198,7 @@ def monotone_before(d, crit, skip_gate=2e-3, skip_tip=1e-3):
         wet = np.flatnonzero(h > p.h_front)
         r_front = d["r"][wet[-1]]
         sel = wet[(d["r"][wet] > p.R_gate + skip_gate) & (d["r"][wet] < r_front - skip_tip)]
-        u = cone.velocity(h, d["hu"][k].astype(float), p.h_dry)
+        u = velocity(h, d["hu"][k].astype(float), p.h_dry)
         ok.append(bool(np.all(np.diff(h[sel]) < 0) and np.all(np.diff(u[sel]) < 0)))
     return all(ok), len(ok)
 
@@ -205,7 +207,7 @@ h0 = q37["h"][0].astype(float)
 k_max = int(np.argmax(h0[:40]))
 print(f"gate adjustment: h rises from h_gate = {info['h_gate'] * 1e3:.2f} mm to {h0[k_max] * 1e3:.2f} mm over the first "
       f"{(q37['r'][k_max] - 0.085) * 1e3:.1f} mm (Fr drops from 1 to "
-      f"{cone.froude_profile(h0, q37['hu'][0], M)[k_max]:.2f})")
+      f"{an4.froude_profile(h0, q37['hu'][0], M)[k_max]:.2f})")
 mono, nmono = monotone_before(q37, crit37)
 print(f"h(r) and u(r) strictly decreasing beyond the gate adjustment at all {nmono} outputs before t_crit: {mono}")
 
@@ -216,7 +218,7 @@ print(f"h(r) and u(r) strictly decreasing beyond the gate adjustment at all {nmo
 # 0.3 within a few millimetres, thinner the smaller $Q$ (the gate layer is
 # $h_{gate} \propto Q^{2/3}$ thick) — puts a spurious $Fr < \beta_*$ in the first
 # cell behind the gate, and the "critical radius" is then a few millimetres
-# from the gate.  `fingering`/`figures.ch04` flag such a crossing
+# from the gate.  `fingering`/`analysis.ch04` flag such a crossing
 # (`gate_crossing`).  On the thesis grid ($n_r = 2000$) no flux of the sweep has
 # it; measured on this machine, $r_{crit}(Q{=}10)$ = 129.49, 129.40, 129.49 mm at
 # $n_r$ = 2000, 3000, 4000, and $r_{crit}(Q{=}37)$ = 392.07 mm at both 1000 and
@@ -267,12 +269,12 @@ display(sens)
 
 # %%
 default_cfg = load_config_files([str(repo_root() / "config" / "config.yaml")])
-full = all(figs.result_path(r).is_file() for r in figs.sweep_runs(default_cfg))
+full = all(an4.result_path(r).is_file() for r in an4.sweep_runs(default_cfg))
 sweep_cfg = default_cfg if full else cfg
 print("sweep:", "results of config/config.yaml (all fluxes)" if full else
       "active config (a few fluxes; computed here unless results/ holds them)")
-sw = figs.sweep(sweep_cfg)
-display(tables.get("ch04", "rcrit_fingers").func(sweep_cfg))
+sw = an4.sweep(sweep_cfg, compute_missing=True)
+display(an4.rcrit_fingers_rows(sw))
 figs.plot_rcrit_fingers(sw)
 
 # %% [markdown]
@@ -283,7 +285,7 @@ figs.plot_rcrit_fingers(sw)
 # (`meas_q11_93`, `meas_q35_16`):
 
 # %%
-meas = figs.measured_critical_radius()
+meas = an4.measured_critical_radius()
 mrows = []
 for name, (_, m) in zip(("meas_q11_93", "meas_q35_16"), meas.iterrows()):
     d = load_or_compute(name)

@@ -448,6 +448,7 @@ import os
 
 import matplotlib.pyplot as plt
 
+from thesislib.analysis import ch05 as an5
 from thesislib.models import rollwaves1d as rw1
 from thesislib.simulate import run_params
 
@@ -463,7 +464,7 @@ for r in PDE_RUNS:
     try:
         if os.environ.get("THESISLIB_CH05_SMALL") == "1":
             raise FileNotFoundError(r)
-        pde[r] = ch05.load_sim(r)
+        pde[r] = an5.load_sim(r)
     except FileNotFoundError:
         pde[r] = rw1.run(rw1.RollWaves1DParams.from_dict(run_params(config, "rollwaves1d", r)), progress=False)
         computed_here.append(r)
@@ -473,7 +474,7 @@ for r, d in pde.items():
     i = d["info"]
     v0, v, b = i["initial_volumes"], i["final_volumes"], i["budget"]
     err = (v["h"] - v0["h"] - b["in_h"] + b["out_h"]) / b["in_h"]
-    print(f"{r}: {ch05.sim_grid_label(d)}; {i['nsteps']} steps, dt {i['dt_min']:.3g}-{i['dt_max']:.3g} s, "
+    print(f"{r}: {an5.sim_grid_label(d)}; {i['nsteps']} steps, dt {i['dt_min']:.3g}-{i['dt_max']:.3g} s, "
           f"binding {({k: n for k, n in i['binding'].items() if n})}; mass budget error {err:.1e}")
 
 # %% [markdown]
@@ -531,7 +532,7 @@ show(ch05.plot_fig5_15(pde["random_phi08"], pde["random_phi04"]))
 # frames; the $\pm$ is their spread over the waves.
 
 # %%
-pde_table = ch05.pde_comparison(pde)
+pde_table = an5.pde_comparison(pde)
 pde_table
 
 # %% [markdown]

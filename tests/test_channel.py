@@ -16,6 +16,7 @@ from scipy import integrate, optimize
 from thesislib import channel as ch
 from thesislib import friction as fr
 from thesislib import profiles
+from thesislib.channel.bvp import direct_bvp
 from thesislib.materials import GLASS_FELIX2004, GLASS_MANGENEY2007, SAND_TAKAGI2011
 
 CH3 = [SAND_TAKAGI2011, GLASS_FELIX2004]
@@ -23,34 +24,11 @@ CH3 = [SAND_TAKAGI2011, GLASS_FELIX2004]
 
 # ---------------------------------------------------------------- reference BVP
 def _bvp_continuation(m, fluxes, H0, W0, tol=1e-6):
-    """solve_bvp of (3.5)-(3.8) on the half channel s = yhat/(W/2) in [0, 1]:
-    u' = (W/2) p, p' = (W/2) K (mu_b(H, Fr) - tan zeta), q' = (W/2) u, with
-    u(0) = p(0) = q(0) = 0, p(1) = 0, 2 rho H q(1) = QM; continued in QM."""
-    nu = fr.nu(m)
-    g, cz, tz, rho = m.g, math.cos(m.zeta), m.tan_zeta, m.rho
-    s = np.linspace(0, 1, 400)
-    umax = float(fr.u_steady(m, H0))
-    u = umax * np.sin(0.5 * np.pi * np.minimum(1.5 * s, 1)) ** 2
-    Y = np.vstack([u, np.gradient(u, s) / (W0 / 2), integrate.cumulative_trapezoid(u, s, initial=0) * W0 / 2])
-    x, p = s, [H0, W0]
-    out = []
-    for Q in fluxes:
-
-        def f(s, Y, p):
-            H, W = p
-            Fr = np.abs(Y[0]) / np.sqrt(g * H * cz)
-            return np.vstack(
-                [W / 2 * Y[1], W / 2 * 2 * g * cz / (nu * np.sqrt(H)) * (fr.mu_basal(H, Fr, m) - tz), W / 2 * Y[0]]
-            )
-
-        def bc(Ya, Yb, p, Q=Q):
-            return np.array([Ya[0], Ya[1], Ya[2], Yb[1], 2 * rho * p[0] * Yb[2] - Q])
-
-        r = solve = integrate.solve_bvp(f, bc, x, Y, p=p, tol=tol, max_nodes=100000)
+    """thesislib.channel.bvp.direct_bvp (scipy solve_bvp of (3.5)-(3.8)), every flux converged."""
+    out = direct_bvp(m, fluxes, H0, W0, tol=tol)
+    for solve in out:
         assert solve.status == 0, solve.message
-        out.append(r)
-        x = np.linspace(0, 1, 600)
-        Y, p = r.sol(x), r.p
+    assert len(out) == len(fluxes)
     return out
 
 
@@ -205,10 +183,10 @@ def test_core_quadrature_is_converged(QM):
     # refine the Gauss-Legendre panels of the dynamic-core quadrature: W and Q_M do not move
     mat = SAND_TAKAGI2011
     sol = ch.steady_channel(mat, QM, n=2)
-    P = ch._pack(mat)
+    P = ch.kernels._pack(mat)
     Hmin, Hmax = ch.existence_range(mat)
     x, w = np.polynomial.legendre.leggauss(24)
-    H, W, Q = ch._solution(sol.log_gap, P, Hmin, Hmax, x, w)[:3]
+    H, W, Q = ch.kernels._solution(sol.log_gap, P, Hmin, Hmax, x, w)[:3]
     assert W == pytest.approx(sol.W, rel=1e-13) and Q == pytest.approx(QM, rel=1e-13) and H == sol.H
 
 

@@ -18,28 +18,12 @@ import sys
 from pathlib import Path
 from typing import Callable
 
-import yaml
+from .paths import load_config_files as load_config
 
 # name -> (module, function adding a subparser); the function registers its own handler
 SUBCOMMANDS: dict[str, str] = {
     "simulate": "thesislib.simulate",
 }
-
-
-def load_config(paths: list[str] | None) -> dict:
-    """Merge YAML config files in order (later files override, recursively)."""
-
-    def merge(a: dict, b: dict) -> dict:
-        out = dict(a)
-        for k, v in b.items():
-            out[k] = merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
-        return out
-
-    cfg: dict = {}
-    for p in paths or []:
-        with open(p) as fh:
-            cfg = merge(cfg, yaml.safe_load(fh) or {})
-    return cfg
 
 
 def _cmd_list(args) -> int:

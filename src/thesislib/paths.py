@@ -12,6 +12,8 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+import yaml
+
 
 def repo_root() -> Path:
     env = os.environ.get("THESISLIB_ROOT")
@@ -40,6 +42,20 @@ def config_files() -> list[Path]:
 
 def load_config() -> dict:
     """The active workflow configuration (see module docstring)."""
-    from .cli import load_config as _load
+    return load_config_files([str(p) for p in config_files()])
 
-    return _load([str(p) for p in config_files()])
+
+def load_config_files(paths: list[str] | None) -> dict:
+    """Merge YAML config files in order (later files override, recursively)."""
+
+    def merge(a: dict, b: dict) -> dict:
+        out = dict(a)
+        for k, v in b.items():
+            out[k] = merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+        return out
+
+    cfg: dict = {}
+    for p in paths or []:
+        with open(p) as fh:
+            cfg = merge(cfg, yaml.safe_load(fh) or {})
+    return cfg

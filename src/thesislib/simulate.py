@@ -54,9 +54,9 @@ def run_params(config: dict, model: str, run: str) -> dict:
 
 
 def _cmd_simulate(args) -> int:
-    from .cli import load_config
+    from .paths import load_config_files
 
-    cfg = load_config(args.config)
+    cfg = load_config_files(args.config)
     d = run_params(cfg, args.model, args.run)
     if args.threads:
         import numba

@@ -4,6 +4,10 @@ A table function takes the workflow ``config`` (a dict, possibly empty) and
 returns a :class:`pandas.DataFrame`; :func:`register_table` makes it a
 Snakemake target ``tables/<chapter>/<name>.{csv,tex}``.  Values are stored in
 the units named in the column headers (conversions from SI happen here).
+The derived and comparison tables are computed by :mod:`thesislib.analysis`;
+this module imports no figure module (figures and tables both sit on top of
+analysis).  Tables that read simulation results name them through an
+``inputs`` attribute (a callable of the config returning Snakemake targets).
 """
 
 from __future__ import annotations
@@ -16,7 +20,11 @@ from typing import Callable
 import pandas as pd
 
 from . import friction as fr
+from .analysis import ch03 as an3
+from .analysis import ch04 as an4
+from .analysis import ch05 as an5
 from .materials import CH5_TABLE1, GLASS_CONE, GLASS_FELIX2004, SAND_TAKAGI2011, Material, rad
+
 
 @dataclass(frozen=True)
 class TableSpec:
@@ -38,11 +46,7 @@ def register_table(chapter: str, name: str, caption: str):
 
 
 def registry() -> dict[tuple[str, str], TableSpec]:
-    """All registered tables.  Chapter output modules (``thesislib.figures.chXX``)
-    register their tables too, so they are imported here."""
-    from . import figures
-
-    figures.registry()
+    """All registered tables (every one is defined in this module)."""
     return dict(sorted(_TABLES.items()))
 
 
@@ -161,3 +165,51 @@ def table5_1(config=None) -> pd.DataFrame:
             {"constituent": "large (L)", "zeta1 [deg]": rad(c.zeta1_L), "zeta2 [deg]": rad(c.zeta2_L), "beta [-]": c.beta_L, "L [mm]": c.L_L * 1e3},
         ]
     ).assign(**{"zeta [deg]": rad(c.zeta), "chi [-]": c.chi})
+
+
+# ------------------------------------------------------------ derived and comparison tables
+@register_table("ch03", "kappa_check", "H_min and H_max relative to h* for kappa = 1 ... 1e-3 (sand, glass beads, and the Mangeney et al. 2007 law).")
+def table_kappa(config=None) -> pd.DataFrame:
+    return an3.kappa_check_rows()
+
+
+@register_table("ch03", "derived_steady", "Derived steady-channel quantities (section 3.3-3.5): thresholds, nu, existence range, Q_min and the boundary-layer widths (3.27)-(3.28) at H_min for sand and glass beads.")
+def table_derived(config=None) -> pd.DataFrame:
+    return pd.DataFrame([an3.derived_rows(m) for m in (an3.SAND, an3.GLASS)])
+
+
+@register_table("ch03", "simulation_comparison",
+                "Chapter 3 section 4: computed values of the 2-D runs (grid in the 'grid' column) against the steady theory "
+                "(thesislib.channel), the thesis's statements and the quoted data.")
+def table_simulation_comparison(config=None) -> pd.DataFrame:
+    return pd.DataFrame(an3.comparison_rows({r: an3.load_run(r) for r in an3.SIM_RUNS}))
+
+
+table_simulation_comparison.inputs = an3.inputs(*an3.SIM_RUNS)
+
+
+@register_table("ch04", "cone_geometry",
+                "Chapter 4 section 2: the cone geometry as quoted, and what follows from it (slope and slant length "
+                "from base radius and height; the developed cone).")
+def table_cone_geometry(config=None) -> pd.DataFrame:
+    return an4.cone_geometry_rows()
+
+
+@register_table("ch04", "rcrit_fingers",
+                "Chapter 4 section 4: critical radius and number of fully developed fingers of the axisymmetric model "
+                "for each flux of the sweep (grid in the 'nr' column).")
+def table_rcrit_fingers(config=None) -> pd.DataFrame:
+    return an4.rcrit_fingers_rows(an4.sweep(config))
+
+
+table_rcrit_fingers.inputs = an4.inputs_sweep
+
+
+@register_table("ch05", "pde_wave_comparison",
+                "Section 6 PDE runs against the inviscid travelling waves (same inflow flux and forcing "
+                "frequency or front spacing) and the measured wave speeds and amplitudes.")
+def table_pde_wave_comparison(config=None) -> pd.DataFrame:
+    return an5.pde_comparison({r: an5.load_sim(r) for r in an5.PDE_RUNS})
+
+
+table_pde_wave_comparison.inputs = an5.sim_inputs(*an5.PDE_RUNS)

@@ -1,4 +1,4 @@
-"""Chapter 3 figures (steady theory: figs 3.6-3.13, the kappa = 1e-3 check) and derived tables.
+"""Chapter 3 figures (steady theory: figs 3.6-3.13, the kappa = 1e-3 check).
 
 Every curve comes from :mod:`thesislib.channel` and :mod:`thesislib.friction`;
 experimental values from :mod:`thesislib.data`.  Options are read from
@@ -12,28 +12,20 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import pandas as pd
 
 from .. import channel as ch
 from .. import data
 from .. import friction as fr
 from .. import profiles
-from ..materials import GLASS_FELIX2004, GLASS_MANGENEY2007, SAND_TAKAGI2011, rad
-from ..tables import register_table
+from ..analysis.ch03 import GLASS, SAND, fig3_10_data, kappa_check_rows
+from ..analysis.ch03 import options as _opts
+from ..materials import GLASS_MANGENEY2007, rad
 from . import register
 from .style import CM, G_PER_S, GLASS_COLOUR, MM, SAND_COLOUR, new_figure, panel_label
 
-SAND = SAND_TAKAGI2011
-GLASS = GLASS_FELIX2004
 LAMBDA = profiles.exponential_lambda(2.35)  # (A 3): u_s = 2.35 u  <->  lambda ~ 2.05
 GLASS_FLUXES = (0.0037, 0.008, 0.0175, 0.038)  # figs 3.12(c), 3.13 [kg/s]
 FIG9_FLUXES = (0.05, 0.10, 0.15, 0.20, 0.25)  # fig 3.9 [kg/s]
-
-
-def _opts(config) -> dict:
-    o = {"n_branch": 200, "n_profile": 401, "nz": 60, "Q_max_sand": 200.0, "Q_max_glass": 60.0}
-    o.update(((config or {}).get("figures", {}) or {}).get("ch03", {}) or {})
-    return o
 
 
 # ------------------------------------------------------------------ fig 3.6
@@ -212,12 +204,6 @@ def fig3_9(config=None):
 
 
 # ------------------------------------------------------------------ fig 3.10
-def fig3_10_data(config=None, mat=SAND, Q_max=None) -> dict:
-    """The curves of fig. 3.10 (dynamic and intermediate branches) [SI]."""
-    o = _opts(config)
-    Q_max = (o["Q_max_sand"] if mat is SAND else o["Q_max_glass"]) / G_PER_S if Q_max is None else Q_max
-    n = int(o["n_branch"])
-    return {"dynamic": ch.dynamic_branch(mat, Q_max, n=n), "intermediate": ch.intermediate_branch(mat, n=max(n // 2, 2))}
 
 
 def _HW_axes(ax_H, ax_W, mat, col, config):
@@ -327,25 +313,6 @@ def fig3_13(config=None):
 
 
 # ------------------------------------------------------------------ kappa check
-def kappa_check_rows(kappas=(1.0, 0.3, 0.1, 0.03, 0.01, 3e-3, 1e-3)) -> pd.DataFrame:
-    rows = []
-    for m in (SAND, GLASS, GLASS_MANGENEY2007):
-        for k in kappas:
-            mm = m.replace(kappa=k)
-            Hmin, Hmax = ch.existence_range(mm)
-            hs = fr.h_star(mm)
-            rows.append(
-                {
-                    "material": m.name,
-                    "kappa [-]": k,
-                    "h* [mm]": hs * MM,
-                    "H_min [mm]": Hmin * MM,
-                    "H_max [mm]": Hmax * MM,
-                    "H_min/h* - 1 [%]": (Hmin / hs - 1) * 100,
-                    "H_max/h* - 1 [%]": (Hmax / hs - 1) * 100,
-                }
-            )
-    return pd.DataFrame(rows)
 
 
 @register("ch03", "fig3_kappa_check", caption="Existence range [H_min, H_max] relative to h* against the intermediate-friction power kappa: for kappa = 1e-3 (Pouliquen & Forterre 2002) both collapse onto h* (sections 3.5.1, 4.5).")
@@ -366,37 +333,7 @@ def fig_kappa(config=None):
     return fig
 
 
-@register_table("ch03", "kappa_check", "H_min and H_max relative to h* for kappa = 1 ... 1e-3 (sand, glass beads, and the Mangeney et al. 2007 law).")
-def table_kappa(config=None) -> pd.DataFrame:
-    return kappa_check_rows()
-
-
 # ------------------------------------------------------------------ derived table
-def derived_rows(mat) -> dict:
-    t = fr.thresholds(mat)
-    Hmin, Hmax = ch.existence_range(mat)
-    co_min = ch.coefficients(mat, Hmin)
-    big = ch.steady_channel(mat, 0.25, n=2)  # H within round-off of H_min
-    return {
-        "material": mat.name,
-        "zeta [deg]": rad(mat.zeta),
-        "h_stop [mm]": t["h_stop"] * MM,
-        "h* [mm]": t["h_star"] * MM,
-        "h_start [mm]": t["h_start"] * MM,
-        "nu [m^1.5/s]": t["nu"],
-        "H_min [mm]": Hmin * MM,
-        "H_max [mm]": Hmax * MM,
-        "Q_min [g/s]": ch.Q_min(mat) * G_PER_S,
-        "u_steady(H_min) [m/s]": co_min.u_steady,
-        "W_inner(H_min) [cm]": big.W_inner * CM,
-        "W_outer(H_min) [cm]": co_min.W_outer * CM,
-        "W_levee(H_min) [cm]": ch.minimal_levee(mat, Hmin, n=2).width * CM,
-    }
-
-
-@register_table("ch03", "derived_steady", "Derived steady-channel quantities (section 3.3-3.5): thresholds, nu, existence range, Q_min and the boundary-layer widths (3.27)-(3.28) at H_min for sand and glass beads.")
-def table_derived(config=None) -> pd.DataFrame:
-    return pd.DataFrame([derived_rows(m) for m in (SAND, GLASS)])
 
 
 # ------------------------------------------------------------------ red sand (figs 3.1-3.4): data only

@@ -1,6 +1,6 @@
 r"""Chapter 4 (granular fingering on a cone): figures 4.6-4.8 and tables.
 
-* fig. 4.6 the developed cone (:func:`thesislib.models.cone.removed_wedge_angle`);
+* fig. 4.6 the developed cone (:func:`thesislib.analysis.ch04.cone_geometry`);
 * fig. 4.7 the axisymmetric run at Q = 37 cm^3/s (run ``q37`` under
   ``ch04: simulations: runs:``): h(r), u(r), Fr(r) at its output times;
 * fig. 4.8 (a) r_crit(Q) of the sweep runs ``rcrit_q*`` against the two
@@ -8,14 +8,13 @@ r"""Chapter 4 (granular fingering on a cone): figures 4.6-4.8 and tables.
   number of fully developed fingers from (4.4)-(4.6) with the chapter 3 channel,
   (c) the finger width W_total(Q_finger) against the measured mean 18 mm
   (data/ch4_finger_width.csv);
-* tables ``ch04/cone_geometry`` (quoted geometry and what follows from it) and
-  ``ch04/rcrit_fingers`` (the sweep).
 
-Result files ``results/ch04/cone/<run>.npz`` come from the Snakemake rule
-``simulate`` and are declared through ``inputs``.  When a file is missing (a
-figure made outside the workflow, or the chapter notebook under the test
-configuration) the run is computed on the spot from the active config: the
-runs take seconds.
+Result files ``results/ch04/cone/<run>`` come from the Snakemake rule
+``simulate``, are declared through ``inputs`` and read through
+:mod:`thesislib.analysis.ch04` (:mod:`thesislib.results`): a missing file raises
+:class:`~thesislib.results.MissingResultError` naming its Snakemake target (the
+figures never run a simulation; the chapter notebook computes small runs itself).
+The tables are :mod:`thesislib.tables`.
 """
 
 from __future__ import annotations
@@ -28,100 +27,33 @@ import pandas as pd
 from .. import data
 from .. import fingering as fg
 from ..materials import rad
-from ..paths import repo_root
-from ..tables import register_table
+from ..analysis import CM3, velocity
+from ..analysis.ch04 import (
+    MAIN_RUN,
+    cone_geometry,
+    froude_profile,
+    get_run,
+    grid_label,
+    inputs_main,
+    inputs_sweep,
+    measured_critical_radius,
+    params_of,
+    sweep,
+)
 from . import register
 from .style import MM, new_figure, panel_label
 
-RUNS_DIR = "results/ch04/cone"
-SWEEP_PREFIX = "rcrit_q"
-MAIN_RUN = "q37"
-CM3 = 1e6  # m^3 -> cm^3
-
 
 # ------------------------------------------------------------------ runs
-def _cfg(config) -> dict:
-    """The given config, or the active workflow config when it has no ``ch04`` section."""
-    if (config or {}).get("ch04"):
-        return config
-    from ..paths import load_config
-
-    return load_config()
-
-
-def _runs(config) -> dict:
-    return ((_cfg(config)).get("ch04", {}) or {}).get("simulations", {}).get("runs", {}) or {}
-
-
-def sweep_runs(config) -> list[str]:
-    """The r_crit sweep runs of the config (names ``rcrit_q*``), by increasing flux."""
-    from ..simulate import run_params
-
-    config = _cfg(config)
-    names = [r for r in _runs(config) if r.startswith(SWEEP_PREFIX)]
-    return sorted(names, key=lambda r: float(run_params(config, "cone", r).get("Q_cm3s", run_params(config, "cone", r).get("Q", 0) * CM3)))
-
-
-def _inputs_main(config):
-    return [f"{RUNS_DIR}/{MAIN_RUN}.npz"] if MAIN_RUN in _runs(config) else []
-
-
-def _inputs_sweep(config):
-    return [f"{RUNS_DIR}/{r}.npz" for r in sweep_runs(config)]
-
-
-def result_path(run: str):
-    return repo_root() / RUNS_DIR / f"{run}.npz"
-
-
-def get_run(config, run: str, compute_missing: bool = True) -> dict:
-    """``results/ch04/cone/<run>.npz`` if present, else (``compute_missing``) the run computed now."""
-    from ..models import cone
-    from ..simulate import run_params
-
-    p = result_path(run)
-    if p.is_file():
-        return cone.load(p)
-    if not compute_missing:
-        raise FileNotFoundError(f"{p} is missing: make it with `snakemake {RUNS_DIR}/{run}.npz --cores 2`")
-    return cone.run(cone.ConeParams.from_dict(run_params(_cfg(config), "cone", run)), out=None, progress=False)
-
-
-def grid_label(d: dict) -> str:
-    i = d["info"]
-    return f"nr = {i['params']['nr']} (dr = {i['dr'] * MM:.3g} mm)"
-
-
-def sweep(config, compute_missing: bool = True) -> pd.DataFrame:
-    """r_crit and the finger number of every sweep run (SI columns)."""
-    from ..models import cone
-
-    config = _cfg(config)
-    rows = []
-    for r in sweep_runs(config):
-        d = get_run(config, r, compute_missing)
-        c = fg.critical_radius(d)
-        p = cone.ConeParams.from_dict(d["info"]["params"])
-        row = {"run": r, "Q": c.Q, "r_crit": c.r_crit, "t_crit": c.t_crit, "r_Fr_min": c.r_Fr_min,
-               "nr": p.nr, "dr": p.dr, "gate_crossing": bool(c.r_Fr_min < p.R_gate + 5 * p.dr)}
-        try:
-            f = fg.finger_number(c.Q, c.r_crit, p.material)
-            row.update(Q_finger=f.Q_finger, W_total=f.W_total, n=f.n, q_perimeter=f.q_perimeter)
-        except ValueError:
-            row.update(Q_finger=math.nan, W_total=math.nan, n=math.nan, q_perimeter=math.nan)
-        rows.append(row)
-    return pd.DataFrame(rows)
 
 
 # ------------------------------------------------------------------ fig 4.6
 def plot_developed_cone(geom: dict | None = None):
-    from ..models import cone
-
     if geom is None:
         geom = cone_geometry()
     zeta = geom["zeta"]
     Lr, Rg = geom["Lr"], geom["R_gate"]
-    wedge = cone.removed_wedge_angle(zeta)
+    wedge = geom["removed_wedge"]
     fig, (a, b) = new_figure(2, 1, width=3.3, height=3.1)
     # (a) side view of the cone
     Rb, H = geom["base_radius"], geom["height"]
@@ -166,20 +98,6 @@ def plot_developed_cone(geom: dict | None = None):
     return fig
 
 
-def cone_geometry() -> dict:
-    """Quoted geometry (data/ch4_cone_geometry.csv, SI) and what follows from it."""
-    from ..models import cone
-
-    t = data.load("ch4_cone_geometry").table.iloc[0]
-    zeta_geom, slant = cone.cone_slope_from_geometry(float(t["base_radius"]), float(t["height"]))
-    return {
-        "base_radius": float(t["base_radius"]), "height": float(t["height"]),
-        "zeta": float(t["inclination"]), "zeta_from_geometry": zeta_geom, "slant": slant,
-        "Lr": float(t["model_domain_length"]), "R_gate": float(t["model_gate_radius"]),
-        "gate_diameter": float(t["gate_diameter"]),
-    }
-
-
 @register("ch04", "fig4_6_developed_cone",
           caption="Fig. 4.6: (a) the cone of slope zeta = 28.6 deg (section through the apex); (b) its development, a "
                   "flat disk of radius L_r with a removed wedge of angle 2 pi (1 - cos zeta), so that a circle r = const "
@@ -190,9 +108,7 @@ def fig4_6(config=None):
 
 # ------------------------------------------------------------------ fig 4.7
 def plot_axisymmetric(d: dict, crit: "fg.CriticalRadius | None" = None):
-    from ..models import cone
-
-    p = cone.ConeParams.from_dict(d["info"]["params"])
+    p = params_of(d)
     m = p.material
     crit = fg.critical_radius(d) if crit is None else crit
     fig, axes = new_figure(3, 1, width=2.9, height=2.6)
@@ -207,9 +123,9 @@ def plot_axisymmetric(d: dict, crit: "fg.CriticalRadius | None" = None):
         lab = f"t = {d['t'][k]:g} s"
         hp = np.where(h > p.h_dry, h, np.nan)
         axes[0].plot(r, hp * MM, color=col, label=lab)
-        u = np.where(wet, cone.velocity(h, hu, p.h_dry), np.nan)
+        u = np.where(wet, velocity(h, hu, p.h_dry), np.nan)
         axes[1].plot(r, u * 1e3, color=col)
-        F = np.where(wet, cone.froude_profile(h, hu, m, p.h_dry), np.nan)
+        F = np.where(wet, froude_profile(h, hu, m, p.h_dry), np.nan)
         axes[2].plot(r, F, color=col)
     axes[2].axhline(m.beta_star, color="k", ls="--", lw=0.9)
     axes[2].text(r[-1], m.beta_star * 1.08, r"$\beta^* = %g$" % m.beta_star, ha="right", fontsize=7)
@@ -233,7 +149,7 @@ def plot_axisymmetric(d: dict, crit: "fg.CriticalRadius | None" = None):
     return fig
 
 
-@register("ch04", "fig4_7_axisymmetric_q37", inputs=_inputs_main,
+@register("ch04", "fig4_7_axisymmetric_q37", inputs=inputs_main,
           caption="Fig. 4.7: axisymmetric run at Q = 37 cm^3/s (gate at R = 85 mm with Fr = 1, eq. 4.3): (a) thickness, "
                   "(b) depth-averaged radial velocity, (c) Froude number against r at several times; r_crit is the front "
                   "when the minimum of Fr behind it reaches beta* = 0.2.")
@@ -242,8 +158,6 @@ def fig4_7(config=None):
 
 
 # ------------------------------------------------------------------ fig 4.8
-def measured_critical_radius() -> pd.DataFrame:
-    return data.load("ch4_critical_radius").table
 
 
 def plot_rcrit_fingers(sw: pd.DataFrame):
@@ -284,50 +198,10 @@ def plot_rcrit_fingers(sw: pd.DataFrame):
     return fig
 
 
-@register("ch04", "fig4_8_rcrit_fingers", inputs=_inputs_sweep,
+@register("ch04", "fig4_8_rcrit_fingers", inputs=inputs_sweep,
           caption="Fig. 4.8: (a) critical radius r_crit(Q) of the axisymmetric model (one run per flux) against the "
                   "critical radii quoted in the text; (b) number of fully developed fingers n = Q/Q_finger from "
                   "(4.4)-(4.6) with the chapter 3 leveed channel on a plane at the cone's slope; (c) the width "
                   "W_total(Q_finger) of those fingers against the measured mean width.")
 def fig4_8(config=None):
     return plot_rcrit_fingers(sweep(config))
-
-
-# ------------------------------------------------------------------ tables
-@register_table("ch04", "cone_geometry",
-                "Chapter 4 section 2: the cone geometry as quoted, and what follows from it (slope and slant length "
-                "from base radius and height; the developed cone).")
-def table_cone_geometry(config=None) -> pd.DataFrame:
-    from ..models import cone
-
-    g = cone_geometry()
-    z = g["zeta"]
-    rows = [
-        ("base radius [mm]", g["base_radius"] * MM, "quoted"),
-        ("height [mm]", g["height"] * MM, "quoted"),
-        ("inclination zeta [deg]", rad(z), "quoted"),
-        ("zeta from base radius and height [deg]", rad(g["zeta_from_geometry"]), "atan(height/base radius)"),
-        ("slant length from base radius and height [mm]", g["slant"] * MM, "hypot(height, base radius)"),
-        ("model domain L_r [mm]", g["Lr"] * MM, "quoted ('the same length as the cone')"),
-        ("gate radius R_gate [mm]", g["R_gate"] * MM, "quoted (model)"),
-        ("gate diameter / 2 [mm]", g["gate_diameter"] / 2 * MM, "quoted diameter 79 mm; R_gate is along r"),
-        ("developed cone: removed wedge 2 pi (1 - cos zeta) [deg]", rad(cone.removed_wedge_angle(z)), "fig. 4.6"),
-        ("developed cone: angle 2 pi cos zeta [deg]", rad(cone.developed_cone_angle(z)), "perimeter 2 pi r cos zeta"),
-    ]
-    return pd.DataFrame(rows, columns=["quantity", "value", "note"])
-
-
-@register_table("ch04", "rcrit_fingers",
-                "Chapter 4 section 4: critical radius and number of fully developed fingers of the axisymmetric model "
-                "for each flux of the sweep (grid in the 'nr' column).")
-def table_rcrit_fingers(config=None) -> pd.DataFrame:
-    sw = sweep(config)
-    return pd.DataFrame({
-        "Q [cm3/s]": sw["Q"] * CM3, "r_crit [mm]": sw["r_crit"] * MM, "t_crit [s]": sw["t_crit"],
-        "r of Fr_min [mm]": sw["r_Fr_min"] * MM, "Q_finger [cm3/s]": sw["Q_finger"] * CM3,
-        "W_total [mm]": sw["W_total"] * MM, "n fingers": sw["n"], "nr": sw["nr"],
-        "crossing at the gate (spurious)": sw["gate_crossing"],
-    })
-
-
-table_rcrit_fingers.inputs = _inputs_sweep

@@ -12,6 +12,20 @@ import numpy as np
 from matplotlib.colors import ListedColormap
 
 from .. import rollwaves as rw
+from ..analysis import frame_index
+from ..analysis.ch05 import (
+    experiment_amplitudes,
+    experiment_speeds,
+    flux_matched_wave,
+    last_wave_comparison,
+    load_sim,
+    probe_wave_amplitudes,
+    random_run_speeds,
+    reference_front,
+    sim_grid_label,
+    sim_inputs,
+    sim_params,
+)
 from ..materials import bidisperse_mixture
 from . import register
 from .style import MM, new_figure, panel_label
@@ -297,82 +311,12 @@ def fig5_17(config=None):
 
 
 # ============================================================================ section 6: PDE runs
-# Figures 5.12-5.15 read results/ch05/rollwaves1d/<run>.npz (thesislib.models.rollwaves1d, runs a01,
-# a05, random_phi08, random_phi04 under ch05: simulations: runs: of the active config) and name them
-# through ``inputs``.  The plot_* functions take the loaded result dicts, so the chapter notebook can
+# Figures 5.12-5.15 read results/ch05/rollwaves1d/<run> (thesislib.models.rollwaves1d, runs a01,
+# a05, random_phi08, random_phi04 under ch05: simulations: runs: of the active config) through
+# thesislib.analysis.ch05 (thesislib.results: a missing result raises MissingResultError naming its
+# Snakemake target) and name them through ``inputs``; the measurements are thesislib.analysis.ch05.  The plot_* functions take the loaded result dicts, so the chapter notebook can
 # draw the same figures from small runs computed on the spot.  Every figure states the grid.
-SIM_DIR = "results/ch05/rollwaves1d"
 TRACER_RED = "#d62728"
-
-
-def _sim_inputs(*runs):
-    return lambda config: [f"{SIM_DIR}/{r}.npz" for r in runs]
-
-
-def load_sim(run: str) -> dict:
-    """Load ``results/ch05/rollwaves1d/<run>.npz``; FileNotFoundError names the Snakemake target."""
-    from ..models import rollwaves1d as rw1
-    from ..paths import repo_root
-
-    p = repo_root() / SIM_DIR / f"{run}.npz"
-    if not p.is_file():
-        raise FileNotFoundError(f"{p} is missing: make it with `snakemake {SIM_DIR}/{run}.npz --cores 2`")
-    return rw1.load(p)
-
-
-def sim_params(d: dict):
-    from ..models import rollwaves1d as rw1
-
-    return rw1.RollWaves1DParams.from_dict(d["info"]["params"])
-
-
-def sim_grid_label(d: dict) -> str:
-    p = d["info"]["params"]
-    return f"{p['nx']} cells on {p['Lx']:g} m (dx = {p['Lx'] / p['nx'] * MM:.3g} mm), nu = {d['info']['nu']:g} m^1.5/s"
-
-
-def _frame(d: dict, t: float) -> int:
-    k = int(np.argmin(np.abs(d["t"] - t)))
-    if abs(d["t"][k] - t) > 1e-6 * max(1.0, t):
-        raise ValueError(f"the run has no output at t = {t} s (outputs: {list(np.round(d['t'], 4))})")
-    return k
-
-
-def flux_matched_wave(d: dict, n: int = 400):
-    """The inviscid travelling wave with the inflow flux q0 (4.23) and the forcing frequency of a
-    periodic run, and its concentration solution with the inflow small-particle flux (section 5.4)."""
-    p = sim_params(d)
-    w = rw.wave_at_frequency(p.material, p.h0, p.frequency, n=n)
-    return w, rw.flux_matched_solution(w, p.A, p.phi0)
-
-
-def last_wave_comparison(d: dict, t: float | None = None) -> dict:
-    """The last complete wave of a periodic run at time t (default: the tracer time, 20 s) against
-    the flux-matched inviscid wave: wavelength, crest, trough, front speed (fronts tracked over the
-    run's space-time frames in x >= Lx - 1.5 m, before t), and the mean concentration of the wave."""
-    from ..models import rollwaves1d as rw1
-
-    p = sim_params(d)
-    t = p.tracer_t if t is None else t
-    k = _frame(d, t)
-    x = d["x"]
-    h = d["frames"][k, 0].astype(np.float64)
-    phi = d["frames"][k, 2].astype(np.float64)
-    a, b, lam, hmax, hmin = rw1.last_wave(x, h)
-    sel = (x > a) & (x < b)
-    w, sol = flux_matched_wave(d)
-    out = {"x_back": a, "x_front": b, "wavelength": lam, "h_max": hmax, "h_min": hmin,
-           "mean_phi": float(np.sum(h[sel] * phi[sel]) / np.sum(h[sel])),
-           "theory_wavelength": w.wavelength, "theory_h_max": w.h_minus, "theory_h_min": w.h_plus,
-           "theory_speed": w.speed, "theory_kind": sol.kind,
-           "theory_mean_phi": float(w.mean(lambda hh: hh * sol.phi_of_h(hh)) / w.mean_h)}
-    if d["st_t"].size:
-        ks = d["st_t"] <= t + 1e-9
-        xs = d["x_spacetime"]
-        v = rw1.wave_speed_from_frames(xs, d["st_t"][ks], d["st_frames"][ks, 0], (xs[0], xs[-1] - 0.1))
-        out["speed"] = float(v.mean()) if v.size else float("nan")
-        out["speed_std"] = float(v.std()) if v.size else float("nan")
-    return out
 
 
 def _layers(ax, x, h, phi, phiR=None, lw=1.3):
@@ -389,7 +333,7 @@ def plot_fig5_12(d01: dict, d05: dict, t: float = 20.0):
     fig, axes = new_figure(2, 2, width=4.0, height=2.2)
     for col, d in enumerate((d01, d05)):
         p = sim_params(d)
-        k = _frame(d, t)
+        k = frame_index(d, t)
         x = d["x"]
         h = d["frames"][k, 0].astype(np.float64)
         phi = d["frames"][k, 2].astype(np.float64)
@@ -420,23 +364,13 @@ def plot_fig5_12(d01: dict, d05: dict, t: float = 20.0):
     return fig
 
 
-@register("ch05", "fig5_12_pde_periodic", inputs=_sim_inputs("a01", "a05"),
+@register("ch05", "fig5_12_pde_periodic", inputs=sim_inputs("a01", "a05"),
           caption="PDE runs (3.7), (3.9)-(3.10) at t = 20 s from h0 = 2 mm, phi0 = 0.8 with a 2 Hz inflow perturbation "
                   "delta = h0/100: thickness h (black) and interface eta (large grains green, small white) for (a) A = 0.1, "
                   "(b) A = 0.5; (c, d) the last wave against the inviscid travelling wave with the inflow total and "
                   "small-particle fluxes and the forcing frequency (red). The grid is printed on the figure.")
 def fig5_12(config=None):
     return plot_fig5_12(load_sim("a01"), load_sim("a05"))
-
-
-def _reference_front(d: dict, k: int, x_ref0: float, t0: float, speed: float) -> float:
-    """The front nearest x_ref0 + speed (t - t0) in frame k (the star of fig. 5.13)."""
-    from ..models import rollwaves1d as rw1
-
-    x = d["x"]
-    f = rw1.find_fronts(x, d["frames"][k, 0].astype(np.float64))
-    guess = x_ref0 + speed * (d["t"][k] - t0)
-    return float(f[np.argmin(np.abs(f - guess))]) if f.size else guess
 
 
 def plot_fig5_13(d01: dict, d05: dict, before: float = 0.5, after: float = 0.12):
@@ -451,9 +385,9 @@ def plot_fig5_13(d01: dict, d05: dict, before: float = 0.5, after: float = 0.12)
         xf0 = x1 - p.tracer_x[1] if p.tracer_front_x is not None else x1
         w, _ = flux_matched_wave(d)
         for row, t in enumerate(times):
-            k = _frame(d, t)
+            k = frame_index(d, t)
             ax = axes[row][col]
-            xf = _reference_front(d, k, xf0, p.tracer_t, w.speed)
+            xf = reference_front(d, k, xf0, p.tracer_t, w.speed)
             sel = (x > xf - before) & (x < xf + after)
             F = d["frames"][k].astype(np.float64)
             _layers(ax, x[sel], F[0, sel], F[2, sel], F[3, sel])
@@ -477,29 +411,13 @@ def plot_fig5_13(d01: dict, d05: dict, before: float = 0.5, after: float = 0.12)
     return fig
 
 
-@register("ch05", "fig5_13_pde_tracer", inputs=_sim_inputs("a01", "a05"),
+@register("ch05", "fig5_13_pde_tracer", inputs=sim_inputs("a01", "a05"),
           caption="Internal kinematics of the waves of fig. 5.12 for A = 0.1 (left) and A = 0.5 (right): thickness h "
                   "(black), large grains (green), red tracer grains (6.3)-(6.4) introduced 1 cm behind a wave front at "
                   "t = 20 s, small grains (white); red dots: surface particles (6.5) released at the tracer region's "
                   "edges; the star tracks the reference wave front. Times relative to the tracer's introduction.")
 def fig5_13(config=None):
     return plot_fig5_13(load_sim("a01"), load_sim("a05"))
-
-
-def random_run_speeds(d: dict, min_points: int = 10) -> np.ndarray:
-    """Front speeds of a random-perturbation run: fronts tracked over its space-time frames
-    (whole window) with :func:`thesislib.models.rollwaves1d.wave_tracks`; tracks of at least
-    ``min_points`` frames [m/s]."""
-    from ..models import rollwaves1d as rw1
-
-    x = d["x_spacetime"]
-    t = d["st_t"]
-    H = d["st_frames"][:, 0].astype(np.float64)
-    lev = float(H.mean())
-    sp = [np.median(np.diff(f)) for f in (rw1.find_fronts(x, H[k], lev) for k in range(len(t))) if f.size > 1]
-    spacing = float(np.median(sp)) if sp else float(x[-1] - x[0])
-    tracks = rw1.wave_tracks(x, t, H, lev, max(0.25 * spacing, 3 * (x[1] - x[0])))
-    return rw1.track_speeds(tracks, min_points)
 
 
 def _spacetime_rgb(S):
@@ -519,18 +437,8 @@ def _spacetime_rgb(S):
     return (1 - q)[..., None] * base + q[..., None] * redc
 
 
-def _experiment_speeds() -> dict:
-    try:
-        from ..data import load
-
-        t = load("ch5_rollwave_experiments").table
-        return {float(r["small_fraction"]): (float(r["wave_speed"]), float(r["wave_speed_unc"])) for _, r in t.iterrows()}
-    except Exception:  # the data module unavailable: plot without the measurement
-        return {}
-
-
 def plot_fig5_14(d08: dict, d04: dict):
-    exp = _experiment_speeds()
+    exp = experiment_speeds()
     fig, axes = new_figure(2, 1, width=3.5, height=4.2)
     for col, d in enumerate((d08, d04)):
         p = sim_params(d)
@@ -550,7 +458,7 @@ def plot_fig5_14(d08: dict, d04: dict):
     return fig
 
 
-@register("ch05", "fig5_14_pde_random_spacetime", inputs=_sim_inputs("random_phi08", "random_phi04"),
+@register("ch05", "fig5_14_pde_random_spacetime", inputs=sim_inputs("random_phi08", "random_phi04"),
           caption="Aerial space-time plots, 1 < x < 3.5 m, of runs with a pseudo-random inflow perturbation (A = 0.1): "
                   "(a) phi0 = 0.8, (b) phi0 = 0.4; green: large-grain concentration 1 - phi, red: tracer region "
                   "introduced near the inflow at t = 20 s. Titles: mean and spread of the tracked front speeds and the "
@@ -559,28 +467,8 @@ def fig5_14(config=None):
     return plot_fig5_14(load_sim("random_phi08"), load_sim("random_phi04"))
 
 
-def probe_wave_amplitudes(t, h) -> np.ndarray:
-    """Crest-to-trough amplitude of each wave passing a probe: the series is cut where h rises
-    through its mean (a front arriving); each complete piece gives max - min [m]."""
-    t = np.asarray(t, dtype=np.float64)
-    h = np.asarray(h, dtype=np.float64)
-    lev = float(h.mean())
-    cut = np.nonzero((h[:-1] < lev) & (h[1:] >= lev))[0] + 1
-    return np.array([h[a:b].max() - h[a:b].min() for a, b in zip(cut[:-1], cut[1:]) if b > a])
-
-
-def _experiment_amplitudes() -> dict:
-    try:
-        from ..data import load
-
-        t = load("ch5_rollwave_experiments").table
-        return {float(r["small_fraction"]): float(r["rollwave_amplitude"]) for _, r in t.iterrows()}
-    except Exception:  # the data module unavailable
-        return {}
-
-
 def plot_fig5_15(d08: dict, d04: dict):
-    exp = _experiment_amplitudes()
+    exp = experiment_amplitudes()
     fig, axes = new_figure(1, 2, width=6.5, height=1.7)
     for row, d in enumerate((d08, d04)):
         p = sim_params(d)
@@ -605,87 +493,8 @@ def plot_fig5_15(d08: dict, d04: dict):
     return fig
 
 
-@register("ch05", "fig5_15_pde_random_internal", inputs=_sim_inputs("random_phi08", "random_phi04"),
+@register("ch05", "fig5_15_pde_random_internal", inputs=sim_inputs("random_phi08", "random_phi04"),
           caption="Internal space-time plots at x = 3.25 m of the runs of fig. 5.14: thickness h (black), large grains "
                   "(green) above the interface eta = h phi, small grains (white) below; (a) phi0 = 0.8, (b) phi0 = 0.4.")
 def fig5_15(config=None):
     return plot_fig5_15(load_sim("random_phi08"), load_sim("random_phi04"))
-
-
-def random_run_wavelength(d: dict) -> float:
-    """Median front spacing of a random-perturbation run over its space-time frames [m]."""
-    from ..models import rollwaves1d as rw1
-
-    x = d["x_spacetime"]
-    H = d["st_frames"][:, 0].astype(np.float64)
-    lev = float(H.mean())
-    sp = np.concatenate([np.diff(f) for f in (rw1.find_fronts(x, H[k], lev) for k in range(len(H))) if f.size > 1])
-    return float(np.median(sp))
-
-
-def pde_comparison(runs: dict) -> "pd.DataFrame":
-    """Simulated waves against the inviscid travelling waves of thesislib.rollwaves and the experiments.
-
-    ``runs``: loaded result dicts by run name (a01, a05, random_phi08, random_phi04; missing ones are
-    skipped).  Periodic runs: the last wave at t = 20 s against the wave with the inflow flux and the
-    forcing frequency.  Random runs: tracked front speeds (mean and standard deviation over waves),
-    median front spacing and median wave amplitude at the probe, against the wave with the inflow
-    flux and that spacing, and the measured speeds/amplitudes (data/ch5_rollwave_experiments.csv)."""
-    import pandas as pd
-
-    rows = []
-
-    def row(run, q, pde, theory, exp="", note=""):
-        rows.append({"run": run, "quantity": q, "PDE": pde, "inviscid travelling wave": theory,
-                     "experiment": exp, "note": note})
-
-    for r in ("a01", "a05"):
-        if r not in runs:
-            continue
-        d = runs[r]
-        c = last_wave_comparison(d)
-        g = sim_grid_label(d)
-        row(r, "wave speed [m/s]", f"{c['speed']:.4f}", f"{c['theory_speed']:.4f}", "", g)
-        row(r, "wavelength [m]", f"{c['wavelength']:.4f}", f"{c['theory_wavelength']:.4f}")
-        row(r, "crest h- [mm]", f"{c['h_max'] * MM:.3f}", f"{c['theory_h_max'] * MM:.3f}")
-        row(r, "trough h+ [mm]", f"{c['h_min'] * MM:.3f}", f"{c['theory_h_min'] * MM:.3f}")
-        row(r, "mean phi over the wave", f"{c['mean_phi']:.4f}", f"{c['theory_mean_phi']:.4f}", "",
-            f"ODE class: {c['theory_kind']}")
-    exp_v = _experiment_speeds()
-    exp_a = _experiment_amplitudes()
-    for r in ("random_phi08", "random_phi04"):
-        if r not in runs:
-            continue
-        d = runs[r]
-        p = sim_params(d)
-        v = random_run_speeds(d)
-        lam = random_run_wavelength(d)
-        w = rw.wave_at_wavelength(p.material, p.h0, lam)
-        t = d["probe_t"]
-        sel = t >= (p.spacetime_start or 0.0)
-        amp = probe_wave_amplitudes(t[sel], d["probe_v"][sel, 0, 0])
-        e = exp_v.get(p.phi0)
-        row(r, "wave speed [m/s]", f"{v.mean():.3f} +- {v.std():.3f} ({v.size} waves)", f"{w.speed:.3f}",
-            f"{e[0]:.2f} +- {e[1]:.3f}" if e else "", sim_grid_label(d))
-        row(r, "median front spacing [m]", f"{lam:.3f}", "(input)", "~0.2")
-        ea = exp_a.get(p.phi0)
-        row(r, "median amplitude at x = 3.25 m [mm]", f"{np.median(amp) * MM:.2f}" if amp.size else "",
-            f"{w.amplitude * MM:.2f}", f"~{ea * MM:g}" if ea else "")
-    return pd.DataFrame(rows)
-
-
-try:
-    from ..tables import register_table
-
-    @register_table("ch05", "pde_wave_comparison",
-                    "Section 6 PDE runs against the inviscid travelling waves (same inflow flux and forcing "
-                    "frequency or front spacing) and the measured wave speeds and amplitudes.")
-    def table_pde_wave_comparison(config=None):
-        runs = {}
-        for r in ("a01", "a05", "random_phi08", "random_phi04"):
-            runs[r] = load_sim(r)
-        return pde_comparison(runs)
-
-    table_pde_wave_comparison.inputs = _sim_inputs("a01", "a05", "random_phi08", "random_phi04")
-except ImportError:  # pragma: no cover
-    pass

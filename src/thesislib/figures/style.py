@@ -4,9 +4,8 @@ from __future__ import annotations
 
 import matplotlib.pyplot as plt
 
-MM = 1e3  # metres -> millimetres
-CM = 1e2  # metres -> centimetres
-G_PER_S = 1e3  # kg/s -> g/s
+from ..analysis import CM, G_PER_S, MM  # noqa: F401  (unit factors, defined once in thesislib.analysis)
+
 SAND_COLOUR = "tab:blue"
 GLASS_COLOUR = "tab:red"
 

@@ -68,7 +68,6 @@ import dataclasses
 import json
 import math
 import os
-import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -512,59 +511,10 @@ def run(p: ConeParams, out: str | os.PathLike | None = None, *, checkpoint: str 
 load = load_result  # read a result file (``info``: the parsed parameter record)
 
 
-def froude_profile(h, hu, material: Material, h_dry: float = H_DRY) -> np.ndarray:
-    """Fr(r) = |u|/sqrt(g h cos zeta) on wet cells, NaN on dry ones (for plots)."""
-    h = np.asarray(h, dtype=np.float64)
-    hu = np.asarray(hu, dtype=np.float64)
-    wet = h > h_dry
-    out = np.full(h.shape, np.nan)
-    out[wet] = np.abs(hu[wet] / h[wet]) / np.sqrt(material.g * math.cos(material.zeta) * h[wet])
-    return out
-
-
-def velocity(h, hu, h_dry: float = H_DRY) -> np.ndarray:
-    h = np.asarray(h, dtype=np.float64)
-    return np.where(h > h_dry, np.asarray(hu, dtype=np.float64) / np.maximum(h, h_dry), 0.0)
-
-
 # ---------------------------------------------------------------------------
-# numba caches and benchmark
+# numba caches
 def warm() -> None:
     """Compile/load the radial kernels once (tiny grid, basal friction, viscous)."""
     s = make_solver(ConeParams(nr=100, R_gate=0.085, Lr=0.5084))
     s.step(dt_limit=1e-4)
     s.diagnostics(H_FRONT)
-
-
-try:
-    from ..bench import register_bench
-
-    @register_bench("cone")
-    def bench_cone(quick: bool) -> dict:
-        """Cell-updates/s of the radial SSP-RK2 step and the wall time of one r_crit run."""
-        p = ConeParams(Q=37e-6, nr=2000, t_end=12.0 if not quick else 3.0, stop_after_crit=0.0)
-        warm()
-        s = make_solver(p)
-        s.advance(2.0)  # a developed flow behind the front
-        h, hu = s.get_state()
-        nsteps = 200 if quick else 2000
-        best = math.inf
-        for _ in range(3):
-            s.set_state(h, hu)
-            t0 = time.perf_counter()
-            for _ in range(nsteps):
-                s.step()
-            best = min(best, time.perf_counter() - t0)
-        t0 = time.perf_counter()
-        r = run(p, progress=False)
-        return {
-            "cone_cell_updates_per_s": p.n_cells * nsteps / best,
-            "cone_us_per_step": 1e6 * best / nsteps,
-            "cone_grid": f"nr = {p.nr} ({p.n_cells} cells from the gate)",
-            f"cone_run_Q37_to_{p.t_end:g}s_wall_s": time.perf_counter() - t0,
-            "cone_run_steps": r["info"]["nsteps"],
-            "cone_dt_binding": max(r["info"]["binding"], key=r["info"]["binding"].get),
-        }
-
-except ImportError:  # pragma: no cover
-    pass

@@ -65,4 +65,3 @@ try:  # the viscous BVP is optional until written
 except ImportError:  # pragma: no cover
     pass
 
-from . import bench as _bench  # noqa: F401,E402  (registers the benchmarks)

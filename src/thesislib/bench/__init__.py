@@ -1,7 +1,12 @@
-"""Benchmarks (not tests): ``thesislib bench [--quick]`` prints them as JSON.
+"""Benchmarks (not tests): ``thesislib bench [--quick] [--only NAME ...]`` prints them as JSON.
 
-Modules register benchmark functions with :func:`register_bench`; each takes
-``quick: bool`` and returns a dict of named measurements.
+One module per subject (:data:`BENCH_MODULES`: friction, channel, rollwaves,
+avalanche2d, cone, rollwaves1d) registers its benchmark with
+:func:`register_bench`; each takes ``quick: bool`` and returns a dict of
+measurements keyed ``<model>_<quantity>[_<unit>]`` (e.g.
+``avalanche2d_cell_updates_per_s_1thread``, ``channel_steady_call_s``).
+Benchmarks sit above the models and analysis in the import order: nothing in
+the library imports this package except :mod:`thesislib.cli`.
 """
 
 from __future__ import annotations
@@ -14,8 +19,7 @@ from typing import Callable
 
 _BENCHES: dict[str, Callable[[bool], dict]] = {}
 
-BENCH_MODULES = ("thesislib.friction_bench", "thesislib.channel", "thesislib.rollwaves", "thesislib.models.avalanche2d",
-                 "thesislib.models.cone", "thesislib.models.rollwaves1d")
+BENCH_MODULES = ("friction", "channel", "rollwaves", "avalanche2d", "cone", "rollwaves1d")
 
 
 def register_bench(name: str):
@@ -38,11 +42,10 @@ def timeit(func, repeat: int = 5) -> float:
 
 def run_all(quick: bool = False, only: list[str] | None = None) -> dict:
     for mod in BENCH_MODULES:
-        try:
-            importlib.import_module(mod)
-        except ModuleNotFoundError as exc:
-            if exc.name is None or not mod.startswith(exc.name):
-                raise
+        importlib.import_module(f"{__name__}.{mod}")
+    unknown = sorted(set(only or ()) - set(_BENCHES))
+    if unknown:
+        raise ValueError(f"unknown benchmark(s) {', '.join(unknown)} for --only (valid: {', '.join(sorted(_BENCHES))})")
     out = {"machine": platform.platform(), "processor": platform.processor() or platform.machine(), "quick": quick}
     for name, func in sorted(_BENCHES.items()):
         if only and name not in only:

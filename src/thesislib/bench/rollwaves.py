@@ -4,16 +4,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..bench import register_bench, timeit
+from ..materials import bidisperse_mixture
+from ..paths import load_config
+from ..rollwaves.families import same_flux_family
+from ..rollwaves.phase_diagram import phase_diagram
+from . import register_bench, timeit
 
 
 @register_bench("rollwaves")
 def bench_rollwaves(quick: bool) -> dict:
-    from ..materials import bidisperse_mixture
-    from ..paths import load_config
-    from .families import same_flux_family
-    from .phase_diagram import phase_diagram
-
     cfg = (load_config() or {}).get("figures", {}).get("ch05", {})
     n_fam = int(cfg.get("family_members", 8))
     nf = int(cfg.get("phase_nf", 40))
@@ -28,8 +27,8 @@ def bench_rollwaves(quick: bool) -> dict:
     A = np.linspace(0.0, 1.0, nA)
     t_pd = timeit(lambda: phase_diagram(m8, 2e-3, 0.8, f, A), repeat=1 if quick else 3)
     return {
-        "rollwaves.family_fig5_7_s": t_fam,
-        "rollwaves.family_fig5_7_members": n_fam,
-        "rollwaves.phase_diagram_fig5_11_s": t_pd,
-        "rollwaves.phase_diagram_fig5_11_grid": f"{nf}x{nA}",
+        "rollwaves_family_fig5_7_s": t_fam,
+        "rollwaves_family_fig5_7_members": n_fam,
+        "rollwaves_phase_diagram_fig5_11_s": t_pd,
+        "rollwaves_phase_diagram_fig5_11_grid": f"{nf}x{nA}",
     }

@@ -1,9 +1,9 @@
-"""Measurement helpers of the chapter-3 simulation figures, on signals with known answers."""
+"""Measurements of thesislib.analysis.ch03 (the chapter-3 2-D runs), on signals with known answers."""
 
 import numpy as np
 import pytest
 
-from thesislib.figures import ch03_sim as cs
+from thesislib.analysis import ch03 as cs
 
 
 def test_wave_period_of_a_triangle_wave():

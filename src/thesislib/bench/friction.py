@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import friction as fr
-from .bench import register_bench, timeit
-from .materials import SAND_TAKAGI2011
+from .. import friction as fr
+from ..materials import SAND_TAKAGI2011
+from . import register_bench, timeit
 
 
 @register_bench("friction")

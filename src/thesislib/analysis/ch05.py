@@ -1,0 +1,193 @@
+r"""Chapter 5 analysis: measurements on the 1-D roll-wave PDE runs against the travelling waves.
+
+Results ``results/ch05/rollwaves1d/<run>`` of :mod:`thesislib.models.rollwaves1d`
+(runs ``a01``, ``a05``, ``random_phi08``, ``random_phi04`` under
+``ch05: simulations: runs:``) are read through :mod:`thesislib.results`.  The
+last wave of a periodic run, the tracked front speeds, spacings and probe
+amplitudes of the random runs are compared with the inviscid travelling waves
+of :mod:`thesislib.rollwaves` (same inflow flux and forcing frequency or front
+spacing, section 6) and the measured speeds and amplitudes
+(data/ch5_rollwave_experiments.csv).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from .. import results
+from .. import rollwaves as rw
+from ..models import rollwaves1d as rw1
+from . import MM, frame_index
+
+CHAPTER, MODEL = "ch05", "rollwaves1d"
+PDE_RUNS = ("a01", "a05", "random_phi08", "random_phi04")
+
+
+# ------------------------------------------------------------------ result files
+def sim_inputs(*runs):
+    """The ``inputs`` callable of a figure or table reading these runs: their Snakemake targets."""
+    return lambda config: [str(results.result_path(CHAPTER, MODEL, r, relative=True)) for r in runs]
+
+
+def load_sim(run: str) -> dict:
+    """``results/ch05/rollwaves1d/<run>`` through :func:`thesislib.results.load_run`
+    (:class:`~thesislib.results.MissingResultError` names the Snakemake target when absent)."""
+    return results.load_run(CHAPTER, MODEL, run)
+
+
+def sim_params(d: dict):
+    return rw1.RollWaves1DParams.from_dict(d["info"]["params"])
+
+
+def sim_grid_label(d: dict) -> str:
+    p = d["info"]["params"]
+    return f"{p['nx']} cells on {p['Lx']:g} m (dx = {p['Lx'] / p['nx'] * MM:.3g} mm), nu = {d['info']['nu']:g} m^1.5/s"
+
+
+# ------------------------------------------------------------------ periodic runs
+def flux_matched_wave(d: dict, n: int = 400):
+    """The inviscid travelling wave with the inflow flux q0 (4.23) and the forcing frequency of a
+    periodic run, and its concentration solution with the inflow small-particle flux (section 5.4)."""
+    p = sim_params(d)
+    w = rw.wave_at_frequency(p.material, p.h0, p.frequency, n=n)
+    return w, rw.flux_matched_solution(w, p.A, p.phi0)
+
+
+def last_wave_comparison(d: dict, t: float | None = None) -> dict:
+    """The last complete wave of a periodic run at time t (default: the tracer time, 20 s) against
+    the flux-matched inviscid wave: wavelength, crest, trough, front speed (fronts tracked over the
+    run's space-time frames in x >= Lx - 1.5 m, before t), and the mean concentration of the wave."""
+    p = sim_params(d)
+    t = p.tracer_t if t is None else t
+    k = frame_index(d, t)
+    x = d["x"]
+    h = d["frames"][k, 0].astype(np.float64)
+    phi = d["frames"][k, 2].astype(np.float64)
+    a, b, lam, hmax, hmin = rw1.last_wave(x, h)
+    sel = (x > a) & (x < b)
+    w, sol = flux_matched_wave(d)
+    out = {"x_back": a, "x_front": b, "wavelength": lam, "h_max": hmax, "h_min": hmin,
+           "mean_phi": float(np.sum(h[sel] * phi[sel]) / np.sum(h[sel])),
+           "theory_wavelength": w.wavelength, "theory_h_max": w.h_minus, "theory_h_min": w.h_plus,
+           "theory_speed": w.speed, "theory_kind": sol.kind,
+           "theory_mean_phi": float(w.mean(lambda hh: hh * sol.phi_of_h(hh)) / w.mean_h)}
+    if d["st_t"].size:
+        ks = d["st_t"] <= t + 1e-9
+        xs = d["x_spacetime"]
+        v = rw1.wave_speed_from_frames(xs, d["st_t"][ks], d["st_frames"][ks, 0], (xs[0], xs[-1] - 0.1))
+        out["speed"] = float(v.mean()) if v.size else float("nan")
+        out["speed_std"] = float(v.std()) if v.size else float("nan")
+    return out
+
+
+def reference_front(d: dict, k: int, x_ref0: float, t0: float, speed: float) -> float:
+    """The front nearest x_ref0 + speed (t - t0) in frame k (the star of fig. 5.13)."""
+    x = d["x"]
+    f = rw1.find_fronts(x, d["frames"][k, 0].astype(np.float64))
+    guess = x_ref0 + speed * (d["t"][k] - t0)
+    return float(f[np.argmin(np.abs(f - guess))]) if f.size else guess
+
+
+# ------------------------------------------------------------------ random runs
+def random_run_speeds(d: dict, min_points: int = 10) -> np.ndarray:
+    """Front speeds of a random-perturbation run: fronts tracked over its space-time frames
+    (whole window) with :func:`thesislib.models.rollwaves1d.wave_tracks`; tracks of at least
+    ``min_points`` frames [m/s]."""
+    x = d["x_spacetime"]
+    t = d["st_t"]
+    H = d["st_frames"][:, 0].astype(np.float64)
+    lev = float(H.mean())
+    sp = [np.median(np.diff(f)) for f in (rw1.find_fronts(x, H[k], lev) for k in range(len(t))) if f.size > 1]
+    spacing = float(np.median(sp)) if sp else float(x[-1] - x[0])
+    tracks = rw1.wave_tracks(x, t, H, lev, max(0.25 * spacing, 3 * (x[1] - x[0])))
+    return rw1.track_speeds(tracks, min_points)
+
+
+def probe_wave_amplitudes(t, h) -> np.ndarray:
+    """Crest-to-trough amplitude of each wave passing a probe: the series is cut where h rises
+    through its mean (a front arriving); each complete piece gives max - min [m]."""
+    t = np.asarray(t, dtype=np.float64)
+    h = np.asarray(h, dtype=np.float64)
+    lev = float(h.mean())
+    cut = np.nonzero((h[:-1] < lev) & (h[1:] >= lev))[0] + 1
+    return np.array([h[a:b].max() - h[a:b].min() for a, b in zip(cut[:-1], cut[1:]) if b > a])
+
+
+def random_run_wavelength(d: dict) -> float:
+    """Median front spacing of a random-perturbation run over its space-time frames [m]."""
+    x = d["x_spacetime"]
+    H = d["st_frames"][:, 0].astype(np.float64)
+    lev = float(H.mean())
+    sp = np.concatenate([np.diff(f) for f in (rw1.find_fronts(x, H[k], lev) for k in range(len(H))) if f.size > 1])
+    return float(np.median(sp))
+
+
+def experiment_speeds() -> dict:
+    try:
+        from ..data import load
+
+        t = load("ch5_rollwave_experiments").table
+        return {float(r["small_fraction"]): (float(r["wave_speed"]), float(r["wave_speed_unc"])) for _, r in t.iterrows()}
+    except Exception:  # the data module unavailable: plot without the measurement
+        return {}
+
+
+def experiment_amplitudes() -> dict:
+    try:
+        from ..data import load
+
+        t = load("ch5_rollwave_experiments").table
+        return {float(r["small_fraction"]): float(r["rollwave_amplitude"]) for _, r in t.iterrows()}
+    except Exception:  # the data module unavailable
+        return {}
+
+
+# ------------------------------------------------------------------ the comparison table
+def pde_comparison(runs: dict) -> pd.DataFrame:
+    """Simulated waves against the inviscid travelling waves of thesislib.rollwaves and the experiments.
+
+    ``runs``: loaded result dicts by run name (a01, a05, random_phi08, random_phi04; missing ones are
+    skipped).  Periodic runs: the last wave at t = 20 s against the wave with the inflow flux and the
+    forcing frequency.  Random runs: tracked front speeds (mean and standard deviation over waves),
+    median front spacing and median wave amplitude at the probe, against the wave with the inflow
+    flux and that spacing, and the measured speeds/amplitudes (data/ch5_rollwave_experiments.csv)."""
+    rows = []
+
+    def row(run, q, pde, theory, exp="", note=""):
+        rows.append({"run": run, "quantity": q, "PDE": pde, "inviscid travelling wave": theory,
+                     "experiment": exp, "note": note})
+
+    for r in ("a01", "a05"):
+        if r not in runs:
+            continue
+        d = runs[r]
+        c = last_wave_comparison(d)
+        g = sim_grid_label(d)
+        row(r, "wave speed [m/s]", f"{c['speed']:.4f}", f"{c['theory_speed']:.4f}", "", g)
+        row(r, "wavelength [m]", f"{c['wavelength']:.4f}", f"{c['theory_wavelength']:.4f}")
+        row(r, "crest h- [mm]", f"{c['h_max'] * MM:.3f}", f"{c['theory_h_max'] * MM:.3f}")
+        row(r, "trough h+ [mm]", f"{c['h_min'] * MM:.3f}", f"{c['theory_h_min'] * MM:.3f}")
+        row(r, "mean phi over the wave", f"{c['mean_phi']:.4f}", f"{c['theory_mean_phi']:.4f}", "",
+            f"ODE class: {c['theory_kind']}")
+    exp_v = experiment_speeds()
+    exp_a = experiment_amplitudes()
+    for r in ("random_phi08", "random_phi04"):
+        if r not in runs:
+            continue
+        d = runs[r]
+        p = sim_params(d)
+        v = random_run_speeds(d)
+        lam = random_run_wavelength(d)
+        w = rw.wave_at_wavelength(p.material, p.h0, lam)
+        t = d["probe_t"]
+        sel = t >= (p.spacetime_start or 0.0)
+        amp = probe_wave_amplitudes(t[sel], d["probe_v"][sel, 0, 0])
+        e = exp_v.get(p.phi0)
+        row(r, "wave speed [m/s]", f"{v.mean():.3f} +- {v.std():.3f} ({v.size} waves)", f"{w.speed:.3f}",
+            f"{e[0]:.2f} +- {e[1]:.3f}" if e else "", sim_grid_label(d))
+        row(r, "median front spacing [m]", f"{lam:.3f}", "(input)", "~0.2")
+        ea = exp_a.get(p.phi0)
+        row(r, "median amplitude at x = 3.25 m [mm]", f"{np.median(amp) * MM:.2f}" if amp.size else "",
+            f"{w.amplitude * MM:.2f}", f"~{ea * MM:g}" if ea else "")
+    return pd.DataFrame(rows)
