@@ -175,63 +175,90 @@ M_F, M_HMAX, M_QINT, M_ELL = 0, 1, 2, 3
 
 
 @nb.njit(cache=True)
-def _brent(mode, xa, xb, P, arg, xtol, rtol, maxiter):
-    """Brent's method (as scipy's brentq) for _fun(mode, x, P, arg) = 0 on [xa, xb]; NaN if not bracketed."""
-    xpre = xa
-    xcur = xb
-    xblk = 0.0
-    fblk = 0.0
-    spre = 0.0
-    scur = 0.0
-    fpre = _fun(mode, xpre, P, arg)
-    fcur = _fun(mode, xcur, P, arg)
-    if fpre * fcur > 0.0:
-        return np.nan
-    if fpre == 0.0:
-        return xpre
-    if fcur == 0.0:
-        return xcur
-    for _ in range(maxiter):
-        if fpre != 0.0 and fcur != 0.0 and ((fpre < 0.0) != (fcur < 0.0)):
-            xblk = xpre
-            fblk = fpre
-            spre = xcur - xpre
-            scur = spre
-        if abs(fblk) < abs(fcur):
-            xpre = xcur
-            xcur = xblk
-            xblk = xpre
-            fpre = fcur
-            fcur = fblk
-            fblk = fpre
-        delta = 0.5 * (xtol + rtol * abs(xcur))
-        sbis = 0.5 * (xblk - xcur)
-        if fcur == 0.0 or abs(sbis) < delta:
-            return xcur
-        if abs(spre) > delta and abs(fcur) < abs(fpre):
-            if xpre == xblk:
-                stry = -fcur * (xcur - xpre) / (fcur - fpre)
-            else:
-                dpre = (fpre - fcur) / (xpre - xcur)
-                dblk = (fblk - fcur) / (xblk - xcur)
-                stry = -fcur * (fblk * dblk - fpre * dpre) / (dblk * dpre * (fblk - fpre))
-            if 2.0 * abs(stry) < min(abs(spre), 3.0 * abs(sbis) - delta):
-                spre = scur
-                scur = stry
-            else:
-                spre = sbis
-                scur = sbis
+def _brent_start(xa, xb, fa, fb):
+    """Brent's method, first step: (done, x) from the end points; NaN if not bracketed."""
+    if fa * fb > 0.0:
+        return True, np.nan
+    if fa == 0.0:
+        return True, xa
+    if fb == 0.0:
+        return True, xb
+    return False, 0.0
+
+
+@nb.njit(cache=True)
+def _brent_step(S, xtol, rtol):
+    """One iteration of Brent's method (as scipy's brentq) in reverse communication.
+
+    ``S = (xpre, xcur, xblk, fpre, fcur, fblk, spre, scur)`` with fcur = f(xcur) (start:
+    ``(xa, xb, 0, f(xa), f(xb), 0, 0, 0)``).  Returns ``(done, S)``: when done, the root is
+    ``S[1]``; otherwise the caller evaluates f at the new ``S[1]`` and passes it in with
+    :func:`_brent_feed`.  The one implementation of the iteration for every root finder of
+    this module: the residual stays with the caller, so no kernel takes a function argument
+    (which numba cannot cache, see :func:`_brent_Q`)."""
+    xpre, xcur, xblk, fpre, fcur, fblk, spre, scur = S
+    if fpre != 0.0 and fcur != 0.0 and ((fpre < 0.0) != (fcur < 0.0)):
+        xblk = xpre
+        fblk = fpre
+        spre = xcur - xpre
+        scur = spre
+    if abs(fblk) < abs(fcur):
+        xpre = xcur
+        xcur = xblk
+        xblk = xpre
+        fpre = fcur
+        fcur = fblk
+        fblk = fpre
+    delta = 0.5 * (xtol + rtol * abs(xcur))
+    sbis = 0.5 * (xblk - xcur)
+    if fcur == 0.0 or abs(sbis) < delta:
+        return True, (xpre, xcur, xblk, fpre, fcur, fblk, spre, scur)
+    if abs(spre) > delta and abs(fcur) < abs(fpre):
+        if xpre == xblk:
+            stry = -fcur * (xcur - xpre) / (fcur - fpre)
+        else:
+            dpre = (fpre - fcur) / (xpre - xcur)
+            dblk = (fblk - fcur) / (xblk - xcur)
+            stry = -fcur * (fblk * dblk - fpre * dpre) / (dblk * dpre * (fblk - fpre))
+        if 2.0 * abs(stry) < min(abs(spre), 3.0 * abs(sbis) - delta):
+            spre = scur
+            scur = stry
         else:
             spre = sbis
             scur = sbis
-        xpre = xcur
-        fpre = fcur
-        if abs(scur) > delta:
-            xcur += scur
-        else:
-            xcur += delta if sbis > 0.0 else -delta
-        fcur = _fun(mode, xcur, P, arg)
-    return xcur
+    else:
+        spre = sbis
+        scur = sbis
+    xpre = xcur
+    fpre = fcur
+    if abs(scur) > delta:
+        xcur += scur
+    else:
+        xcur += delta if sbis > 0.0 else -delta
+    return False, (xpre, xcur, xblk, fpre, fcur, fblk, spre, scur)
+
+
+@nb.njit(cache=True)
+def _brent_feed(S, fx):
+    """S with fcur = f(xcur) = fx (after :func:`_brent_step` moved xcur)."""
+    return (S[0], S[1], S[2], S[3], fx, S[5], S[6], S[7])
+
+
+@nb.njit(cache=True)
+def _brent(mode, xa, xb, P, arg, xtol, rtol, maxiter):
+    """Brent's method for _fun(mode, x, P, arg) = 0 on [xa, xb]; NaN if not bracketed."""
+    fa = _fun(mode, xa, P, arg)
+    fb = _fun(mode, xb, P, arg)
+    done, x = _brent_start(xa, xb, fa, fb)
+    if done:
+        return x
+    S = (xa, xb, 0.0, fa, fb, 0.0, 0.0, 0.0)
+    for _ in range(maxiter):
+        done, S = _brent_step(S, xtol, rtol)
+        if done:
+            return S[1]
+        S = _brent_feed(S, _fun(mode, S[1], P, arg))
+    return S[1]
 
 
 @nb.njit(cache=True)
@@ -359,73 +386,29 @@ def _Q_minus(ell, P, arg):
 
 @nb.njit(cache=True)
 def _brent_Q(xa, xb, P, arg, xtol, rtol, maxiter):
-    """The same Brent iteration for the flux equation _Q_minus.
+    """Brent's method (:func:`_brent_step`) for the flux equation _Q_minus(ell) = 0.
 
-    A second copy on purpose: _Q_minus itself calls _brent (through _solution and _H_of_ell),
-    so _Q_minus cannot be a mode of _fun without a recursion through _brent.  The two ways
-    to have one copy both cost the numba cache (checked with NUMBA_DEBUG_CACHE=1, numba
-    0.68.1): (i) a Brent kernel taking the residual as a first-class njit argument compiles,
-    but every caller that passes a dispatcher gets "Cannot cache compiled function ... as it
-    uses dynamic globals", so _range, _H_of_ell and _ell_of_Q would be recompiled in every
-    process; (ii) a factory ``make_brent(f)`` returning an njit closure caches, but both
-    closures share one cache index (same qualified name and line) and overwrite each
-    other's entry, so one of them is recompiled on each start.  Keep the two copies in
-    step: they must stay identical line for line apart from the residual call."""
-    xpre = xa
-    xcur = xb
-    xblk = 0.0
-    fblk = 0.0
-    spre = 0.0
-    scur = 0.0
-    fpre = _Q_minus(xpre, P, arg)
-    fcur = _Q_minus(xcur, P, arg)
-    if fpre * fcur > 0.0:
-        return np.nan
-    if fpre == 0.0:
-        return xpre
-    if fcur == 0.0:
-        return xcur
+    A driver of its own because _Q_minus itself calls _brent (through _solution and
+    _H_of_ell), so it cannot be a mode of _fun without a recursion through _brent.  The
+    iteration itself is shared (reverse communication).  Two other ways to have one copy
+    were checked with NUMBA_DEBUG_CACHE=1 (numba 0.68.1) and cost the cache: (i) a Brent
+    kernel taking the residual as a first-class njit argument compiles, but every caller that
+    passes a dispatcher gets "Cannot cache compiled function ... as it uses dynamic globals",
+    so _range, _H_of_ell and _ell_of_Q would be recompiled in every process; (ii) a factory
+    ``make_brent(f)`` returning an njit closure caches, but the closures share one cache index
+    (same qualified name and line) and overwrite each other's entry."""
+    fa = _Q_minus(xa, P, arg)
+    fb = _Q_minus(xb, P, arg)
+    done, x = _brent_start(xa, xb, fa, fb)
+    if done:
+        return x
+    S = (xa, xb, 0.0, fa, fb, 0.0, 0.0, 0.0)
     for _ in range(maxiter):
-        if fpre != 0.0 and fcur != 0.0 and ((fpre < 0.0) != (fcur < 0.0)):
-            xblk = xpre
-            fblk = fpre
-            spre = xcur - xpre
-            scur = spre
-        if abs(fblk) < abs(fcur):
-            xpre = xcur
-            xcur = xblk
-            xblk = xpre
-            fpre = fcur
-            fcur = fblk
-            fblk = fpre
-        delta = 0.5 * (xtol + rtol * abs(xcur))
-        sbis = 0.5 * (xblk - xcur)
-        if fcur == 0.0 or abs(sbis) < delta:
-            return xcur
-        if abs(spre) > delta and abs(fcur) < abs(fpre):
-            if xpre == xblk:
-                stry = -fcur * (xcur - xpre) / (fcur - fpre)
-            else:
-                dpre = (fpre - fcur) / (xpre - xcur)
-                dblk = (fblk - fcur) / (xblk - xcur)
-                stry = -fcur * (fblk * dblk - fpre * dpre) / (dblk * dpre * (fblk - fpre))
-            if 2.0 * abs(stry) < min(abs(spre), 3.0 * abs(sbis) - delta):
-                spre = scur
-                scur = stry
-            else:
-                spre = sbis
-                scur = sbis
-        else:
-            spre = sbis
-            scur = sbis
-        xpre = xcur
-        fpre = fcur
-        if abs(scur) > delta:
-            xcur += scur
-        else:
-            xcur += delta if sbis > 0.0 else -delta
-        fcur = _Q_minus(xcur, P, arg)
-    return xcur
+        done, S = _brent_step(S, xtol, rtol)
+        if done:
+            return S[1]
+        S = _brent_feed(S, _Q_minus(S[1], P, arg))
+    return S[1]
 
 
 @nb.njit(cache=True)

@@ -45,6 +45,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import brentq
 
+from ..profiles import G_quadratic
 from .bulk import CriticalState, InviscidWave
 
 CONTINUOUS = "continuous"
@@ -67,12 +68,6 @@ def check_phi(phi0: float, name: str = "phi0") -> float:
     if not (np.isfinite(phi0) and 0.0 <= phi0 <= 1.0):
         raise ValueError(f"{name} (small-particle concentration) must lie in [0, 1], got {phi0!r}")
     return phi0
-
-
-def G_quadratic(phi, A):
-    """G(phi) = A phi (1 - phi) (3.8)."""
-    phi = np.asarray(phi, dtype=float)
-    return A * phi * (1.0 - phi)
 
 
 def _P(wave: InviscidWave, A: float, h):
