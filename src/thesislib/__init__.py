@@ -6,8 +6,12 @@ materials   frozen parameter sets (thesis tables) and the chapter-5 mixture rule
 friction    the one implementation of the friction laws, thresholds and nu
 profiles    through-depth velocity profiles and segregation flux functions
 data        experimental values quoted in the thesis, with provenance
-figures     one module per chapter, one function per figure
-tables      parameter and derived-quantity tables (CSV and LaTeX)
+channel     chapter 3 steady leveed-channel theory
+results     result files of the simulations: paths, loading, the missing-result policy
+analysis    measurements on results and comparison rows, one module per chapter
+figures     one module per chapter, one function per figure (plots what analysis returns)
+tables      parameter, derived and comparison tables (CSV and LaTeX)
+bench       ``thesislib bench``: one benchmark module per subject
 cli         the ``thesislib`` command used by the Snakemake workflow
 """
 
