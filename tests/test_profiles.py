@@ -1,6 +1,5 @@
 """Through-depth profiles and segregation fluxes against closed forms derived here."""
 
-import math
 
 import numpy as np
 import pytest

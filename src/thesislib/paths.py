@@ -13,6 +13,7 @@ import os
 from pathlib import Path
 
 
+
 def repo_root() -> Path:
     env = os.environ.get("THESISLIB_ROOT")
     if env:

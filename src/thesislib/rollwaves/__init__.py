@@ -67,8 +67,6 @@ try:  # the viscous BVP is optional until written
 except ImportError:  # pragma: no cover
     pass
 
-from . import bench as _bench  # noqa: F401,E402  (registers the benchmarks)
-
 __all__ = [
     "CLASSES",
     "CONTINUOUS",

@@ -45,6 +45,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import brentq
 
+from ..profiles import G_quadratic
 from .bulk import CriticalState, InviscidWave
 from .checks import check_nonnegative, check_phi, check_shear, check_thickness
 
@@ -55,10 +56,6 @@ CONTINUOUS_ROOT2 = "continuous (second root)"
 KINDS = (CONTINUOUS, FULL_SHOCK, PARTIAL_SHOCK, CONTINUOUS_ROOT2)
 
 
-def G_quadratic(phi, A):
-    """G(phi) = A phi (1 - phi) (3.8)."""
-    phi = np.asarray(phi, dtype=float)
-    return A * phi * (1.0 - phi)
 
 
 def _P(wave: InviscidWave, A: float, h):
