@@ -39,8 +39,11 @@ from .materials import Material, rad
 
 # ---------------------------------------------------------------------------
 # packed parameters for solver kernels
+# (module-level ints: numba kernels that index with them compile them as constants)
 P_MU1, P_MU2, P_MU3, P_BETA, P_L, P_GAMMA, P_BETA_STAR, P_KAPPA = range(8)
 N_PARAMS = 8
+# the constant Coulomb law of the solvers (law "coulomb") packs only [tan(delta)]
+P_TAN_DELTA = 0
 
 
 def friction_params(material: Material) -> np.ndarray:
@@ -108,13 +111,19 @@ def mu_basal_k(h, Fr, mu1, mu2, mu3, beta, L, Gamma, beta_star, kappa):
 @nb.njit(cache=True, fastmath=False)
 def mu_basal_p(h, Fr, p):
     """:func:`mu_basal_k` with the packed parameters of :func:`friction_params`."""
-    return mu_basal_k(h, Fr, p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7])
+    return mu_basal_k(h, Fr, p[P_MU1], p[P_MU2], p[P_MU3], p[P_BETA], p[P_L], p[P_GAMMA], p[P_BETA_STAR], p[P_KAPPA])
 
 
 @nb.njit(cache=True, fastmath=False)
 def mu_start_p(h, p):
     """:func:`mu_start_k` with packed parameters."""
-    return mu_start_k(h, p[0], p[1], p[2], p[4])
+    return mu_start_k(h, p[P_MU1], p[P_MU2], p[P_MU3], p[P_L])
+
+
+@nb.njit(cache=True, fastmath=False)
+def mu_dynamic_p(h, Fr, p):
+    """:func:`mu_dynamic_k` with packed parameters."""
+    return mu_dynamic_k(h, Fr, p[P_MU1], p[P_MU2], p[P_BETA], p[P_L], p[P_GAMMA])
 
 
 @nb.njit(cache=True, fastmath=False)
@@ -152,13 +161,14 @@ def _mu_basal_array(h, Fr, p, out):
 @nb.njit(cache=True)
 def _mu_dynamic_array(h, Fr, p, out):
     for i in range(h.size):
-        out[i] = mu_dynamic_k(h[i], Fr[i], p[0], p[1], p[3], p[4], p[5])
+        out[i] = mu_dynamic_p(h[i], Fr[i], p)
 
 
 @nb.njit(cache=True)
 def _mu_intermediate_array(h, Fr, p, out):
     for i in range(h.size):
-        out[i] = mu_intermediate_k(h[i], Fr[i], p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7])
+        out[i] = mu_intermediate_k(h[i], Fr[i], p[P_MU1], p[P_MU2], p[P_MU3], p[P_BETA], p[P_L], p[P_GAMMA],
+                                   p[P_BETA_STAR], p[P_KAPPA])
 
 
 @nb.njit(cache=True)

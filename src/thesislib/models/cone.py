@@ -77,8 +77,7 @@ import numpy as np
 from .. import friction as fr
 from ..materials import GLASS_CONE, PRESETS, Material, deg, rad
 from ..numerics import CFL_THESIS, H_DRY, THETA_THESIS
-from ..numerics import kt1d, ktradial
-from ..numerics.solver import KT1D, _Base
+from ..numerics.ktradial import KTRadial, developed_cone_angle  # noqa: F401  (the radial solver; re-exported)
 from .runio import RunLoop, atomic_savez, load_result
 
 FORMAT = "thesislib.cone/1"
@@ -105,11 +104,6 @@ def gate_state(Q: float, R_gate: float, zeta: float, g: float = 9.81, Fr: float 
     return h, u
 
 
-def developed_cone_angle(zeta: float) -> float:
-    """Opening angle 2 pi cos(zeta) of the developed cone (polar range of theta) [rad]."""
-    return 2.0 * math.pi * math.cos(zeta)
-
-
 def removed_wedge_angle(zeta: float) -> float:
     """Angle 2 pi (1 - cos zeta) of the wedge removed from the flat disk (fig. 4.6) [rad]."""
     return 2.0 * math.pi * (1.0 - math.cos(zeta))
@@ -118,109 +112,6 @@ def removed_wedge_angle(zeta: float) -> float:
 def cone_slope_from_geometry(base_radius: float, height: float) -> tuple[float, float]:
     """(zeta [rad], slant length [m]) of a cone of given base radius and height."""
     return math.atan2(height, base_radius), math.hypot(height, base_radius)
-
-
-# ---------------------------------------------------------------------------
-# the radial solver
-class KTRadial(_Base):
-    """Axisymmetric KT solver on n cells of width dr from r0 (kernels of :mod:`.ktradial`).
-
-    Shares the step-size selection, the checks and the state record of
-    :class:`thesislib.numerics.solver.KT1D`; the volume is 2 pi cos(zeta) sum h r dr
-    [m^3] and the budget counts the gate inflow and the rim outflow."""
-
-    def __init__(self, n, dr, r0, *, g=9.81, zeta=0.0, nu=0.0, law="none", params=None,
-                 theta=THETA_THESIS, cfl=CFL_THESIS, h_dry=H_DRY, dt_max=None, gate=(0.0, 0.0)):
-        if int(n) < 2:
-            raise ValueError(f"the number of cells must be >= 2, got {n}")
-        if not (dr > 0 and math.isfinite(dr)):
-            raise ValueError(f"dr must be > 0 m, got {dr!r}")
-        if not (r0 > 0 and math.isfinite(r0)):
-            raise ValueError(f"the inner radius r0 must be > 0 m (the apex r = 0 is singular), got {r0!r}")
-        self.nx, self.dr, self.r0 = int(n), float(dr), float(r0)
-        self._init_common(g, zeta, nu, law, params, theta, cfl, h_dry, dt_max)
-        self.rc = self.r0 + (np.arange(self.nx) + 0.5) * self.dr
-        self.rf = self.r0 + np.arange(self.nx + 1) * self.dr
-        P = self.nx + 4
-        self.h, self.m = np.zeros(P), np.zeros(P)
-        self._h1, self._m1 = np.zeros(P), np.zeros(P)
-        self.w = ktradial.alloc(self.nx)
-        self._cell = self.dr
-        self._inv_d2 = 1.0 / self.dr**2
-        self._inv_d = 1.0 / self.dr
-        self._src_max = 0.0
-        self._src_integral = 0.0
-        self.angle = developed_cone_angle(self.zeta)  # 2 pi cos(zeta)
-        self.set_gate(*gate)
-
-    @property
-    def shape(self):
-        return (self.nx,)
-
-    def set_gate(self, h_gate: float, u_gate: float) -> None:
-        """Gate state (ghost cells and the physical flux through the gate face)."""
-        if not (h_gate >= 0 and math.isfinite(h_gate) and math.isfinite(u_gate)):
-            raise ValueError(f"gate state must be finite with h_gate >= 0, got ({h_gate!r}, {u_gate!r})")
-        self.h_gate, self.u_gate = float(h_gate), float(u_gate)
-        self.m_gate = self.h_gate * self.u_gate
-        self.gate_fh = self.m_gate
-        self.gate_fm = self.m_gate * self.u_gate + self.half_gc * self.h_gate**2
-        self.gate_speed = abs(self.u_gate) + self.sqrt_gc * math.sqrt(self.h_gate)
-
-    def gate_flux(self) -> float:
-        """Volume inflow rate through the gate, 2 pi cos(zeta) R h_g u_g [m^3/s]."""
-        return self.angle * self.r0 * self.gate_fh
-
-    set_state = KT1D.set_state  # same state layout as the 1-D solver
-    get_state = KT1D.get_state
-
-    def volume(self) -> float:
-        """2 pi cos(zeta) sum_i h_i r_i dr [m^3] (the annulus areas of the developed cone)."""
-        return self.angle * float(np.sum(self.h[2:-2] * self.rc)) * self.dr
-
-    def _prims(self, h, m):
-        w = self.w
-        ktradial.fill_ghosts(h, m, self.h_gate, self.m_gate)
-        kt1d.primitives(h, m, self.h_dry, self.sqrt_gc, w["u"], w["c"], w["h15"], w["st"], w["rowmax"])
-
-    def _fluxes(self, h):
-        w = self.w
-        ktradial.face_fluxes(h, w["u"], w["c"], w["h15"], w["st"], self.fr_slow, self.theta, self.half_gc, self.nu, self.dr,
-                             self.gate_fh, self.gate_fm, w["Fh"], w["Fm"])
-        return self.rf[0] * float(w["Fh"][0]), self.rf[-1] * float(w["Fh"][-1])
-
-    def _update(self, h0, m0, h, m, a0, a1, dt, ho, mo):
-        w = self.w
-        ktradial.update(h0, m0, h, m, w["u"], w["h15"], w["c"], w["Fh"], w["Fm"], self.rc, self.rf, a0, a1, dt,
-                        self.dr, self.g_sin, self.gc, self.half_gc, self.nu, self.h_dry, self.law, self.p, ho, mo)
-
-    def step(self, qsrc: float = 0.0, dt_limit: float | None = None):
-        """One SSP-RK2 step; returns (dt, reason).  ``qsrc`` is unused (inflow is the gate)."""
-        self._prims(self.h, self.m)
-        ax, _, hmax = self.w["rowmax"]
-        ax = max(float(ax), self.gate_speed if self.gate_fh != 0.0 else 0.0)
-        hmax = max(float(hmax), self.h_gate if self.gate_fh != 0.0 else 0.0)
-        dt, reason = self._choose_dt(ax / self.dr, hmax, 0.0, dt_limit)
-        in0, out0 = self._fluxes(self.h)
-        self._update(self.h, self.m, self.h, self.m, 0.0, 1.0, dt, self._h1, self._m1)
-        self._prims(self._h1, self._m1)
-        in1, out1 = self._fluxes(self._h1)
-        self._update(self.h, self.m, self._h1, self._m1, 0.5, 0.5, dt, self.h, self.m)
-        self.inflow_volume += self.angle * 0.5 * dt * (in0 + in1)
-        self.outflow_volume += self.angle * 0.5 * dt * (out0 + out1)
-        self.t += dt
-        self.nsteps += 1
-        self.binding[reason] += 1
-        self.last_reason = reason
-        return dt, reason
-
-    def diagnostics(self, h_front: float | None = None, skip: int = 0) -> tuple[float, float, float, int, int]:
-        """(r_front, Fr_min behind the front, r of the minimum, cells counted, of which at rest),
-        counting the cells thicker than ``h_front`` (default h_dry) from cell ``skip`` on."""
-        d = self.w["diag"]
-        ktradial.diagnostics(self.h, self.m, self.h_dry if h_front is None else float(h_front), self.sqrt_gc,
-                             self.rf, int(skip), d)
-        return float(d[0]), float(d[1]), float(d[2]), int(d[3]), int(d[4])
 
 
 # ---------------------------------------------------------------------------

@@ -333,8 +333,16 @@ class RollWaveSolver(KT1D):
         self._vp = np.zeros_like(self.xp)
         self._vp1 = np.zeros_like(self.xp)
 
-    # ------------------------------------------------------------- stepping
-    def _bc(self, h, m, phi, phiR, t):
+    # ------------------------------------------------------------- stepping (hooks of numerics.driver.Solver)
+    def _fields(self):
+        return self.h, self.m, self.phi, self.phiR
+
+    def _fields1(self):
+        return self._h1, self._m1, self._phi1, self._phiR1
+
+    def _fill(self, U, t):
+        """Inflow (6.2) at time t upstream, outflow downstream, then the bulk primitives."""
+        h, m, phi, phiR = U
         _kt1d.fill_ghosts(h, m)
         hi = self.inflow_h(t)
         h[0] = h[1] = hi
@@ -345,11 +353,26 @@ class RollWaveSolver(KT1D):
         w = self.w
         _kt1d.primitives(h, m, self.h_dry, self.sqrt_gc, w["u"], w["c"], w["h15"], w["st"], w["rowmax"])
 
-    def _stage(self, h0, m0, phi0, phiR0, h, m, phi, phiR, a0, a1, dt, ho, mo, pho, phRo):
-        """Fluxes of the stage state (h, m, phi, phiR), then the scalar and bulk updates."""
+    def _speeds(self):
+        """The CFL speed also bounds the concentration waves, at most the surface velocity ratio * |u|."""
+        ax = float(self.w["rowmax"][0])
+        hmax = float(self.w["rowmax"][2])
+        umax = ks.max_abs_interior(self.w["u"])
+        return max(ax, self.ratio * umax) / self.dx, hmax
+
+    def _begin_step(self, dt):
+        if self.xp.size:
+            ks.surface_velocity(self.xp, self.h, self.m, self.dx, self.h_dry, self.ratio, self._vp)
+
+    def _stage(self, U0, U, a0, a1, dt, qsrc, Uout):
+        """Fluxes of the stage state (h, m, phi, phiR), then the scalar and bulk updates (no mass source).
+
+        Returns (0, net outflow rate of h, the six boundary rates of :attr:`budget`)."""
+        h0, m0, phi0, phiR0 = U0
+        h, m, phi, phiR = U
+        ho, mo, pho, phRo = Uout
         w, ws = self.w, self.ws
-        _kt1d.face_fluxes(h, w["u"], w["c"], w["h15"], w["st"], self.fr_slow, self.theta, self.half_gc, self.nu, self.dx,
-                          w["Fh"], w["Fm"])
+        self._face_fluxes(U)
         Fh = w["Fh"]
         ks.scalar_fluxes(phi, Fh, self.theta, self.kind, self.A, ws["Fp"])
         self.clipped += ks.scalar_update(h0, phi0, h, phi, Fh, ws["Fp"], a0, a1, dt, self.dx, self.h_dry, pho)
@@ -359,33 +382,17 @@ class RollWaveSolver(KT1D):
             self.clipped += ks.scalar_update(h0, phiR0, h, phiR, Fh, ws["FpR"], a0, a1, dt, self.dx, self.h_dry, phRo)
             # red (large tracer) particles: mass flux minus the flux of h phi_R
             b = b[:4] + (float(Fh[0]) - float(ws["FpR"][0]), float(Fh[-1]) - float(ws["FpR"][-1]))
-        _kt1d.update(h0, m0, h, m, w["u"], w["c"], Fh, w["Fm"], self.src, 0.0, a0, a1, dt, self.dx,
-                     self.g_sin, self.gc, self.h_dry, self.law, self.p, ho, mo)
-        return b
+        self._stage_update((h0, m0), (h, m), a0, a1, dt, 0.0, (ho, mo))
+        return 0.0, b[1] - b[0], b
 
-    def step(self, qsrc: float = 0.0, dt_limit: float | None = None):
-        """One SSP-RK2 step of (h, hu, phi, phi_R) and the surface particles; returns (dt, reason)."""
-        t = self.t
-        self._bc(self.h, self.m, self.phi, self.phiR, t)
-        ax = float(self.w["rowmax"][0])
-        hmax = float(self.w["rowmax"][2])
-        umax = ks.max_abs_interior(self.w["u"])
-        dt, reason = self._choose_dt(max(ax, self.ratio * umax) / self.dx, hmax, 0.0, dt_limit)
-        if self.xp.size:
-            ks.surface_velocity(self.xp, self.h, self.m, self.dx, self.h_dry, self.ratio, self._vp)
-        b0 = self._stage(self.h, self.m, self.phi, self.phiR, self.h, self.m, self.phi, self.phiR, 0.0, 1.0, dt,
-                         self._h1, self._m1, self._phi1, self._phiR1)
-        self._bc(self._h1, self._m1, self._phi1, self._phiR1, t + dt)
-        b1 = self._stage(self.h, self.m, self.phi, self.phiR, self._h1, self._m1, self._phi1, self._phiR1, 0.5, 0.5,
-                         dt, self.h, self.m, self.phi, self.phiR)
+    def _end_step(self, dt, s0, s1):
         bd = self.budget
-        for k, (a, c) in zip(("in_h", "out_h", "in_s", "out_s", "in_r", "out_r"), zip(b0, b1)):
+        for k, (a, c) in zip(("in_h", "out_h", "in_s", "out_s", "in_r", "out_r"), zip(s0[2], s1[2])):
             bd[k] += 0.5 * dt * (a + c)
         if self.xp.size:  # Heun, consistent with SSP-RK2: x* = x + dt v(x, t); x' = x + dt/2 (v(x, t) + v(x*, t + dt))
             xs = self.xp + dt * self._vp
             ks.surface_velocity(xs, self.h, self.m, self.dx, self.h_dry, self.ratio, self._vp1)
             self.xp = self.xp + 0.5 * dt * (self._vp + self._vp1)
-        return self._finish_step(dt, reason, 0.0, b0[1] - b0[0], b1[1] - b1[0])
 
     # ------------------------------------------------------------- budgets
     def volumes(self) -> dict:

@@ -1,10 +1,37 @@
-"""The shared Kurganov-Tadmor (2000) semi-discrete central core.
+"""The shared Kurganov-Tadmor (2000) semi-discrete central core and its one time-stepping driver.
 
-* :mod:`.core`   point kernels: generalised minmod, KT flux, viscous face
-                 coefficient, friction projection (laws from thesislib.friction);
-* :mod:`.kt2d`   2-D array kernels (prange over rows), :mod:`.kt1d` 1-D kernels;
-* :mod:`.solver` SSP-RK2 time stepping, CFL/viscous/inflow step, volume budget:
-                 :class:`KT2D`, :class:`KT1D`.
+Modules, from the bottom up (imports run downward only)
+    :mod:`.core`      point kernels (``numba.njit(inline='always')``): generalised minmod,
+                      KT flux, face diffusion speeds, viscous face coefficient, the SSP-RK2
+                      stage value :func:`.core.ssp_combine` and the end of every cell update,
+                      :func:`.core.project_cell` (wet/dry threshold and friction projection,
+                      laws from :mod:`thesislib.friction`, packed parameters indexed by
+                      ``thesislib.friction.P_*``);
+    :mod:`.options`   :func:`.options.check_options` (cfl, theta, h_dry, nu, law, dt_max) and
+                      :func:`.options.pack_friction` (the packed parameter array);
+    :mod:`.kt1d`, :mod:`.kt2d`, :mod:`.ktradial`, :mod:`.kt1d_scalars`
+                      array kernels over whole grids (boundary fill, primitives, face fluxes,
+                      stage update), each calling the point kernels of :mod:`.core`;
+    :mod:`.driver`    :class:`Solver`, the SSP-RK2 template: time step (CFL, viscous, inflow,
+                      cap, event limits and the record of the binding one), the two stages
+                      and the volume budget, written once;
+    :mod:`.solver`    :class:`KT2D`, :class:`KT1D`; :mod:`.ktradial` :class:`KTRadial` (the cone).
+
+The driver contract (details in :mod:`.driver`)
+    A model subclasses :class:`Solver` and supplies hooks; the driver calls them in this order
+    in every :meth:`Solver.step`:
+
+    1. ``_fill(U^n, t)``        boundary fill (ghost cells) and primitives of the state;
+    2. ``_speeds()``            (sum_d max(|u_d| + c)/dx_d, max h): the driver chooses dt;
+    3. ``_begin_step(dt)``      optional (e.g. particle velocities at the step start);
+    4. ``_stage(U^n, U^n, 0, 1, dt, qsrc, U^(1))``: by default ``_face_fluxes(U)`` (returns the
+       boundary (inflow, outflow) rates) then ``_stage_update(...)``, one array kernel for the
+       flux divergence, the sources and, last on each cell, the friction projection;
+    5. ``_fill(U^(1), t + dt)``;
+    6. ``_stage(U^n, U^(1), 1/2, 1/2, dt, qsrc, U^n)``;
+    7. ``_end_step(dt, s0, s1)`` optional (the model's own budgets, particles);
+    8. the driver books the volume budget (rates averaged over the stages), t, the step count
+       and the binding limit.
 
 :func:`warm` compiles (or loads from the numba cache) every kernel on tiny
 arrays; ``thesislib warm`` calls it before parallel Snakemake jobs start.
@@ -12,11 +39,12 @@ arrays; ``thesislib warm`` calls it before parallel Snakemake jobs start.
 
 from __future__ import annotations
 
-
 from .core import CFL_THESIS, H_DRY, LAW_BASAL, LAW_COULOMB, LAW_DYNAMIC, LAW_NONE, LAWS, THETA_THESIS
-from .solver import KT1D, KT2D, REASONS
+from .driver import REASONS, Solver
+from .ktradial import KTRadial
+from .solver import KT1D, KT2D
 
-__all__ = ["KT1D", "KT2D", "REASONS", "LAWS", "H_DRY", "CFL_THESIS", "THETA_THESIS", "warm",
+__all__ = ["KT1D", "KT2D", "KTRadial", "Solver", "REASONS", "LAWS", "H_DRY", "CFL_THESIS", "THETA_THESIS", "warm",
            "LAW_NONE", "LAW_BASAL", "LAW_DYNAMIC", "LAW_COULOMB"]
 
 

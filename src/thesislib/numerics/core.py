@@ -79,13 +79,13 @@ import math
 
 import numba as nb
 
-from ..friction import mu_basal_p, mu_dynamic_k, mu_start_p
+from ..friction import P_TAN_DELTA, mu_basal_p, mu_dynamic_p, mu_start_p
 
 # friction laws understood by the solvers
 LAW_NONE = 0  # frictionless (Ritter dam break)
 LAW_BASAL = 1  # three-regime law of ch. 3 eqs 2.7-2.12 (mu_basal_p; static: mu_start_p)
 LAW_DYNAMIC = 2  # dynamic law only (ch. 5, Pouliquen & Forterre 2002): mu_D(h, Fr), at rest mu_D(h, 0)
-LAW_COULOMB = 3  # constant Coulomb coefficient p[0] = tan(delta) (Faccanoni & Mangeney 2012 test)
+LAW_COULOMB = 3  # constant Coulomb coefficient p[P_TAN_DELTA] = tan(delta) (Faccanoni & Mangeney 2012 test)
 
 LAWS = {"none": LAW_NONE, "basal": LAW_BASAL, "dynamic": LAW_DYNAMIC, "coulomb": LAW_COULOMB}
 
@@ -202,10 +202,10 @@ def friction_mu(law, p, h, Fr, at_rest):
         return mu_basal_p(h, Fr, p)
     if law == LAW_DYNAMIC:
         if at_rest:
-            return mu_dynamic_k(h, 0.0, p[0], p[1], p[3], p[4], p[5])
-        return mu_dynamic_k(h, Fr, p[0], p[1], p[3], p[4], p[5])
+            return mu_dynamic_p(h, 0.0, p)
+        return mu_dynamic_p(h, Fr, p)
     if law == LAW_COULOMB:
-        return p[0]
+        return p[P_TAN_DELTA]
     return 0.0
 
 
@@ -220,3 +220,32 @@ def friction_factor(law, p, tau_gc, h, qn, at_rest, Fr):
     if qn > fr:
         return 1.0 - fr / qn
     return 0.0
+
+
+@nb.njit(inline="always", cache=True)
+def ssp_combine(a0, q0, a1, q, dt, rate):
+    """One conserved value of an SSP-RK2 stage, a0 q0 + a1 (q + dt rate).
+
+    ``q0``: the value at the start of the step, ``q``: at the start of the stage,
+    ``rate``: its right-hand side L(U) (flux divergence plus sources); the stage
+    weights are (a0, a1) = (0, 1), then (1/2, 1/2) (:class:`.driver.Solver`)."""
+    return a0 * q0 + a1 * (q + dt * rate)
+
+
+@nb.njit(inline="always", cache=True)
+def project_cell(law, p, tau_gc, h_dry, hn, mq, nq, qn, speed, c, at_rest):
+    """The last operation on every cell of a stage: wet/dry threshold and friction projection.
+
+    ``hn``: the new thickness; ``(mq, nq)``: the explicit new momentum q* (``nq`` = 0 in 1-D),
+    ``qn`` = |q*|; ``speed`` = |u| and ``c`` of the stage-start state, ``at_rest``: its momentum
+    is exactly zero; ``tau_gc`` = (a1 dt) g cos(zeta).  Returns the momentum to store: zero
+    in a cell at or below ``h_dry``, else f q* with f of :func:`friction_factor` (module doc).
+    The callers compute ``qn`` and ``speed`` with the expressions of their dimension (the
+    results are only used in wet cells)."""
+    if hn > h_dry:
+        Fr = 0.0
+        if not at_rest:
+            Fr = speed / c
+        f = friction_factor(law, p, tau_gc, hn, qn, at_rest, Fr)
+        return mq * f, nq * f
+    return 0.0, 0.0

@@ -14,7 +14,7 @@ import math
 import numba as nb
 import numpy as np
 
-from .core import face_coef, face_speeds, friction_factor, kt_flux, limited_slope, rest_flag
+from .core import face_coef, face_speeds, kt_flux, limited_slope, project_cell, rest_flag, ssp_combine
 
 G = 2
 _opts = dict(cache=True, error_model="numpy", boundscheck=False)
@@ -92,7 +92,8 @@ def face_fluxes(h, u, c, h15, st, fr_slow, theta, half_gc, nu, dx, Fh, Fm):
 
 @nb.njit(**_opts)
 def update(h0, m0, h, m, u, c, Fh, Fm, src, qsrc, a0, a1, dt, dx, g_sin, gc, h_dry, law, p, ho, mo):
-    """One SSP-RK2 stage (see :func:`thesislib.numerics.kt2d.update`)."""
+    """One SSP-RK2 stage (see :func:`thesislib.numerics.kt2d.update`): :func:`.core.ssp_combine` of the
+    flux divergence plus gravity and the source, then :func:`.core.project_cell`."""
     NX = h.shape[0]
     nx = NX - 2 * G
     idx = 1.0 / dx
@@ -101,19 +102,11 @@ def update(h0, m0, h, m, u, c, Fh, Fm, src, qsrc, a0, a1, dt, dx, g_sin, gc, h_d
         I = i - G
         rh = -(Fh[i - 1] - Fh[i - 2]) * idx + qsrc * src[I]
         rm = -(Fm[i - 1] - Fm[i - 2]) * idx + g_sin * h[i]
-        hn = a0 * h0[i] + a1 * (h[i] + dt * rh)
-        mq = a0 * m0[i] + a1 * (m[i] + dt * rm)
-        if hn > h_dry:
-            uu = u[i]
-            at_rest = m[i] == 0.0
-            Fr = 0.0
-            if not at_rest:
-                Fr = math.sqrt(uu * uu) / c[i]
-            qn = math.sqrt(mq * mq)
-            f = friction_factor(law, p, tau_gc, hn, qn, at_rest, Fr)
-            mq *= f
-        else:
-            mq = 0.0
+        hn = ssp_combine(a0, h0[i], a1, h[i], dt, rh)
+        mq = ssp_combine(a0, m0[i], a1, m[i], dt, rm)
+        uu = u[i]
+        mq, _nq = project_cell(law, p, tau_gc, h_dry, hn, mq, 0.0, math.sqrt(mq * mq), math.sqrt(uu * uu), c[i],
+                               m[i] == 0.0)
         ho[i] = hn
         mo[i] = mq
 

@@ -32,7 +32,7 @@ import math
 import numba as nb
 import numpy as np
 
-from .core import face_coef, face_speeds, friction_factor, kt_flux, limited_slope, rest_flag
+from .core import face_coef, face_speeds, kt_flux, limited_slope, project_cell, rest_flag, ssp_combine
 
 G = 2  # ghost cells per side
 
@@ -180,23 +180,13 @@ def _update_row(i, h0, m0, n0, h, m, n, u, v, c, FXh, FXm, FXn, FYh, FYm, FYn,
         rh = -(FXh[i - 1, J] - FXh[i - 2, J]) * idx - (FYh[I, j - 1] - FYh[I, j - 2]) * idy + qsrc * src[I, J]
         rm = -(FXm[i - 1, J] - FXm[i - 2, J]) * idx - (FYm[I, j - 1] - FYm[I, j - 2]) * idy + g_sin * h[i, j]
         rn = -(FXn[i - 1, J] - FXn[i - 2, J]) * idx - (FYn[I, j - 1] - FYn[I, j - 2]) * idy
-        hn = a0 * h0[i, j] + a1 * (h[i, j] + dt * rh)
-        mq = a0 * m0[i, j] + a1 * (m[i, j] + dt * rm)
-        nq = a0 * n0[i, j] + a1 * (n[i, j] + dt * rn)
-        if hn > h_dry:
-            uu = u[i, j]
-            vv = v[i, j]
-            at_rest = m[i, j] == 0.0 and n[i, j] == 0.0
-            Fr = 0.0
-            if not at_rest:
-                Fr = math.sqrt(uu * uu + vv * vv) / c[i, j]
-            qn = math.sqrt(mq * mq + nq * nq)
-            f = friction_factor(law, p, tau_gc, hn, qn, at_rest, Fr)
-            mq *= f
-            nq *= f
-        else:
-            mq = 0.0
-            nq = 0.0
+        hn = ssp_combine(a0, h0[i, j], a1, h[i, j], dt, rh)
+        mq = ssp_combine(a0, m0[i, j], a1, m[i, j], dt, rm)
+        nq = ssp_combine(a0, n0[i, j], a1, n[i, j], dt, rn)
+        uu = u[i, j]
+        vv = v[i, j]
+        mq, nq = project_cell(law, p, tau_gc, h_dry, hn, mq, nq, math.sqrt(mq * mq + nq * nq),
+                              math.sqrt(uu * uu + vv * vv), c[i, j], m[i, j] == 0.0 and n[i, j] == 0.0)
         ho[i, j] = hn
         mo[i, j] = mq
         no[i, j] = nq

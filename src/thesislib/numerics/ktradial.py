@@ -1,4 +1,4 @@
-r"""Axisymmetric (radial) Kurganov-Tadmor (2000) stage kernels for the cone model.
+r"""Axisymmetric (radial) Kurganov-Tadmor (2000) solver :class:`KTRadial` for the cone model.
 
 The state is (h, m) = (h, h u_r) on the cells of a radial grid r in [r_0, r_N]
 (r_0 = R_gate, uniform width dr), stored with two ghost cells per side as in
@@ -38,6 +38,11 @@ inflow: every characteristic enters the domain.  The volume inflow is then
 exactly 2 pi cos(zeta) R_gate h_g u_g = Q.  The outer face r_N has
 zero-gradient (outflow) ghost cells and the KT flux.  Faces between two static
 cells carry no numerical mass diffusion (as in :mod:`.kt1d`).
+
+The solver :class:`KTRadial` is a thin subclass of the driver :class:`.driver.Solver`:
+it supplies the gate fill, the radial face fluxes (boundary rates: the gate inflow
+r_0 F^h_0 and the rim outflow r_N F^h_N, scaled by the developed cone's angle
+2 pi cos(zeta), ch. 4 fig. 4.6) and the stage kernel :func:`update`.
 """
 
 from __future__ import annotations
@@ -48,7 +53,9 @@ import numba as nb
 import numpy as np
 
 from . import kt1d
-from .core import face_coef, friction_factor
+from .core import CFL_THESIS, H_DRY, THETA_THESIS, face_coef, project_cell, ssp_combine
+from .driver import Solver
+from .solver import KT1D
 
 G = 2
 _opts = dict(cache=True, error_model="numpy", boundscheck=False)
@@ -99,18 +106,9 @@ def update(h0, m0, h, m, u, h15, c, Fh, Fm, rc, rf, a0, a1, dt, dr, g_sin, gc, h
         rm = -(rf[I + 1] * Fm[I + 1] - rf[I] * Fm[I]) * inv_vol + half_gc * hh * hh / r + g_sin * hh
         if nu > 0.0:
             rm -= nu * h15[i] * uu / (r * r)
-        hn = a0 * h0[i] + a1 * (hh + dt * rh)
-        mq = a0 * m0[i] + a1 * (m[i] + dt * rm)
-        if hn > h_dry:
-            at_rest = m[i] == 0.0
-            Fr = 0.0
-            if not at_rest:
-                Fr = abs(uu) / c[i]
-            qn = abs(mq)
-            f = friction_factor(law, p, tau_gc, hn, qn, at_rest, Fr)
-            mq *= f
-        else:
-            mq = 0.0
+        hn = ssp_combine(a0, h0[i], a1, hh, dt, rh)
+        mq = ssp_combine(a0, m0[i], a1, m[i], dt, rm)
+        mq, _nq = project_cell(law, p, tau_gc, h_dry, hn, mq, 0.0, abs(mq), abs(uu), c[i], m[i] == 0.0)
         ho[i] = hn
         mo[i] = mq
 
@@ -163,3 +161,116 @@ def alloc(nr: int) -> dict:
     w["Fm"] = np.zeros(nr + 1)
     w["diag"] = np.zeros(5)
     return w
+
+
+def developed_cone_angle(zeta: float) -> float:
+    """Opening angle 2 pi cos(zeta) of the developed cone (polar range of theta) [rad]."""
+    return 2.0 * math.pi * math.cos(zeta)
+
+
+class KTRadial(Solver):
+    """Axisymmetric KT solver on n cells of width dr from r0 (the kernels above).
+
+    Shares the state layout of :class:`.solver.KT1D`; the volume is 2 pi cos(zeta) sum h r dr
+    [m^3] and the budget counts the gate inflow and the rim outflow.  ``qsrc`` of
+    :meth:`step` is unused (the inflow is the gate, :meth:`set_gate`)."""
+
+    def __init__(self, n, dr, r0, *, g=9.81, zeta=0.0, nu=0.0, law="none", params=None,
+                 theta=THETA_THESIS, cfl=CFL_THESIS, h_dry=H_DRY, dt_max=None, gate=(0.0, 0.0)):
+        if int(n) < 2:
+            raise ValueError(f"the number of cells must be >= 2, got {n}")
+        if not (dr > 0 and math.isfinite(dr)):
+            raise ValueError(f"dr must be > 0 m, got {dr!r}")
+        if not (r0 > 0 and math.isfinite(r0)):
+            raise ValueError(f"the inner radius r0 must be > 0 m (the apex r = 0 is singular), got {r0!r}")
+        self.nx, self.dr, self.r0 = int(n), float(dr), float(r0)
+        self._init_common(g, zeta, nu, law, params, theta, cfl, h_dry, dt_max)
+        self.rc = self.r0 + (np.arange(self.nx) + 0.5) * self.dr
+        self.rf = self.r0 + np.arange(self.nx + 1) * self.dr
+        P = self.nx + 4
+        self.h, self.m = np.zeros(P), np.zeros(P)
+        self._h1, self._m1 = np.zeros(P), np.zeros(P)
+        self.w = alloc(self.nx)
+        self._init_grid((self.dr,), self.dr)
+        self._src_max = 0.0
+        self._src_integral = 0.0
+        self.angle = developed_cone_angle(self.zeta)  # 2 pi cos(zeta)
+        self._budget_scale = self.angle
+        self.set_gate(*gate)
+
+    @property
+    def shape(self):
+        return (self.nx,)
+
+    def set_gate(self, h_gate: float, u_gate: float) -> None:
+        """Gate state (ghost cells and the physical flux through the gate face)."""
+        if not (h_gate >= 0 and math.isfinite(h_gate) and math.isfinite(u_gate)):
+            raise ValueError(f"gate state must be finite with h_gate >= 0, got ({h_gate!r}, {u_gate!r})")
+        self.h_gate, self.u_gate = float(h_gate), float(u_gate)
+        self.m_gate = self.h_gate * self.u_gate
+        self.gate_fh = self.m_gate
+        self.gate_fm = self.m_gate * self.u_gate + self.half_gc * self.h_gate**2
+        self.gate_speed = abs(self.u_gate) + self.sqrt_gc * math.sqrt(self.h_gate)
+
+    def set_source(self, src):
+        """Not available: the cone's inflow is the gate (:meth:`set_gate`)."""
+        raise ValueError("KTRadial has no mass source: its inflow is the gate state (use set_gate)")
+
+    def gate_flux(self) -> float:
+        """Volume inflow rate through the gate, 2 pi cos(zeta) R h_g u_g [m^3/s]."""
+        return self.angle * self.r0 * self.gate_fh
+
+    set_state = KT1D.set_state  # same state layout as the 1-D solver
+    get_state = KT1D.get_state
+
+    def volume(self) -> float:
+        """2 pi cos(zeta) sum_i h_i r_i dr [m^3] (the annulus areas of the developed cone)."""
+        return self.angle * float(np.sum(self.h[2:-2] * self.rc)) * self.dr
+
+    # ---- the kernels on explicit arrays
+    def _prims(self, h, m):
+        w = self.w
+        fill_ghosts(h, m, self.h_gate, self.m_gate)
+        kt1d.primitives(h, m, self.h_dry, self.sqrt_gc, w["u"], w["c"], w["h15"], w["st"], w["rowmax"])
+
+    def _fluxes(self, h):
+        """Face fluxes of the stage state; returns (gate inflow, rim outflow) rates / (2 pi cos zeta) [m^2/s]."""
+        w = self.w
+        face_fluxes(h, w["u"], w["c"], w["h15"], w["st"], self.fr_slow, self.theta, self.half_gc, self.nu, self.dr,
+                    self.gate_fh, self.gate_fm, w["Fh"], w["Fm"])
+        return self.rf[0] * float(w["Fh"][0]), self.rf[-1] * float(w["Fh"][-1])
+
+    def _update(self, h0, m0, h, m, a0, a1, dt, ho, mo):
+        w = self.w
+        update(h0, m0, h, m, w["u"], w["h15"], w["c"], w["Fh"], w["Fm"], self.rc, self.rf, a0, a1, dt,
+               self.dr, self.g_sin, self.gc, self.half_gc, self.nu, self.h_dry, self.law, self.p, ho, mo)
+
+    # ---- driver hooks (thesislib.numerics.driver)
+    def _fields(self):
+        return self.h, self.m
+
+    def _fields1(self):
+        return self._h1, self._m1
+
+    def _fill(self, U, t):
+        self._prims(*U)
+
+    def _speeds(self):
+        ax, _, hmax = self.w["rowmax"]
+        ax = max(float(ax), self.gate_speed if self.gate_fh != 0.0 else 0.0)
+        hmax = max(float(hmax), self.h_gate if self.gate_fh != 0.0 else 0.0)
+        return ax / self.dr, hmax
+
+    def _face_fluxes(self, U):
+        return self._fluxes(U[0])
+
+    def _stage_update(self, U0, U, a0, a1, dt, qsrc, Uout):
+        self._update(*U0, *U, a0, a1, dt, *Uout)
+
+    def diagnostics(self, h_front: float | None = None, skip: int = 0) -> tuple[float, float, float, int, int]:
+        """(r_front, Fr_min behind the front, r of the minimum, cells counted, of which at rest),
+        counting the cells thicker than ``h_front`` (default h_dry) from cell ``skip`` on."""
+        d = self.w["diag"]
+        diagnostics(self.h, self.m, self.h_dry if h_front is None else float(h_front), self.sqrt_gc,
+                    self.rf, int(skip), d)
+        return float(d[0]), float(d[1]), float(d[2]), int(d[3]), int(d[4])

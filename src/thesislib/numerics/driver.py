@@ -1,0 +1,236 @@
+r"""The one time-stepping driver of every Kurganov-Tadmor solver: :class:`Solver`.
+
+The semi-discrete scheme dU/dt = L(U) (face fluxes, sources) is advanced by the
+two-stage strong-stability-preserving Runge-Kutta method (SSP-RK2, Heun)
+
+    U^(1)   = U^n + dt L(U^n)                          stage weights (a0, a1) = (0, 1),
+    U^{n+1} = U^n/2 + (U^(1) + dt L(U^(1)))/2          stage weights (a0, a1) = (1/2, 1/2),
+
+each stage ending with the friction projection of :func:`.core.project_cell`
+(an implicit, unconditionally stable treatment of the Coulomb-type basal
+friction, ch. 3 section 4.1; it acts over tau = a1 dt).
+
+What a model supplies (the hooks; ``U`` is the tuple of padded state arrays)
+    ``_fields()``, ``_fields1()``
+        the state arrays U^n (updated in place by the second stage) and the
+        buffers of the intermediate stage U^(1), e.g. ``(self.h, self.m)``;
+    ``_fill(U, t)``
+        the boundary fill (ghost cells of the stage state at time t) and the
+        primitives of U into the work arrays (velocities, wave speed, rest flags);
+    ``_speeds()``
+        from those primitives: (sum over the directions d of max(|u_d| + c)/dx_d [1/s],
+        max h [m]), for the CFL and viscous limits;
+    ``_face_fluxes(U)``
+        the face fluxes of U into the work arrays; returns the boundary rates
+        (inflow, outflow) in the units of :meth:`volume` per second, divided by
+        ``_budget_scale`` (the rates of the two stages are averaged with the
+        stage weights, so that ``volume() == volume0 + inflow - outflow`` to round-off);
+    ``_stage_update(U0, U, a0, a1, dt, qsrc, Uout)``
+        one numba array kernel: the flux divergence plus the sources (gravity,
+        the mass source ``qsrc * src``, geometric terms) combined by
+        :func:`.core.ssp_combine` and, as the last operation on each cell, the
+        friction projection :func:`.core.project_cell` (the post-stage hook:
+        written into the kernel, so the cell is read and written once);
+    optionally ``_stage(...)`` (default: ``_face_fluxes`` then ``_stage_update``;
+    a model with more fields adds its updates there, returning
+    ``(inflow, outflow, *extra)``), ``_begin_step(dt)`` and ``_end_step(dt, s0, s1)``
+    (``s0``, ``s1``: what the two stages returned), e.g. to move particles.
+
+What the driver does, in this order, in :meth:`Solver.step`
+    1. ``_fill(U^n, t)``; 2. ``_speeds()`` and :meth:`_choose_dt` (below);
+    3. ``_begin_step(dt)``; 4. stage 1 into ``_fields1()``; 5. ``_fill(U^(1), t + dt)``;
+    6. stage 2 into ``_fields()``; 7. ``_end_step(dt, s0, s1)``; 8. the volume budget,
+    ``t += dt``, the step count and the record of the binding limit.
+
+Time step: the minimum of (``REASONS``, ties to the earlier)
+    cfl       dt = CFL / sum_d (max(|u_d| + c)/dx_d), c = sqrt(g cos(zeta) h); for
+              CFL <= 1/2 the forward-Euler stage, hence SSP-RK2, keeps h >= 0 (the KT
+              coefficients are non-negative), so CFL must lie in (0, 1/2];
+    viscous   dt = 1 / (4 nu sqrt(h_max) sum_d 1/dx_d^2), the explicit limit of the
+              nu h^{3/2} strain-rate term (its largest eigenvalue is nu h^{1/2} |k|^2;
+              the factor 4 instead of 2 covers the harmonic face mean, at most twice
+              the smaller neighbour);
+    inflow    dt = (CFL^2 / (g cos(zeta) S_max (sum_d 1/dx_d)^2))^{1/3}, the step at which
+              a source S_max filling a dry cell would reach the CFL limit (binds only
+              on an empty domain);
+    cap       an optional user maximum ``dt_max`` (the thesis's 1e-4 s), off by default;
+    event     ``dt_limit``: the next output time or change of the inflow schedule.
+:attr:`Solver.binding` counts which one set each step, :attr:`Solver.last_reason` the last.
+
+A new model: subclass :class:`Solver`, call :meth:`Solver._init_common` and
+:meth:`Solver._init_grid` in ``__init__``, allocate the state and work arrays,
+and supply the hooks above (the 1-D, 2-D and radial solvers of
+:mod:`.solver` and :mod:`.ktradial` are complete examples of a few lines each).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .core import LAWS, LAW_BASAL
+from .options import check_options, pack_friction
+from ..friction import P_BETA_STAR
+
+REASONS = ("cfl", "viscous", "inflow", "cap", "event")
+
+
+class Solver:
+    """SSP-RK2 template around the KT kernels: time step, stages, volume budget (module doc)."""
+
+    # ------------------------------------------------------------- set-up
+    def _init_common(self, g, zeta, nu, law, params, theta, cfl, h_dry, dt_max):
+        """Validate and store the physical and numerical options; zero the clock and budget."""
+        check_options(cfl=cfl, theta=theta, h_dry=h_dry, nu=nu, law=law, dt_max=dt_max)
+        self.g = float(g)
+        self.zeta = float(zeta)
+        self.gc = self.g * math.cos(self.zeta)
+        self.g_sin = self.g * math.sin(self.zeta)
+        self.sqrt_gc = math.sqrt(self.gc)
+        self.half_gc = 0.5 * self.gc
+        self.nu = float(nu)
+        self.law_name = law
+        self.law = LAWS[law]
+        self.p = pack_friction(law, params)
+        # slow-face rule of numerics.core.face_speeds: beta* of the basal law (off for the others)
+        self.fr_slow = float(self.p[P_BETA_STAR]) if self.law == LAW_BASAL else 0.0
+        self.theta = float(theta)
+        self.cfl = float(cfl)
+        self.h_dry = float(h_dry)
+        self.dt_max = dt_max
+        self.t = 0.0
+        self.nsteps = 0
+        self.inflow_volume = 0.0
+        self.outflow_volume = 0.0
+        self.binding = {r: 0 for r in REASONS}
+        self.last_reason = None
+        self._budget_scale = 1.0
+
+    def _init_grid(self, spacings, cell):
+        """Grid constants of the time step: cell spacings (dx[, dy]) [m] and the cell measure
+        ``cell`` that :meth:`volume` and :meth:`set_source` multiply by."""
+        self._cell = cell
+        self._inv_d2 = sum(1.0 / d**2 for d in spacings)
+        self._inv_d = sum(1.0 / d for d in spacings)
+
+    # ------------------------------------------------------------- hooks (module doc)
+    def _fields(self):
+        raise NotImplementedError
+
+    def _fields1(self):
+        raise NotImplementedError
+
+    def _fill(self, U, t):
+        raise NotImplementedError
+
+    def _speeds(self):
+        raise NotImplementedError
+
+    def _face_fluxes(self, U):
+        raise NotImplementedError
+
+    def _stage_update(self, U0, U, a0, a1, dt, qsrc, Uout):
+        raise NotImplementedError
+
+    def _stage(self, U0, U, a0, a1, dt, qsrc, Uout):
+        """One stage: face fluxes of U, then the update into Uout; returns the boundary rates."""
+        rates = self._face_fluxes(U)
+        self._stage_update(U0, U, a0, a1, dt, qsrc, Uout)
+        return rates
+
+    def _begin_step(self, dt):
+        pass
+
+    def _end_step(self, dt, s0, s1):
+        pass
+
+    # ------------------------------------------------------------- stepping
+    def _choose_dt(self, a_dx, hmax, qsrc, dt_limit):
+        """(dt, reason) from a_dx = sum_d max(|u_d| + c)/dx_d, h_max, the source rate and dt_limit."""
+        cands = {}
+        if a_dx > 0.0:
+            cands["cfl"] = self.cfl / a_dx
+        if self.nu > 0.0 and hmax > 0.0:
+            cands["viscous"] = 1.0 / (4.0 * self.nu * math.sqrt(hmax) * self._inv_d2)
+        smax = qsrc * self._src_max
+        if smax > 0.0:
+            cands["inflow"] = (self.cfl**2 / (self.gc * smax * self._inv_d**2)) ** (1.0 / 3.0)
+        if self.dt_max is not None:
+            cands["cap"] = float(self.dt_max)
+        if dt_limit is not None and math.isfinite(dt_limit):
+            cands["event"] = float(dt_limit)
+        if not cands:
+            raise ValueError("nothing limits the time step (dry, static domain without inflow): give dt_limit")
+        reason = min(cands, key=lambda k: (cands[k], REASONS.index(k)))
+        return cands[reason], reason
+
+    def step(self, qsrc: float = 0.0, dt_limit: float | None = None):
+        """One SSP-RK2 step (module doc); returns (dt, reason).
+
+        ``qsrc``: the rate of the mass source qsrc * src [m/s per unit of src];
+        ``dt_limit``: the largest step allowed by the caller (events) [s]."""
+        U0 = self._fields()
+        U1 = self._fields1()
+        t = self.t
+        self._fill(U0, t)
+        a_dx, hmax = self._speeds()
+        dt, reason = self._choose_dt(a_dx, hmax, qsrc, dt_limit)
+        self._begin_step(dt)
+        s0 = self._stage(U0, U0, 0.0, 1.0, dt, qsrc, U1)
+        self._fill(U1, t + dt)
+        s1 = self._stage(U0, U1, 0.5, 0.5, dt, qsrc, U0)
+        self._end_step(dt, s0, s1)
+        # volume budget: boundary rates averaged with the stage weights, plus the source
+        self.inflow_volume += self._budget_scale * 0.5 * dt * (s0[0] + s1[0]) + dt * qsrc * self._src_integral
+        self.outflow_volume += self._budget_scale * 0.5 * dt * (s0[1] + s1[1])
+        self.t += dt
+        self.nsteps += 1
+        self.binding[reason] += 1
+        self.last_reason = reason
+        return dt, reason
+
+    def advance(self, t_end: float, qsrc: float = 0.0, callback=None) -> int:
+        """Step until t == t_end exactly (the last step is shortened); returns steps taken."""
+        k = 0
+        while self.t < t_end:
+            self.step(qsrc=qsrc, dt_limit=t_end - self.t)
+            if self.t > t_end or (t_end - self.t) < 1e-12 * max(1.0, abs(t_end)):
+                self.t = t_end
+            k += 1
+            if callback is not None:
+                callback(self)
+        return k
+
+    # ------------------------------------------------------------- sources, volume, records
+    def set_source(self, src):
+        """Spatial shape of the mass source [1/m^2 in 2-D, 1/m in 1-D]; the source is qsrc * src [m/s]."""
+        if src is None:
+            src = np.zeros(self.shape)
+        src = np.ascontiguousarray(src, dtype=np.float64)
+        if src.shape != self.shape or np.any(src < 0) or not np.all(np.isfinite(src)):
+            raise ValueError(f"src must be a finite non-negative array of shape {self.shape}")
+        self.src = src
+        self._src_max = float(src.max())
+        self._src_integral = float(np.sum(src)) * self._cell
+
+    def volume(self) -> float:
+        """Total volume sum(h) dx [dy] [m^3 (2-D) or m^2 (1-D)]."""
+        return float(np.sum(self._interior(self.h))) * self._cell
+
+    def state_dict(self) -> dict:
+        """Exact state of the clock and the budget (for checkpoints; the fields are saved apart)."""
+        return {
+            "t": self.t,
+            "nsteps": self.nsteps,
+            "inflow_volume": self.inflow_volume,
+            "outflow_volume": self.outflow_volume,
+            "binding": dict(self.binding),
+        }
+
+    def load_state_dict(self, d: dict) -> None:
+        self.t = float(d["t"])
+        self.nsteps = int(d["nsteps"])
+        self.inflow_volume = float(d["inflow_volume"])
+        self.outflow_volume = float(d["outflow_volume"])
+        self.binding = {r: int(d["binding"].get(r, 0)) for r in REASONS}
