@@ -583,3 +583,184 @@ def test_face_diffusion_speeds():
              params=fr.friction_params(SAND_TAKAGI2011))
     assert s.fr_slow == pytest.approx(SAND_TAKAGI2011.beta_star, rel=1e-15)  # the velocity-weakening range 0 < Fr < beta*
     assert KT2D(4, 4, 0.01, 0.01, zeta=0.5, g=9.81, nu=0.0, law="none").fr_slow == 0.0
+
+
+# ---------------------------------------------------------------------------
+# the driver (thesislib.numerics.driver.Solver) and its point kernels
+class _Decay:
+    """A toy model on the driver, written as a contributor would: dq/dt = -k q in every cell
+    (no fluxes), a boundary inflow rate ``r_in`` and an outflow rate sum(q) dx (stage state)."""
+
+    @staticmethod
+    def make(k, q0, dx=0.1, speed=2.0, r_in=3.0, **kw):
+        from thesislib.numerics import Solver
+
+        class Decay(Solver):
+            def __init__(self):
+                self._init_common(9.81, 0.0, 0.0, "none", None, 2.0, kw.get("cfl", 0.25), 1e-5, kw.get("dt_max"))
+                self._init_grid((dx,), dx)
+                self.q = np.array(q0, dtype=np.float64)
+                self.shape = self.q.shape
+                self.h = self.q  # volume() sums the interior of h
+                self._q1 = np.zeros_like(self.q)
+                self.set_source(None)
+                self.calls = []
+
+            @staticmethod
+            def _interior(a):
+                return a
+
+            def _fields(self):
+                return (self.q,)
+
+            def _fields1(self):
+                return (self._q1,)
+
+            def _fill(self, U, t):
+                self.calls.append(("fill", t))
+
+            def _speeds(self):
+                self.calls.append(("speeds",))
+                return speed / dx, float(self.q.max())
+
+            def _face_fluxes(self, U):
+                self.calls.append(("fluxes",))
+                return r_in, float(np.sum(U[0])) * dx
+
+            def _stage_update(self, U0, U, a0, a1, dt, qsrc, Uout):
+                self.calls.append(("update", a0, a1))
+                Uout[0][...] = a0 * U0[0] + a1 * (U[0] + dt * (-k * U[0]))
+
+            def _begin_step(self, dt):
+                self.calls.append(("begin",))
+
+            def _end_step(self, dt, s0, s1):
+                self.calls.append(("end",))
+
+        return Decay()
+
+
+def test_driver_ssp_rk2_order_of_hooks_and_budget():
+    """Heun's amplification factor 1 - k dt + (k dt)^2/2, the hook order of the contract, the
+    CFL step cfl dx/a, and the outflow averaged over the two stages (dt/2 (S0 + S1))."""
+    from thesislib.numerics import REASONS
+
+    k, dx, a, cfl = 3.0, 0.1, 2.0, 0.25
+    q0 = np.array([1.0, 2.0, 0.5])
+    s = _Decay.make(k, q0, dx=dx, speed=a)
+    dt = cfl * dx / a
+    kd = k * dt
+    R = 1.0 - kd + 0.5 * kd * kd
+    out_expected = 0.0
+    S = float(np.sum(q0)) * dx
+    for n in range(1, 6):
+        dtn, reason = s.step()
+        assert dtn == pytest.approx(dt, rel=1e-15) and reason == "cfl"
+        out_expected += 0.5 * dt * (S + S * (1.0 - kd))
+        S *= R
+        np.testing.assert_allclose(s.q, q0 * R**n, rtol=1e-14)
+    assert s.t == pytest.approx(5 * dt, rel=1e-14) and s.nsteps == 5
+    assert s.binding == {r: (5 if r == "cfl" else 0) for r in REASONS} and s.last_reason == "cfl"
+    assert s.inflow_volume == pytest.approx(3.0 * 5 * dt, rel=1e-14)
+    assert s.outflow_volume == pytest.approx(out_expected, rel=1e-14)
+    t4 = 4 * dt
+    assert s.calls[-9:] == [("fill", pytest.approx(t4)), ("speeds",), ("begin",), ("fluxes",), ("update", 0.0, 1.0),
+                            ("fill", pytest.approx(t4 + dt)), ("fluxes",), ("update", 0.5, 0.5), ("end",)]
+
+
+def test_driver_time_step_limits():
+    """The step is the smallest of the limits; ties go to the earlier reason of REASONS."""
+    s = _Decay.make(1.0, [1.0], dx=0.1, speed=2.0, dt_max=1e-3)  # cfl limit 0.25 * 0.1 / 2 = 0.0125
+    assert s.step() == (pytest.approx(1e-3), "cap")
+    assert s.step(dt_limit=2e-4) == (pytest.approx(2e-4), "event")
+    s = _Decay.make(1.0, [1.0], dx=0.1, speed=2.0, dt_max=0.0125)
+    assert s.step()[1] == "cfl"  # tie cfl = cap: cfl
+    assert s.advance(0.05) == 3 and s.t == 0.05  # 0.0125 + 2 x 0.0125 + the shortened last step 0.0125
+
+
+def test_every_solver_uses_the_one_driver():
+    """KT1D, KT2D, KTRadial and the roll-wave solver inherit step/_choose_dt/advance unchanged."""
+    from thesislib.models.cone import KTRadial as KTRadialCone
+    from thesislib.models.rollwaves1d import RollWaveSolver
+    from thesislib.numerics import KTRadial, Solver
+
+    assert KTRadialCone is KTRadial
+    for cls in (KT1D, KT2D, KTRadial, RollWaveSolver):
+        assert issubclass(cls, Solver)
+        for name in ("step", "_choose_dt", "advance", "state_dict", "load_state_dict"):
+            if cls is RollWaveSolver and name in ("state_dict", "load_state_dict"):
+                continue  # extends them with its own budgets
+            assert getattr(cls, name) is getattr(Solver, name), (cls.__name__, name)
+
+
+def test_project_cell_coulomb_and_basal():
+    """One cell of the friction projection (ch. 3 eqs 2.5-2.6) against hand-computed numbers."""
+    from thesislib.numerics.core import LAW_BASAL, LAW_COULOMB, LAW_NONE, project_cell
+    from thesislib.numerics.options import pack_friction
+
+    p = pack_friction("coulomb", [0.5])
+    tau_gc = 0.01 * 9.81  # tau = 0.01 s, g cos(zeta) = 9.81
+    # moving: |q*| = 0.05 > tau mu g cos h = 0.0981 * 0.5 * 0.01 = 4.905e-4
+    f = 1.0 - 4.905e-4 / 0.05
+    m, n = project_cell(LAW_COULOMB, p, tau_gc, 1e-5, 0.01, 0.03, 0.04, 0.05, 1.0, 0.3, False)
+    assert (m, n) == (pytest.approx(0.03 * f, rel=1e-14), pytest.approx(0.04 * f, rel=1e-14))
+    # held: |q*| = 4e-4 below the friction impulse: exactly at rest
+    assert project_cell(LAW_COULOMB, p, tau_gc, 1e-5, 0.01, 4e-4, 0.0, 4e-4, 0.0, 0.3, True) == (0.0, 0.0)
+    # at or below h_dry: no momentum, whatever the law
+    assert project_cell(LAW_NONE, p, tau_gc, 1e-5, 1e-5, 0.03, 0.04, 0.05, 1.0, 0.3, False) == (0.0, 0.0)
+    assert project_cell(LAW_NONE, p, tau_gc, 1e-5, 2e-5, 0.03, 0.04, 0.05, 1.0, 0.3, False) == (0.03, 0.04)
+    # basal law, cell at rest: mu = mu_start(h) = mu3 + (mu2 - mu1)/(1 + h/L) (ch. 3 eq. 2.11)
+    M = SAND_TAKAGI2011
+    pb = pack_friction("basal", fr.friction_params(M))
+    h = 2e-3
+    mu_s = math.tan(M.zeta3) + (M.mu2 - M.mu1) / (1.0 + h / M.L)
+    q = 2.0 * tau_gc * mu_s * h
+    m, n = project_cell(LAW_BASAL, pb, tau_gc, 1e-5, h, q, 0.0, q, 0.0, 0.1, True)
+    assert m == pytest.approx(0.5 * q, rel=1e-13) and n == 0.0
+    # basal law, moving at Fr = speed/c = 2 >= beta*: mu_D(h, Fr) = mu1 + (mu2 - mu1)/(1 + h beta/(L (Fr + Gamma)))
+    Fr = 2.0
+    assert Fr >= M.beta_star
+    mu_d = M.mu1 + (M.mu2 - M.mu1) / (1.0 + h * M.beta / (M.L * (Fr + M.Gamma)))
+    m, n = project_cell(LAW_BASAL, pb, tau_gc, 1e-5, h, q, 0.0, q, 0.2, 0.1, False)
+    assert m == pytest.approx(q * (1.0 - tau_gc * mu_d * h / q), rel=1e-13)
+
+
+def test_ssp_combine():
+    from thesislib.numerics.core import ssp_combine
+
+    assert ssp_combine(0.0, 7.0, 1.0, 2.0, 0.5, 4.0) == 4.0  # first stage: q + dt L
+    assert ssp_combine(0.5, 1.0, 0.5, 2.0, 0.5, 4.0) == 2.5  # second: (q0 + q + dt L)/2
+
+
+def test_packed_friction_indices():
+    """The named indices P_* address the fields that friction_params packs."""
+    M = SAND_TAKAGI2011
+    p = fr.friction_params(M)
+    assert p.size == fr.N_PARAMS
+    expect = {fr.P_MU1: M.mu1, fr.P_MU2: M.mu2, fr.P_MU3: math.tan(M.zeta3), fr.P_BETA: M.beta, fr.P_L: M.L,
+              fr.P_GAMMA: M.Gamma, fr.P_BETA_STAR: M.beta_star, fr.P_KAPPA: M.kappa}
+    assert sorted(expect) == list(range(fr.N_PARAMS))
+    for i, v in expect.items():
+        assert p[i] == v
+
+
+@pytest.mark.parametrize("law, params, match", [
+    ("basal", None, "needs params"),
+    ("coulomb", [-0.1], "tan\\(delta\\)"),
+    ("basal", fr.friction_params(bidisperse_mixture(0.5)), "static law"),
+    ("basal", np.zeros(9), "at most 8"),
+])
+def test_pack_friction_errors(law, params, match):
+    from thesislib.numerics.options import pack_friction
+
+    with pytest.raises(ValueError, match=match):
+        pack_friction(law, params)
+    with pytest.raises(ValueError, match=match):
+        KT1D(4, 1e-2, law=law, params=params)
+
+
+def test_radial_solver_has_no_mass_source():
+    from thesislib.numerics import KTRadial
+
+    with pytest.raises(ValueError, match="set_gate"):
+        KTRadial(8, 1e-3, 0.05).set_source(np.ones(8))

@@ -227,24 +227,6 @@ class KTRadial(Solver):
         """2 pi cos(zeta) sum_i h_i r_i dr [m^3] (the annulus areas of the developed cone)."""
         return self.angle * float(np.sum(self.h[2:-2] * self.rc)) * self.dr
 
-    # ---- the kernels on explicit arrays
-    def _prims(self, h, m):
-        w = self.w
-        fill_ghosts(h, m, self.h_gate, self.m_gate)
-        kt1d.primitives(h, m, self.h_dry, self.sqrt_gc, w["u"], w["c"], w["h15"], w["st"], w["rowmax"])
-
-    def _fluxes(self, h):
-        """Face fluxes of the stage state; returns (gate inflow, rim outflow) rates / (2 pi cos zeta) [m^2/s]."""
-        w = self.w
-        face_fluxes(h, w["u"], w["c"], w["h15"], w["st"], self.fr_slow, self.theta, self.half_gc, self.nu, self.dr,
-                    self.gate_fh, self.gate_fm, w["Fh"], w["Fm"])
-        return self.rf[0] * float(w["Fh"][0]), self.rf[-1] * float(w["Fh"][-1])
-
-    def _update(self, h0, m0, h, m, a0, a1, dt, ho, mo):
-        w = self.w
-        update(h0, m0, h, m, w["u"], w["h15"], w["c"], w["Fh"], w["Fm"], self.rc, self.rf, a0, a1, dt,
-               self.dr, self.g_sin, self.gc, self.half_gc, self.nu, self.h_dry, self.law, self.p, ho, mo)
-
     # ---- driver hooks (thesislib.numerics.driver)
     def _fields(self):
         return self.h, self.m
@@ -253,7 +235,10 @@ class KTRadial(Solver):
         return self._h1, self._m1
 
     def _fill(self, U, t):
-        self._prims(*U)
+        h, m = U
+        w = self.w
+        fill_ghosts(h, m, self.h_gate, self.m_gate)
+        kt1d.primitives(h, m, self.h_dry, self.sqrt_gc, w["u"], w["c"], w["h15"], w["st"], w["rowmax"])
 
     def _speeds(self):
         ax, _, hmax = self.w["rowmax"]
@@ -262,10 +247,26 @@ class KTRadial(Solver):
         return ax / self.dr, hmax
 
     def _face_fluxes(self, U):
-        return self._fluxes(U[0])
+        """Face fluxes of the stage state; returns (gate inflow, rim outflow) rates / (2 pi cos zeta) [m^2/s]."""
+        w = self.w
+        face_fluxes(U[0], w["u"], w["c"], w["h15"], w["st"], self.fr_slow, self.theta, self.half_gc, self.nu, self.dr,
+                    self.gate_fh, self.gate_fm, w["Fh"], w["Fm"])
+        return self.rf[0] * float(w["Fh"][0]), self.rf[-1] * float(w["Fh"][-1])
 
     def _stage_update(self, U0, U, a0, a1, dt, qsrc, Uout):
-        self._update(*U0, *U, a0, a1, dt, *Uout)
+        w = self.w
+        update(*U0, *U, w["u"], w["h15"], w["c"], w["Fh"], w["Fm"], self.rc, self.rf, a0, a1, dt,
+               self.dr, self.g_sin, self.gc, self.half_gc, self.nu, self.h_dry, self.law, self.p, *Uout)
+
+    # the hooks on explicit arrays (for tests of a single stage)
+    def _prims(self, h, m):
+        self._fill((h, m), self.t)
+
+    def _fluxes(self, h):
+        return self._face_fluxes((h,))
+
+    def _update(self, h0, m0, h, m, a0, a1, dt, ho, mo):
+        self._stage_update((h0, m0), (h, m), a0, a1, dt, 0.0, (ho, mo))
 
     def diagnostics(self, h_front: float | None = None, skip: int = 0) -> tuple[float, float, float, int, int]:
         """(r_front, Fr_min behind the front, r of the minimum, cells counted, of which at rest),
