@@ -581,7 +581,8 @@ def test_face_diffusion_speeds():
     assert face_speeds(a, ST_MOVING, ST_MOVING, 0.0, 0.0, 1e-8, 1e-8, c, c, 0.0) == (a, a)  # rule off
     s = KT2D(4, 4, 0.01, 0.01, zeta=SAND_TAKAGI2011.zeta, g=SAND_TAKAGI2011.g, nu=0.0, law="basal",
              params=fr.friction_params(SAND_TAKAGI2011))
-    assert s.fr_slow == pytest.approx(SAND_TAKAGI2011.beta_star, rel=1e-15)  # the velocity-weakening range 0 < Fr < beta*
+    # the velocity-weakening range 0 < Fr < beta*
+    assert s.fr_slow == pytest.approx(SAND_TAKAGI2011.beta_star, rel=1e-15)
     assert KT2D(4, 4, 0.01, 0.01, zeta=0.5, g=9.81, nu=0.0, law="none").fr_slow == 0.0
 
 

@@ -99,8 +99,8 @@ def update(h0, m0, h, m, u, c, Fh, Fm, src, qsrc, a0, a1, dt, dx, g_sin, gc, h_d
     idx = 1.0 / dx
     tau_gc = a1 * dt * gc
     for i in range(G, nx + G):
-        I = i - G
-        rh = -(Fh[i - 1] - Fh[i - 2]) * idx + qsrc * src[I]
+        k = i - G  # interior index
+        rh = -(Fh[i - 1] - Fh[i - 2]) * idx + qsrc * src[k]
         rm = -(Fm[i - 1] - Fm[i - 2]) * idx + g_sin * h[i]
         hn = ssp_combine(a0, h0[i], a1, h[i], dt, rh)
         mq = ssp_combine(a0, m0[i], a1, m[i], dt, rm)

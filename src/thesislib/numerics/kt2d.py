@@ -119,8 +119,8 @@ def _flux_row(i, h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx, dy, FXh, 
         aL = abs(u0) + c[i, j]
         aR = abs(u1) + c[i + 1, j]
         a = aL if aL > aR else aR
-        am, ah = face_speeds(a, st[i, j], st[i + 1, j], u0, u1, u0 * u0 + v0 * v0, u1 * u1 + v1 * v1, c[i, j], c[i + 1, j],
-                             fr_slow)
+        am, ah = face_speeds(a, st[i, j], st[i + 1, j], u0, u1, u0 * u0 + v0 * v0, u1 * u1 + v1 * v1, c[i, j],
+                             c[i + 1, j], fr_slow)
         fh, fm, fn = kt_flux(hL, uL, vL, hR, uR, vR, am, ah, half_gc)
         if visc:
             cf = nu * face_coef(h15[i, j], h15[i + 1, j])
@@ -174,12 +174,12 @@ def _update_row(i, h0, m0, n0, h, m, n, u, v, c, FXh, FXm, FXn, FYh, FYm, FYn,
     idx = 1.0 / dx
     idy = 1.0 / dy
     tau_gc = a1 * dt * gc
-    I = i - G
+    ii = i - G  # interior row
     for j in range(G, ny + G):
         J = j - G
-        rh = -(FXh[i - 1, J] - FXh[i - 2, J]) * idx - (FYh[I, j - 1] - FYh[I, j - 2]) * idy + qsrc * src[I, J]
-        rm = -(FXm[i - 1, J] - FXm[i - 2, J]) * idx - (FYm[I, j - 1] - FYm[I, j - 2]) * idy + g_sin * h[i, j]
-        rn = -(FXn[i - 1, J] - FXn[i - 2, J]) * idx - (FYn[I, j - 1] - FYn[I, j - 2]) * idy
+        rh = -(FXh[i - 1, J] - FXh[i - 2, J]) * idx - (FYh[ii, j - 1] - FYh[ii, j - 2]) * idy + qsrc * src[ii, J]
+        rm = -(FXm[i - 1, J] - FXm[i - 2, J]) * idx - (FYm[ii, j - 1] - FYm[ii, j - 2]) * idy + g_sin * h[i, j]
+        rn = -(FXn[i - 1, J] - FXn[i - 2, J]) * idx - (FYn[ii, j - 1] - FYn[ii, j - 2]) * idy
         hn = ssp_combine(a0, h0[i, j], a1, h[i, j], dt, rh)
         mq = ssp_combine(a0, m0[i, j], a1, m[i, j], dt, rm)
         nq = ssp_combine(a0, n0[i, j], a1, n[i, j], dt, rn)

@@ -97,13 +97,13 @@ def update(h0, m0, h, m, u, h15, c, Fh, Fm, rc, rf, a0, a1, dt, dr, g_sin, gc, h
     nx = NX - 2 * G
     tau_gc = a1 * dt * gc
     for i in range(G, nx + G):
-        I = i - G
-        r = rc[I]
+        k = i - G  # interior index
+        r = rc[k]
         inv_vol = 1.0 / (r * dr)
         hh = h[i]
         uu = u[i]
-        rh = -(rf[I + 1] * Fh[I + 1] - rf[I] * Fh[I]) * inv_vol
-        rm = -(rf[I + 1] * Fm[I + 1] - rf[I] * Fm[I]) * inv_vol + half_gc * hh * hh / r + g_sin * hh
+        rh = -(rf[k + 1] * Fh[k + 1] - rf[k] * Fh[k]) * inv_vol
+        rm = -(rf[k + 1] * Fm[k + 1] - rf[k] * Fm[k]) * inv_vol + half_gc * hh * hh / r + g_sin * hh
         if nu > 0.0:
             rm -= nu * h15[i] * uu / (r * r)
         hn = ssp_combine(a0, h0[i], a1, hh, dt, rh)
