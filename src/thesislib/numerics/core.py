@@ -1,7 +1,7 @@
 r"""Point kernels shared by the 1-D and 2-D Kurganov-Tadmor (2000) solvers.
 
 Everything here is a scalar ``numba.njit(inline='always')`` function, called
-from the array kernels of :mod:`.kt1d` and :mod:`.kt2d`, so that the 1-D
+from the array kernels of :mod:`.kt1d`, :mod:`.ktradial` and :mod:`.kt2d`, so that the 1-D
 roll-wave model, the axisymmetric cone model and the 2-D avalanche model use
 the very same arithmetic.
 
@@ -34,7 +34,7 @@ Static faces (rest flags ST_MOVING, ST_DRY, ST_HELD; :func:`face_speeds`)
     When both neighbours of a face are at rest (zero momentum), their velocity
     slopes vanish, so m^\pm = 0 and the only mass flux left would be the
     numerical diffusion -a (h^+ - h^-)/2.  That term is dropped: mass never
-    diffuses between two static cells (DESIGN.md, numerics).
+    diffuses between two static cells.
 Moving/held faces
     Between a moving cell and a wet cell held at rest, the mass diffusion acts
     at the moving cell's own normal speed |u_n| instead of a = |u| + c (the
@@ -62,7 +62,7 @@ Slow faces
     spurious equilibrium between their downslope advection and a mass diffusion
     at speed c (about 0.2 mm/s after the drainage on a 500 x 150 grid).  The
     momentum diffusion keeps the speed a everywhere (stability).
-Friction (DESIGN.md; ch. 3 eqs 2.5-2.6)
+Friction (ch. 3 eqs 2.5-2.6; :func:`project_cell`, the end of every cell update)
     After the explicit part of a stage, q* = (m*, n*),
         q <- max(0, 1 - tau mu g cos(zeta) h / |q*|) q*,
     a vector projection.  For a cell at rest at the start of the stage mu is the

@@ -7,8 +7,9 @@ two-stage strong-stability-preserving Runge-Kutta method (SSP-RK2, Heun)
     U^{n+1} = U^n/2 + (U^(1) + dt L(U^(1)))/2          stage weights (a0, a1) = (1/2, 1/2),
 
 each stage ending with the friction projection of :func:`.core.project_cell`
-(an implicit, unconditionally stable treatment of the Coulomb-type basal
-friction, ch. 3 section 4.1; it acts over tau = a1 dt).
+over tau = a1 dt (module doc of :mod:`.core`: it holds a cell exactly at rest while
+the driving force stays below the static friction, ch. 3 eq. 2.6).  The spatial
+scheme is the Kurganov & Tadmor (2000) central scheme of ch. 3 section 4.1.
 
 What a model supplies (the hooks; ``U`` is the tuple of padded state arrays)
     ``_fields()``, ``_fields1()``
@@ -56,6 +57,13 @@ Time step: the minimum of (``REASONS``, ties to the earlier)
     cap       an optional user maximum ``dt_max`` (the thesis's 1e-4 s), off by default;
     event     ``dt_limit``: the next output time or change of the inflow schedule.
 :attr:`Solver.binding` counts which one set each step, :attr:`Solver.last_reason` the last.
+
+The split follows the usual one of conservation-law frameworks: Basilisk's
+``conservation.h`` (the user supplies the fluxes) on ``predictor-corrector.h``
+(the stepping), with friction applied after each stage like an event; PyClaw's
+``dq_src`` source hook; py-pde's post-step hook.  Here the hooks are Python
+methods that each call one numba array kernel over the whole grid (no per-cell
+Python).
 
 A new model: subclass :class:`Solver`, call :meth:`Solver._init_common` and
 :meth:`Solver._init_grid` in ``__init__``, allocate the state and work arrays,
