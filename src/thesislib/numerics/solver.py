@@ -85,17 +85,17 @@ class KT2D(Solver):
         return self._h1, self._m1, self._n1
 
     def _fill(self, U, t):
-        self._prims(*U)
-
-    def _prims(self, h, m, n):
         w = self.w
-        kt2d.fill_ghosts(h, m, n)
-        (kt2d.primitives if self._par() else kt2d.primitives_serial)(h, m, n, self.h_dry, self.sqrt_gc, w["u"], w["v"],
+        kt2d.fill_ghosts(*U)
+        (kt2d.primitives if self._par() else kt2d.primitives_serial)(*U, self.h_dry, self.sqrt_gc, w["u"], w["v"],
                                                                      w["c"], w["h15"], w["st"], w["rowmax"])
 
-    def _speeds(self):
+    def _row_maxima(self):
         rm = self.w["rowmax"][2:-2]
-        ax, ay, hmax = float(rm[:, 0].max()), float(rm[:, 1].max()), float(rm[:, 2].max())
+        return float(rm[:, 0].max()), float(rm[:, 1].max()), float(rm[:, 2].max())
+
+    def _speeds(self):
+        ax, ay, hmax = self._row_maxima()
         return ax / self.dx + ay / self.dy, hmax
 
     def _face_fluxes(self, U):
@@ -116,9 +116,8 @@ class KT2D(Solver):
 
     def max_speeds(self):
         """(max |u| + c, max |v| + c, max h) of the current state."""
-        self._prims(self.h, self.m, self.n)
-        rm = self.w["rowmax"][2:-2]
-        return float(rm[:, 0].max()), float(rm[:, 1].max()), float(rm[:, 2].max())
+        self._fill(self._fields(), self.t)
+        return self._row_maxima()
 
 
 class KT1D(Solver):
