@@ -121,12 +121,6 @@ def mu_start_p(h, p):
 
 
 @nb.njit(cache=True, fastmath=False)
-def mu_dynamic_p(h, Fr, p):
-    """:func:`mu_dynamic_k` with packed parameters."""
-    return mu_dynamic_k(h, Fr, p[P_MU1], p[P_MU2], p[P_BETA], p[P_L], p[P_GAMMA])
-
-
-@nb.njit(cache=True, fastmath=False)
 def nu_k(zeta, zeta1, zeta2, beta, L, g):
     """nu = 2 L sqrt(g) sin(zeta)/(9 beta sqrt(cos zeta)) gamma (2.1.61); unchecked."""
     t = math.tan(zeta)
@@ -161,7 +155,7 @@ def _mu_basal_array(h, Fr, p, out):
 @nb.njit(cache=True)
 def _mu_dynamic_array(h, Fr, p, out):
     for i in range(h.size):
-        out[i] = mu_dynamic_p(h[i], Fr[i], p)
+        out[i] = mu_dynamic_k(h[i], Fr[i], p[P_MU1], p[P_MU2], p[P_BETA], p[P_L], p[P_GAMMA])
 
 
 @nb.njit(cache=True)

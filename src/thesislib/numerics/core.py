@@ -79,7 +79,7 @@ import math
 
 import numba as nb
 
-from ..friction import P_TAN_DELTA, mu_basal_p, mu_dynamic_p, mu_start_p
+from ..friction import P_BETA, P_GAMMA, P_L, P_MU1, P_MU2, P_TAN_DELTA, mu_basal_p, mu_dynamic_k, mu_start_p
 
 # friction laws understood by the solvers
 LAW_NONE = 0  # frictionless (Ritter dam break)
@@ -195,15 +195,18 @@ def face_coef(A, B):
 
 @nb.njit(inline="always", cache=True)
 def friction_mu(law, p, h, Fr, at_rest):
-    """Friction coefficient used by the projection (from thesislib.friction)."""
+    """Friction coefficient used by the projection (from thesislib.friction).
+
+    (The dynamic law calls ``mu_dynamic_k`` directly: one more level of non-inlined njit
+    calls, a packed-parameter wrapper, made the 1-D and radial update kernels 2-5 times slower.)"""
     if law == LAW_BASAL:
         if at_rest:
             return mu_start_p(h, p)
         return mu_basal_p(h, Fr, p)
     if law == LAW_DYNAMIC:
         if at_rest:
-            return mu_dynamic_p(h, 0.0, p)
-        return mu_dynamic_p(h, Fr, p)
+            return mu_dynamic_k(h, 0.0, p[P_MU1], p[P_MU2], p[P_BETA], p[P_L], p[P_GAMMA])
+        return mu_dynamic_k(h, Fr, p[P_MU1], p[P_MU2], p[P_BETA], p[P_L], p[P_GAMMA])
     if law == LAW_COULOMB:
         return p[P_TAN_DELTA]
     return 0.0
