@@ -67,6 +67,8 @@ Python).
 
 A new model: subclass :class:`Solver`, call :meth:`Solver._init_common` and
 :meth:`Solver._init_grid` in ``__init__``, allocate the state and work arrays,
+define ``shape`` (the interior grid shape) and ``_interior(a)`` (used by
+:meth:`Solver.volume` and :meth:`Solver.set_source`), call ``set_source(src or None)``,
 and supply the hooks above (the 1-D, 2-D and radial solvers of
 :mod:`.solver` and :mod:`.ktradial` are complete examples of a few lines each).
 """
