@@ -1,7 +1,7 @@
 r"""Point kernels shared by the 1-D and 2-D Kurganov-Tadmor (2000) solvers.
 
 Everything here is a scalar ``numba.njit(inline='always')`` function, called
-from the array kernels of :mod:`.kt1d` and :mod:`.kt2d`, so that the 1-D
+from the array kernels of :mod:`.kt1d`, :mod:`.ktradial` and :mod:`.kt2d`, so that the 1-D
 roll-wave model, the axisymmetric cone model and the 2-D avalanche model use
 the very same arithmetic.
 
@@ -34,7 +34,7 @@ Static faces (rest flags ST_MOVING, ST_DRY, ST_HELD; :func:`face_speeds`)
     When both neighbours of a face are at rest (zero momentum), their velocity
     slopes vanish, so m^\pm = 0 and the only mass flux left would be the
     numerical diffusion -a (h^+ - h^-)/2.  That term is dropped: mass never
-    diffuses between two static cells (DESIGN.md, numerics).
+    diffuses between two static cells.
 Moving/held faces
     Between a moving cell and a wet cell held at rest, the mass diffusion acts
     at the moving cell's own normal speed |u_n| instead of a = |u| + c (the
@@ -62,7 +62,7 @@ Slow faces
     spurious equilibrium between their downslope advection and a mass diffusion
     at speed c (about 0.2 mm/s after the drainage on a 500 x 150 grid).  The
     momentum diffusion keeps the speed a everywhere (stability).
-Friction (DESIGN.md; ch. 3 eqs 2.5-2.6)
+Friction (ch. 3 eqs 2.5-2.6; :func:`project_cell`, the end of every cell update)
     After the explicit part of a stage, q* = (m*, n*),
         q <- max(0, 1 - tau mu g cos(zeta) h / |q*|) q*,
     a vector projection.  For a cell at rest at the start of the stage mu is the
@@ -79,13 +79,13 @@ import math
 
 import numba as nb
 
-from ..friction import mu_basal_p, mu_dynamic_k, mu_start_p
+from ..friction import P_BETA, P_GAMMA, P_L, P_MU1, P_MU2, P_TAN_DELTA, mu_basal_p, mu_dynamic_k, mu_start_p
 
 # friction laws understood by the solvers
 LAW_NONE = 0  # frictionless (Ritter dam break)
 LAW_BASAL = 1  # three-regime law of ch. 3 eqs 2.7-2.12 (mu_basal_p; static: mu_start_p)
 LAW_DYNAMIC = 2  # dynamic law only (ch. 5, Pouliquen & Forterre 2002): mu_D(h, Fr), at rest mu_D(h, 0)
-LAW_COULOMB = 3  # constant Coulomb coefficient p[0] = tan(delta) (Faccanoni & Mangeney 2012 test)
+LAW_COULOMB = 3  # constant Coulomb coefficient p[P_TAN_DELTA] = tan(delta) (Faccanoni & Mangeney 2012 test)
 
 LAWS = {"none": LAW_NONE, "basal": LAW_BASAL, "dynamic": LAW_DYNAMIC, "coulomb": LAW_COULOMB}
 
@@ -195,17 +195,20 @@ def face_coef(A, B):
 
 @nb.njit(inline="always", cache=True)
 def friction_mu(law, p, h, Fr, at_rest):
-    """Friction coefficient used by the projection (from thesislib.friction)."""
+    """Friction coefficient used by the projection (from thesislib.friction).
+
+    (The dynamic law calls ``mu_dynamic_k`` directly: one more level of non-inlined njit
+    calls, a packed-parameter wrapper, made the 1-D and radial update kernels 2-5 times slower.)"""
     if law == LAW_BASAL:
         if at_rest:
             return mu_start_p(h, p)
         return mu_basal_p(h, Fr, p)
     if law == LAW_DYNAMIC:
         if at_rest:
-            return mu_dynamic_k(h, 0.0, p[0], p[1], p[3], p[4], p[5])
-        return mu_dynamic_k(h, Fr, p[0], p[1], p[3], p[4], p[5])
+            return mu_dynamic_k(h, 0.0, p[P_MU1], p[P_MU2], p[P_BETA], p[P_L], p[P_GAMMA])
+        return mu_dynamic_k(h, Fr, p[P_MU1], p[P_MU2], p[P_BETA], p[P_L], p[P_GAMMA])
     if law == LAW_COULOMB:
-        return p[0]
+        return p[P_TAN_DELTA]
     return 0.0
 
 
@@ -220,3 +223,32 @@ def friction_factor(law, p, tau_gc, h, qn, at_rest, Fr):
     if qn > fr:
         return 1.0 - fr / qn
     return 0.0
+
+
+@nb.njit(inline="always", cache=True)
+def ssp_combine(a0, q0, a1, q, dt, rate):
+    """One conserved value of an SSP-RK2 stage, a0 q0 + a1 (q + dt rate).
+
+    ``q0``: the value at the start of the step, ``q``: at the start of the stage,
+    ``rate``: its right-hand side L(U) (flux divergence plus sources); the stage
+    weights are (a0, a1) = (0, 1), then (1/2, 1/2) (:class:`.driver.Solver`)."""
+    return a0 * q0 + a1 * (q + dt * rate)
+
+
+@nb.njit(inline="always", cache=True)
+def project_cell(law, p, tau_gc, h_dry, hn, mq, nq, qn, speed, c, at_rest):
+    """The last operation on every cell of a stage: wet/dry threshold and friction projection.
+
+    ``hn``: the new thickness; ``(mq, nq)``: the explicit new momentum q* (``nq`` = 0 in 1-D),
+    ``qn`` = |q*|; ``speed`` = |u| and ``c`` of the stage-start state, ``at_rest``: its momentum
+    is exactly zero; ``tau_gc`` = (a1 dt) g cos(zeta).  Returns the momentum to store: zero
+    in a cell at or below ``h_dry``, else f q* with f of :func:`friction_factor` (module doc).
+    The callers compute ``qn`` and ``speed`` with the expressions of their dimension (the
+    results are only used in wet cells)."""
+    if hn > h_dry:
+        Fr = 0.0
+        if not at_rest:
+            Fr = speed / c
+        f = friction_factor(law, p, tau_gc, hn, qn, at_rest, Fr)
+        return mq * f, nq * f
+    return 0.0, 0.0
