@@ -34,7 +34,8 @@ def test_reference_run_is_bit_identical(name):
     assert sorted(got) == sorted(ref), f"{name}: arrays {sorted(got)} != reference {sorted(ref)}"
     for k in ref:
         assert got[k].shape == ref[k].shape, f"{name}/{k}: shape {got[k].shape} != {ref[k].shape}"
-        diff = np.abs(got[k] - ref[k])
+        with np.errstate(invalid="ignore"):
+            diff = np.abs(got[k] - ref[k])
         assert np.array_equal(got[k], ref[k], equal_nan=True), (
             f"{name}/{k}: not bit-identical to the reference (max |diff| {np.nanmax(diff) if diff.size else 0:.3e})")
     # the reference runs are not trivial: something moved

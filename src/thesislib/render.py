@@ -1,7 +1,7 @@
 """Render a chapter notebook to a self-contained HTML page, readable offline.
 
 One implementation for the Snakemake ``notebook`` rule (through the
-``thesislib render-notebook`` command) and for ``tests/test_notebook_render.py``:
+``thesislib render-notebook`` command) and for ``tests/test_render.py``:
 
 1. read the jupytext py:percent chapter ``chapters/NN_*.py``;
 2. execute it in a fresh ``python3`` kernel whose environment names the

@@ -48,7 +48,7 @@ Moving/held faces
     channel velocity after the drainage of fig. 3.15, independent of dt,
     halving with dy).  With the mass diffusion scaled by the cell's own speed
     the advection wins, the slump relieves the slope and the cell stops
-    (tests/test_numerics.py, levee flanks).  The mass flux stays conservative
+    (tests/numerics/test_numerics.py, levee flanks).  The mass flux stays conservative
     and positivity-preserving: the moving cell's outflow is at most its upwind
     flux h u, and the held cell loses at most h |u_n|/2 per unit length.
     Faces next to dry cells (wet/dry fronts) keep the standard speed a.

@@ -93,3 +93,47 @@ def test_no_import_cycle_between_subpackages():
     for n in sorted(graph):
         if n not in state:
             visit(n, [])
+
+
+def _module_imports(path: Path, modules: set[str]) -> set[str]:
+    """Modules of the package that ``path`` imports; ``from . import x`` counts as importing x alone
+    (the package itself is already being imported)."""
+    rel = path.relative_to(SRC.parent).with_suffix("")
+    pkg = list(rel.parts[:-1])
+    out = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.ImportFrom):
+            base = pkg[: len(pkg) - node.level + 1] if node.level else []
+            mod = ".".join(base + ([node.module] if node.module else []))
+            subs = {f"{mod}.{a.name}" for a in node.names} & modules
+            if node.module is None and subs:
+                out |= subs
+            else:
+                out |= ({mod} & modules) | subs
+        elif isinstance(node, ast.Import):
+            out |= {a.name for a in node.names} & modules
+    return out
+
+
+def test_no_import_cycle_between_modules():
+    """Module by module (function-level imports included), the import graph has no cycle."""
+    files = {}
+    for p in SRC.rglob("*.py"):
+        name = ".".join(p.relative_to(SRC.parent).with_suffix("").parts)
+        files[name.removesuffix(".__init__")] = p
+    graph = {n: _module_imports(p, set(files)) - {n} for n, p in files.items()}
+    state: dict[str, int] = {}
+
+    def visit(n, stack):
+        state[n] = 1
+        for m in sorted(graph[n]):
+            if state.get(m) == 1:
+                raise AssertionError("import cycle: " + " -> ".join(stack + [n, m]))
+            if m not in state:
+                visit(m, stack + [n])
+        state[n] = 2
+
+    for n in sorted(graph):
+        if n not in state:
+            visit(n, [])
+    assert len(graph) > 40  # the whole package was read
