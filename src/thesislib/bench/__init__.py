@@ -1,7 +1,7 @@
 """Benchmarks (not tests): ``thesislib bench [--quick] [--only NAME ...]`` prints them as JSON.
 
-One module per subject (:data:`BENCH_MODULES`: friction, channel, rollwaves,
-avalanche2d, cone, rollwaves1d) registers its benchmark with
+One module per subject (every module of this package, :func:`modules`: friction,
+channel, rollwaves, avalanche2d, cone, rollwaves1d, ...) registers its benchmark with
 :func:`register_bench`; each takes ``quick: bool`` and returns a dict of
 measurements keyed ``<model>_<quantity>[_<unit>]`` (e.g.
 ``avalanche2d_cell_updates_per_s_1thread``, ``channel_steady_call_s``).
@@ -13,13 +13,18 @@ from __future__ import annotations
 
 import importlib
 import json
+import pkgutil
 import platform
 import time
 from typing import Callable
 
 _BENCHES: dict[str, Callable[[bool], dict]] = {}
 
-BENCH_MODULES = ("friction", "channel", "rollwaves", "avalanche2d", "cone", "rollwaves1d")
+
+
+def modules() -> list[str]:
+    """The benchmark modules: every module of this package (a new subject is one new file)."""
+    return sorted(m.name for m in pkgutil.iter_modules(__path__))
 
 
 def register_bench(name: str):
@@ -41,7 +46,7 @@ def timeit(func, repeat: int = 5) -> float:
 
 
 def run_all(quick: bool = False, only: list[str] | None = None) -> dict:
-    for mod in BENCH_MODULES:
+    for mod in modules():
         importlib.import_module(f"{__name__}.{mod}")
     unknown = sorted(set(only or ()) - set(_BENCHES))
     if unknown:

@@ -1,4 +1,5 @@
-"""Chapter 2 illustrations (figures 2.a-2.f of FIGURES.md; no thesis numbering).
+"""Chapter 2 illustrations, figures 2.a-2.f of this repository (chapter 2 of the thesis, the governing
+equations, has no numbered figures of these curves; the letters are this repository's numbering).
 
 Every curve is computed by :mod:`thesislib.friction` and :mod:`thesislib.profiles`.
 """
