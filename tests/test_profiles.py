@@ -59,7 +59,7 @@ def test_G_from_profile_matches_closed_forms():
     phi = np.linspace(0, 1, 41)
     for A in (0.1, 0.5, 1.0):
         np.testing.assert_allclose(
-            pr.G_from_profile(phi, lambda z: pr.linear(z, A)), pr.G_quadratic(phi, A), atol=1e-12
+            pr.G_from_profile(phi, lambda z, A=A: pr.linear(z, A)), pr.G_quadratic(phi, A), atol=1e-12
         )
     np.testing.assert_allclose(pr.G_from_profile(phi, pr.bagnold), pr.G_bagnold(phi), atol=1e-12)
     # kernels agree with the vectorised functions

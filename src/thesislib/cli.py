@@ -120,14 +120,14 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--stamp", default=None, help="file to touch when done")
     s.set_defaults(handler=_cmd_warm)
 
-    for name, module in SUBCOMMANDS.items():
+    for module in SUBCOMMANDS.values():
         try:
             mod = importlib.import_module(module)
         except ModuleNotFoundError as exc:
             if exc.name == module:
                 continue
             raise
-        add: Callable = getattr(mod, "add_subparser")
+        add: Callable = mod.add_subparser
         add(sub)
     return p
 

@@ -122,7 +122,7 @@ def _steady_supercritical(r, R, hg, ug, g, zeta):
     E = 0.5 * ug**2 + gc * hg - gs * R
     out = []
     for ri in r:
-        f = lambda u: 0.5 * u * u + gc * K / (ri * u) - gs * ri - E  # noqa: E731
+        f = lambda u, ri=ri: 0.5 * u * u + gc * K / (ri * u) - gs * ri - E  # noqa: E731
         uc = (gc * K / ri) ** (1 / 3)  # Fr = 1
         out.append(K / (ri * brentq(f, uc * (1 + 1e-12), 100.0, xtol=1e-15)))
     return np.array(out)

@@ -371,7 +371,7 @@ def test_causality_of_internal_shocks(wave10):
         u = wave10.velocity(h)
         behind = s._branch(s.behind, h)
         ahead = s._branch(s.ahead, h)
-        speed = lambda p: u * (1 - A * (1 - 2 * p))  # (5.17)  # noqa: E731
+        speed = lambda p, u=u, A=A: u * (1 - A * (1 - 2 * p))  # (5.17)  # noqa: E731
         assert speed(behind) >= wave10.speed * (1 - 1e-12)
         assert speed(ahead) <= wave10.speed * (1 + 1e-12)
         assert behind > ahead

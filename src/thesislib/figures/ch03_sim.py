@@ -316,7 +316,7 @@ def plot_mangeney(d: dict):
     ac2.plot(sec["y"] * CM, sec["u"], "s", color="tab:orange", ms=2)
     ac2.set_ylabel(r"$\bar u$ [m/s] (orange)", color="tab:orange")
     ac2.set_ylim(0, 1.6 * c["u_c"])
-    for v, col, ls, lab in refs[:-1]:
+    for v, col, ls, _lab in refs[:-1]:
         ac.axhline(v * MM, color=col, ls=ls, lw=0.8)
     ac.set_ylim(0, 4.0)
     ac.set_xlim(-0.1 * CM, 0.1 * CM)

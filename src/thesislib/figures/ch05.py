@@ -65,11 +65,14 @@ def fig5_6(config=None):
         b.plot(xs, cs.u_star, "x", color=c)
     for v in (cs.h_min, cs.h_max):
         a.axhline(v * MM, color="k", ls=":", lw=0.8)
-    a.set_xlabel("xi [m]"); a.set_ylabel("h [mm]")
-    b.set_xlabel("xi [m]"); b.set_ylabel("u [m/s]")
+    a.set_xlabel("xi [m]")
+    a.set_ylabel("h [mm]")
+    b.set_xlabel("xi [m]")
+    b.set_ylabel("u [m/s]")
     b.legend(fontsize=6)
     a.set_title(f"u_w = {cs.speed:.3f} m/s", fontsize=8)
-    panel_label(a, "a"); panel_label(b, "b")
+    panel_label(a, "a")
+    panel_label(b, "b")
     return fig
 
 
@@ -123,10 +126,13 @@ def fig5_8(config=None):
             a.text(r["wave_speed"], top * (0.95 - 0.06 * k), str(r["mixture"]), fontsize=6, ha="center", va="top")
     except Exception:  # data module unavailable: plot the theory alone
         pass
-    a.set_xlabel("u_w [m/s]"); a.set_ylabel("amplitude h- - h+ [mm]")
-    b.set_xlabel("wavelength [m]"); b.set_ylabel("amplitude h- - h+ [mm]")
+    a.set_xlabel("u_w [m/s]")
+    a.set_ylabel("amplitude h- - h+ [mm]")
+    b.set_xlabel("wavelength [m]")
+    b.set_ylabel("amplitude h- - h+ [mm]")
     a.legend(fontsize=6)
-    panel_label(a, "a"); panel_label(b, "b")
+    panel_label(a, "a")
+    panel_label(b, "b")
     return fig
 
 
@@ -151,7 +157,8 @@ def fig5_9(config=None):
     ax.plot(hb * MM, 1.0, "ko")
     ax.axhspan(0, 1, color="0.95", zorder=0)
     ax.set_ylim(0, 2.0)
-    ax.set_xlabel("h [mm]"); ax.set_ylabel("phi")
+    ax.set_xlabel("h [mm]")
+    ax.set_ylabel("phi")
     ax.set_title(f"h_b = {hb * MM:.3f} mm", fontsize=8)
     return fig
 
@@ -212,9 +219,11 @@ def fig5_10(config=None):
             ap.plot(xb, 1.0, "ko", ms=4)
             ae.plot(xb, hb * MM, "ko", ms=4)
         ap.set_ylim(0, 1.05)
-        ap.set_ylabel("phi"); ae.set_ylabel("z [mm]")
+        ap.set_ylabel("phi")
+        ae.set_ylabel("z [mm]")
         ap.set_title(f"A = {A:g}: {match.kind}", fontsize=8)
-        panel_label(ap, labels[2 * row]); panel_label(ae, labels[2 * row + 1])
+        panel_label(ap, labels[2 * row])
+        panel_label(ae, labels[2 * row + 1])
     for ax in axes[-1]:
         ax.set_xlabel("xi [m]")
     return fig
@@ -246,8 +255,10 @@ def fig5_11(config=None):
 
     ax.legend(handles=[Patch(color=PHASE_COLOURS[i], label=rw.CLASSES[i]) for i in present], fontsize=6, loc="upper right")
     ax.axvline(pd.f_min, color="k", lw=0.8, ls=":")
-    ax.set_xlim(fe[0], fe[-1]); ax.set_ylim(0, 1)
-    ax.set_xlabel("f [Hz]"); ax.set_ylabel("A")
+    ax.set_xlim(fe[0], fe[-1])
+    ax.set_ylim(0, 1)
+    ax.set_xlabel("f [Hz]")
+    ax.set_ylabel("A")
     ax.set_title(f"f_min = {pd.f_min:.3f} Hz (wavelength {_max_wavelength(o):g} m)", fontsize=8)
     return fig
 
@@ -277,10 +288,13 @@ def fig5_16(config=None):
     w = waves[-1]
     a.plot(w.xi, w.h * MM, "r", lw=1.5)
     b.plot(w.n, w.h * MM, "r", lw=1.5)
-    a.set_xlabel("xi [m]"); a.set_ylabel("h [mm]")
-    b.set_xlabel("n = dh/dxi"); b.set_ylabel("h [mm]")
+    a.set_xlabel("xi [m]")
+    a.set_ylabel("h [mm]")
+    b.set_xlabel("n = dh/dxi")
+    b.set_ylabel("h [mm]")
     a.set_title(f"u_w = {w.speed:.4f} m/s at {w.wavelength:g} m", fontsize=8)
-    panel_label(a, "a"); panel_label(b, "b")
+    panel_label(a, "a")
+    panel_label(b, "b")
     return fig
 
 
@@ -303,10 +317,13 @@ def fig5_17(config=None):
             ax.plot([(j + 1) * inv.wavelength] * 2, [inv.h_minus * MM, inv.h_plus * MM], "r--", lw=lw)
     b.set_xlim(3 * inv.wavelength - 0.03, 3 * inv.wavelength + 0.01)
     a.legend(fontsize=6)
-    a.set_xlabel("xi [m]"); a.set_ylabel("h [mm]")
-    b.set_xlabel("xi [m]"); b.set_ylabel("h [mm]")
+    a.set_xlabel("xi [m]")
+    a.set_ylabel("h [mm]")
+    b.set_xlabel("xi [m]")
+    b.set_ylabel("h [mm]")
     a.set_title(f"u_w: viscous {v.speed:.4f}, inviscid {inv.speed:.4f} m/s", fontsize=8)
-    panel_label(a, "a"); panel_label(b, "b")
+    panel_label(a, "a")
+    panel_label(b, "b")
     return fig
 
 
@@ -341,7 +358,8 @@ def plot_fig5_12(d01: dict, d05: dict, t: float = 20.0):
         _layers(ax, x, h, phi, lw=0.9)
         ax.set_xlim(0, p.Lx)
         ax.set_ylim(0, None)
-        ax.set_xlabel("x [m]"); ax.set_ylabel("z [mm]")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("z [mm]")
         ax.set_title(f"A = {p.A:g}, t = {d['t'][k]:g} s", fontsize=8)
         panel_label(ax, "ab"[col])
         c = last_wave_comparison(d, t)
@@ -353,7 +371,8 @@ def plot_fig5_12(d01: dict, d05: dict, t: float = 20.0):
         ax.plot(xi, w.h * MM, "r", lw=1.2, label="inviscid ODE")
         ax.plot(xi, sol.eta * MM, "r", lw=0.8)
         ax.plot([c["x_front"]] * 2, [w.h_plus * MM, w.h_minus * MM], "r", lw=1.2)
-        ax.set_xlabel("x [m]"); ax.set_ylabel("z [mm]")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("z [mm]")
         ax.set_title(f"last wave: u_w {c.get('speed', float('nan')):.3f} m/s (ODE {w.speed:.3f}), "
                      f"wavelength {c['wavelength']:.3f} m (ODE {w.wavelength:.3f})\nODE concentration: {sol.kind}",
                      fontsize=6.5)
@@ -452,7 +471,8 @@ def plot_fig5_14(d08: dict, d04: dict):
         if e:
             txt += f"\nmeasured {e[0][0]:.2f} +- {e[0][1]:.3f} m/s"
         ax.set_title(f"phi0 = {p.phi0:g}, A = {p.A:g}\n{txt}", fontsize=7)
-        ax.set_xlabel("x [m]"); ax.set_ylabel("t [s]")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("t [s]")
         panel_label(ax, "ab"[col])
     fig.suptitle(sim_grid_label(d08), fontsize=7)
     return fig
