@@ -190,7 +190,8 @@ class Dataset:
         return self.column(unc, si=si).astype(float)
 
     def __repr__(self) -> str:  # short: the frames are large to print
-        return f"Dataset(name={self.name!r}, kind={self.meta.get('kind')!r}, rows={len(self.raw)}, columns={self.columns})"
+        return (f"Dataset(name={self.name!r}, kind={self.meta.get('kind')!r}, rows={len(self.raw)}, "
+                f"columns={self.columns})")
 
 
 def _split(text: str, path: Path) -> tuple[str, str]:
@@ -232,7 +233,9 @@ def _parse_meta(meta_text: str, path: Path) -> dict:
         raise DatasetFormatError(f"{path.name}: 'columns' must map column names to their description")
     for cname, spec in cols.items():
         if not isinstance(spec, dict):
-            raise DatasetFormatError(f"{path.name}: column {cname!r}: expected a mapping with unit, description, uncertainty_column")
+            raise DatasetFormatError(
+                f"{path.name}: column {cname!r}: expected a mapping with unit, description, uncertainty_column"
+            )
         lacking = [k for k in REQUIRED_COLUMN_KEYS if k not in spec]
         if lacking:
             raise DatasetFormatError(f"{path.name}: column {cname!r} lacks {', '.join(lacking)}")
@@ -243,7 +246,8 @@ def _parse_meta(meta_text: str, path: Path) -> dict:
         spec["unit"] = unit
         if unit != TEXT_UNIT and unit not in SI_UNITS:
             raise DatasetFormatError(
-                f"{path.name}: column {cname!r} has unknown unit {unit!r}; known: {', '.join(sorted(SI_UNITS))}, {TEXT_UNIT}"
+                f"{path.name}: column {cname!r} has unknown unit {unit!r}; "
+                f"known: {', '.join(sorted(SI_UNITS))}, {TEXT_UNIT}"
             )
         unc = spec["uncertainty_column"]
         if unc is not None:
@@ -274,7 +278,9 @@ def _parse_table(csv_text: str, meta: dict, path: Path) -> pd.DataFrame:
     undescribed = [c for c in header if c not in cols]
     absent = [c for c in cols if c not in header]
     if undescribed:
-        raise DatasetFormatError(f"{path.name}: column(s) {', '.join(undescribed)} have no entry (unit) in the metadata")
+        raise DatasetFormatError(
+            f"{path.name}: column(s) {', '.join(undescribed)} have no entry (unit) in the metadata"
+        )
     if absent:
         raise DatasetFormatError(f"{path.name}: metadata describes column(s) {', '.join(absent)} absent from the table")
     for c in header:
@@ -283,7 +289,9 @@ def _parse_table(csv_text: str, meta: dict, path: Path) -> pd.DataFrame:
         try:
             raw[c] = pd.to_numeric(raw[c], errors="raise").astype(float)
         except (ValueError, TypeError):
-            raise DatasetFormatError(f"{path.name}: column {c!r} (unit {cols[c]['unit']!r}) holds non-numeric values") from None
+            raise DatasetFormatError(
+                f"{path.name}: column {c!r} (unit {cols[c]['unit']!r}) holds non-numeric values"
+            ) from None
     return raw
 
 

@@ -63,7 +63,8 @@ def fig3_10_data(config=None, mat=SAND, Q_max=None) -> dict:
     o = options(config)
     Q_max = (o["Q_max_sand"] if mat is SAND else o["Q_max_glass"]) / G_PER_S if Q_max is None else Q_max
     n = int(o["n_branch"])
-    return {"dynamic": ch.dynamic_branch(mat, Q_max, n=n), "intermediate": ch.intermediate_branch(mat, n=max(n // 2, 2))}
+    return {"dynamic": ch.dynamic_branch(mat, Q_max, n=n),
+            "intermediate": ch.intermediate_branch(mat, n=max(n // 2, 2))}
 
 
 def kappa_check_rows(kappas=(1.0, 0.3, 0.1, 0.03, 0.01, 3e-3, 1e-3)) -> pd.DataFrame:
@@ -306,16 +307,17 @@ def comparison_rows(runs: dict) -> list[dict]:
         c = channel_comparison(d, tq, sch[0][1])
         at = f"x = {c['x']:.3g} m, t = {c['t']:g} s"
         rows += [
-            _row(f"steady channel thickness H [mm], {at}", "qm85", d, "BVP H (thesis: withheld, 'good agreement'); issue: within 1 %",
-                 c["H_bvp"] * MM, c["H"] * MM, "h at the centre cell"),
+            _row(f"steady channel thickness H [mm], {at}", "qm85", d,
+                 "BVP H (thesis: withheld, 'good agreement'); issue: within 1 %", c["H_bvp"] * MM, c["H"] * MM,
+                 "h at the centre cell"),
             _row(f"moving width W [cm], {at}", "qm85", d, "BVP W; issue: within 5 %", c["W_bvp"] * CM, c["W"] * CM,
-                 f"cells with non-zero momentum x dy; resolution dy = {c['dy'] * MM:.3g} mm (the edge cells, where the BVP u "
-                 "is below 1 % of u_c, are held static)"),
-            _row(f"width where u >= 0.1 u_max [cm], {at}", "qm85", d, "same measure of the BVP profile", c["W10_bvp"] * CM,
-                 c["W10"] * CM, "linear interpolation between cell centres (sub-cell)"),
+                 f"cells with non-zero momentum x dy; resolution dy = {c['dy'] * MM:.3g} mm "
+                 "(the edge cells, where the BVP u is below 1 % of u_c, are held static)"),
+            _row(f"width where u >= 0.1 u_max [cm], {at}", "qm85", d, "same measure of the BVP profile",
+                 c["W10_bvp"] * CM, c["W10"] * CM, "linear interpolation between cell centres (sub-cell)"),
             _row(f"centre-line velocity [m/s], {at}", "qm85", d, "BVP u(0)", c["u_c_bvp"], c["u_c"], ""),
-            _row(f"mass flux through the section [g/s], {at}", "qm85", d, "inflow Q_M", params_of(d).schedule[0][1] * G_PER_S,
-                 c["flux"] * G_PER_S, "the channel carries the whole inflow"),
+            _row(f"mass flux through the section [g/s], {at}", "qm85", d, "inflow Q_M",
+                 params_of(d).schedule[0][1] * G_PER_S, c["flux"] * G_PER_S, "the channel carries the whole inflow"),
         ]
         t_end = float(d["t"][-1])
         if t_end > t_stop:
@@ -334,8 +336,9 @@ def comparison_rows(runs: dict) -> list[dict]:
                      "thesis: levee creep < 1 % of the channel velocity at dt = 1e-4 s, scaling with dt", 1.0,
                      float(sp.max()) / c["u_c_bvp"] * 100,
                      f"{t_end - t_stop:g} s after the inflow stops: {int(np.count_nonzero(sp > 0))} cells still move "
-                     f"({int(np.count_nonzero(sp > 1e-12))} faster than 1e-12 m/s): flank cells that slumped during the "
-                     "drainage, decelerating to rest (notebook: creep check, which continues the deposit); every other "
+                     f"({int(np.count_nonzero(sp > 1e-12))} faster than 1e-12 m/s): "
+                     "flank cells that slumped during the drainage, decelerating to rest "
+                     "(notebook: creep check, which continues the deposit); every other "
                      "cell holds exactly zero momentum. No creep at any step (the thesis capped dt at 1e-4 s to limit "
                      "its creep)"),
             ]
@@ -352,10 +355,10 @@ def comparison_rows(runs: dict) -> list[dict]:
             rows += [
                 _row(f"fig 3.16 moving width W [cm], {at}", "flux_change", d, "steady BVP W (thesis: withheld)",
                      c["W_bvp"] * CM, c["W"] * CM, f"resolution dy = {c['dy'] * MM:.3g} mm"),
-                _row(f"fig 3.16 width where u >= 0.1 u_max [cm], {at}", "flux_change", d, "same measure of the BVP profile",
-                     c["W10_bvp"] * CM, c["W10"] * CM, ""),
-                _row(f"fig 3.16 thickness H [mm], {at}", "flux_change", d, "BVP H; thesis: H_before, H_after 'virtually the same'",
-                     c["H_bvp"] * MM, c["H"] * MM, ""),
+                _row(f"fig 3.16 width where u >= 0.1 u_max [cm], {at}", "flux_change", d,
+                     "same measure of the BVP profile", c["W10_bvp"] * CM, c["W10"] * CM, ""),
+                _row(f"fig 3.16 thickness H [mm], {at}", "flux_change", d,
+                     "BVP H; thesis: H_before, H_after 'virtually the same'", c["H_bvp"] * MM, c["H"] * MM, ""),
             ]
     d = runs.get("qm16")
     if d is not None:
@@ -365,14 +368,17 @@ def comparison_rows(runs: dict) -> list[dict]:
         takagi = float(data.load("ch3_takagi2011_wave_period").table["wave_period"].iloc[0])
         rows += [
             _row("erosion-deposition wave period [s], x = 1.25 m, y = 0", "qm16", d,
-                 "thesis's simulated period withheld in this copy; Takagi et al. (2011) experiment: about 11.5 s", takagi,
-                 per["period"], f"median of {per['n_waves']} intervals after {per['t_from']:g} s; mean "
-                 f"{per['period_mean']:.2f} +- {per['period_std']:.2f} s. The thesis also finds its period 'significantly' "
-                 "shorter than 11.5 s"),
-            _row("front arrival at x = 1.25 m, y = 0 [s]", "qm16", d, "78 s (fig 3.19 caption); 'approximately 90 s' (text)",
-                 78.0, arrival_time(t, h), "the thesis gives two values; the arrival depends on the grid (the front speed converges slowly under refinement)"),
+                 "thesis's simulated period withheld in this copy; Takagi et al. (2011) experiment: about 11.5 s",
+                 takagi, per["period"], f"median of {per['n_waves']} intervals after {per['t_from']:g} s; mean "
+                 f"{per['period_mean']:.2f} +- {per['period_std']:.2f} s. "
+                 "The thesis also finds its period 'significantly' shorter than 11.5 s"),
+            _row("front arrival at x = 1.25 m, y = 0 [s]", "qm16", d,
+                 "78 s (fig 3.19 caption); 'approximately 90 s' (text)", 78.0, arrival_time(t, h),
+                 "the thesis gives two values; the arrival depends on the grid "
+                 "(the front speed converges slowly under refinement)"),
             _row("deposit (trough) thickness between waves [mm], after 150 s", "qm16", d,
-                 f"'just over [withheld]', between h_stop = {fr.h_stop(mat) * MM:.2f} and h* = {fr.h_star(mat) * MM:.2f} mm",
+                 f"'just over [withheld]', between h_stop = {fr.h_stop(mat) * MM:.2f} "
+                 f"and h* = {fr.h_star(mat) * MM:.2f} mm",
                  float(fr.h_stop(mat)) * MM, per["trough"] * MM, "10th percentile of h(t)"),
             _row("total thickness at the wave crests [mm], after 150 s", "qm16", d, "'approximately 8 mm'", 8.0,
                  per["crest"] * MM, f"90th percentile; highest {per['crest_max'] * MM:.2f} mm"),
@@ -385,17 +391,20 @@ def comparison_rows(runs: dict) -> list[dict]:
         at = f"x = {c['x']:.3g} m, t = {c['t']:g} s"
         rows += [
             _row(f"§4.5 inviscid channel thickness H [mm], {at}", "mangeney2007", d,
-                 "Mangeney et al. (2007): 1.03 h_stop = 2.754 mm (their grid 400 x 300)", float(ref["thickness"]) * MM, c["H"] * MM, ""),
+                 "Mangeney et al. (2007): 1.03 h_stop = 2.754 mm (their grid 400 x 300)", float(ref["thickness"]) * MM,
+                 c["H"] * MM, ""),
             _row(f"§4.5 H / h_stop, {at}", "mangeney2007", d, "1.03", float(ref["thickness_over_hstop"]), c["H/h_stop"],
                  f"h_stop = {c['h_stop'] * MM:.3f} mm; inviscid steady family spans [h*, h_start] = "
                  f"[{c['h_stop'] * MM:.3f}, {c['h_start'] * MM:.3f}] mm"),
         ]
         for _, r in ft.iterrows():
-            rows.append(_row(f"§4.5 H vs Félix & Thomas (2004) at {r['mass_flux'] * G_PER_S:g} g/s [mm]", "mangeney2007", d,
-                             "experiment (thicker than the inviscid model)", float(r["thickness"]) * MM, c["H"] * MM, ""))
+            rows.append(_row(f"§4.5 H vs Félix & Thomas (2004) at {r['mass_flux'] * G_PER_S:g} g/s [mm]",
+                             "mangeney2007", d, "experiment (thicker than the inviscid model)",
+                             float(r["thickness"]) * MM, c["H"] * MM, ""))
         rows.append(_row(f"§4.5 shear-layer width [mm], {at}", "mangeney2007", d,
-                         "Mangeney et al.: W_boundary ~ 2.2 mm = 3.3 of their cells", float(ref["boundary_layer_width"]) * MM,
-                         c["shear_layer"] * MM, f"(W_moving - W_{{u>=0.9u_max}})/2; {c['shear_layer'] / c['dy']:.2f} cells of dy = "
+                         "Mangeney et al.: W_boundary ~ 2.2 mm = 3.3 of their cells",
+                         float(ref["boundary_layer_width"]) * MM, c["shear_layer"] * MM,
+                         f"(W_moving - W_{{u>=0.9u_max}})/2; {c['shear_layer'] / c['dy']:.2f} cells of dy = "
                          f"{c['dy'] * MM:.3g} mm: set by the grid, as the thesis argues"))
     return rows
 
@@ -420,7 +429,8 @@ def creep_check(d: dict, duration: float = 0.5, caps=(None, 2.5e-4)) -> pd.DataF
         rows.append({"dt cap [s]": "none (CFL)" if cap is None else f"{cap:g}", "steps": s.nsteps,
                      "moving cells": int(np.count_nonzero(mov)),
                      "cells faster than 1e-12 m/s": int(np.count_nonzero(sp > 1e-12)),
-                     "thickness of moving cells [mm]": (f"{h[mov].min() * MM:.2f}-{h[mov].max() * MM:.2f}" if np.any(mov) else ""),
+                     "thickness of moving cells [mm]": (f"{h[mov].min() * MM:.2f}-{h[mov].max() * MM:.2f}"
+                                                        if np.any(mov) else ""),
                      "max speed [mm/s]": float(sp.max()) * 1e3,
                      "median speed of moving cells [mm/s]": float(np.median(sp[mov])) * 1e3 if np.any(mov) else 0.0,
                      "max |h change| [mm]": float(np.abs(h - h0).max()) * MM,

@@ -43,7 +43,8 @@ def sweep_runs(config) -> list[str]:
     """The r_crit sweep runs of the config (names ``rcrit_q*``), by increasing flux."""
     config = config_or_active(config)
     names = [r for r in _runs(config) if r.startswith(SWEEP_PREFIX)]
-    return sorted(names, key=lambda r: float(run_params(config, "cone", r).get("Q_cm3s", run_params(config, "cone", r).get("Q", 0) * CM3)))
+    return sorted(names, key=lambda r: float(run_params(config, "cone", r).get(
+        "Q_cm3s", run_params(config, "cone", r).get("Q", 0) * CM3)))
 
 
 def inputs_main(config) -> list[str]:
@@ -70,7 +71,8 @@ def get_run(config, run: str, compute_missing: bool = False) -> dict:
     except results.MissingResultError:
         if not compute_missing:
             raise
-    return cone.run(cone.ConeParams.from_dict(run_params(config_or_active(config), "cone", run)), out=None, progress=False)
+    return cone.run(cone.ConeParams.from_dict(run_params(config_or_active(config), "cone", run)), out=None,
+                    progress=False)
 
 
 def params_of(d: dict) -> cone.ConeParams:

@@ -128,7 +128,8 @@ def experiment_speeds() -> dict:
         from ..data import load
 
         t = load("ch5_rollwave_experiments").table
-        return {float(r["small_fraction"]): (float(r["wave_speed"]), float(r["wave_speed_unc"])) for _, r in t.iterrows()}
+        return {float(r["small_fraction"]): (float(r["wave_speed"]), float(r["wave_speed_unc"]))
+                for _, r in t.iterrows()}
     except Exception:  # the data module unavailable: plot without the measurement
         return {}
 

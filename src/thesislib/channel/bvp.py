@@ -43,7 +43,9 @@ def direct_bvp(material: Material, fluxes, H0: float, W0: float, tol: float = 1e
             H, W = p
             Fr = np.abs(Y[0]) / np.sqrt(g * H * cz)
             return np.vstack(
-                [W / 2 * Y[1], W / 2 * 2 * g * cz / (nu * np.sqrt(H)) * (fr.mu_basal(H, Fr, material) - tz), W / 2 * Y[0]]
+                [W / 2 * Y[1],
+                 W / 2 * 2 * g * cz / (nu * np.sqrt(H)) * (fr.mu_basal(H, Fr, material) - tz),
+                 W / 2 * Y[0]]
             )
 
         def bc(Ya, Yb, p, Q=Q):

@@ -49,7 +49,8 @@ def inviscid_channel(material: Material, QM: float, H: float) -> InviscidChannel
 
 
 
-def inviscid_section(material: Material, ch: InviscidChannel, nz: int = 60, lam: float = None, n_levee: int = 120, n_channel: int = 50) -> dict:
+def inviscid_section(material: Material, ch: InviscidChannel, nz: int = 60, lam: float = None, n_levee: int = 120,
+                     n_channel: int = 50) -> dict:
     """Cross-section of an inviscid channel: plug velocity with contact discontinuities (fig. 3.7)."""
     lev = minimal_levee(material, ch.H, n=n_levee)
     yc = np.linspace(-ch.W / 2, ch.W / 2, n_channel)

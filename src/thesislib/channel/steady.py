@@ -452,7 +452,8 @@ def velocity_section(sol: "ChannelSolution", nz: int = 60, lam: float = None, n_
     u(y, z) [m/s] by (A 1)-(A 3) (NaN above the free surface, 0 in the levees);
     for an inviscid channel use :func:`inviscid_section`."""
     if not isinstance(sol, ChannelSolution):
-        raise ValueError("sol must be a ChannelSolution from steady_channel(); use inviscid_section() for InviscidChannel")
+        raise ValueError("sol must be a ChannelSolution from steady_channel(); "
+                         "use inviscid_section() for InviscidChannel")
     mat = sol.material
     lev = minimal_levee(mat, sol.H, n=n_levee)
     yl = -sol.W / 2 - lev.s[::-1]
