@@ -139,48 +139,62 @@ def derived_threshold_rows(mat: Material) -> dict:
     }
 
 
-@register_table("ch03", "table3_1_parameters", "Chapter 3 table 1: friction-law parameters for sand (Takagi et al. 2011) and glass beads (Felix & Thomas 2004).")
+@register_table("ch03", "table3_1_parameters",
+                "Chapter 3 table 1: friction-law parameters for sand (Takagi et al. 2011) and glass beads (Felix & "
+                "Thomas 2004).")
 def table3_1(config=None) -> pd.DataFrame:
     return pd.DataFrame([material_parameter_rows(m) for m in (SAND_TAKAGI2011, GLASS_FELIX2004)])
 
 
-@register_table("ch02", "derived_thresholds", "Derived thresholds h_stop = gamma L, h* = Lambda h_stop, h_start and the viscosity coefficient nu (2.1.61) for the chapter-3 materials at their slope angles.")
+@register_table("ch02", "derived_thresholds",
+                "Derived thresholds h_stop = gamma L, h* = Lambda h_stop, h_start and the viscosity coefficient nu "
+                "(2.1.61) for the chapter-3 materials at their slope angles.")
 def derived_thresholds(config=None) -> pd.DataFrame:
     return pd.DataFrame([derived_threshold_rows(m) for m in (SAND_TAKAGI2011, GLASS_FELIX2004)])
 
 
-@register_table("ch04", "table4_1_parameters", "Chapter 4 table 1: friction-law parameters of the glass beads on the cone (beta* given directly), with derived thresholds.")
+@register_table("ch04", "table4_1_parameters",
+                "Chapter 4 table 1: friction-law parameters of the glass beads on the cone (beta* given directly), "
+                "with derived thresholds.")
 def table4_1(config=None) -> pd.DataFrame:
     row = material_parameter_rows(GLASS_CONE)
     row.update({k: v for k, v in derived_threshold_rows(GLASS_CONE).items() if k not in row})
     return pd.DataFrame([row])
 
 
-@register_table("ch05", "table5_1_parameters", "Chapter 5 table 1: pure-phase parameters of the small (S) and large (L) particles; mixtures follow (3.14)-(3.17).")
+@register_table("ch05", "table5_1_parameters",
+                "Chapter 5 table 1: pure-phase parameters of the small (S) and large (L) particles; mixtures follow "
+                "(3.14)-(3.17).")
 def table5_1(config=None) -> pd.DataFrame:
     c = CH5_TABLE1
     return pd.DataFrame(
         [
-            {"constituent": "small (S)", "zeta1 [deg]": rad(c.zeta1_S), "zeta2 [deg]": rad(c.zeta2_S), "beta [-]": c.beta_S, "L [mm]": c.L_S * 1e3},
-            {"constituent": "large (L)", "zeta1 [deg]": rad(c.zeta1_L), "zeta2 [deg]": rad(c.zeta2_L), "beta [-]": c.beta_L, "L [mm]": c.L_L * 1e3},
+            {"constituent": "small (S)", "zeta1 [deg]": rad(c.zeta1_S), "zeta2 [deg]": rad(c.zeta2_S),
+             "beta [-]": c.beta_S, "L [mm]": c.L_S * 1e3},
+            {"constituent": "large (L)", "zeta1 [deg]": rad(c.zeta1_L), "zeta2 [deg]": rad(c.zeta2_L),
+             "beta [-]": c.beta_L, "L [mm]": c.L_L * 1e3},
         ]
     ).assign(**{"zeta [deg]": rad(c.zeta), "chi [-]": c.chi})
 
 
 # ------------------------------------------------------------ derived and comparison tables
-@register_table("ch03", "kappa_check", "H_min and H_max relative to h* for kappa = 1 ... 1e-3 (sand, glass beads, and the Mangeney et al. 2007 law).")
+@register_table("ch03", "kappa_check",
+                "H_min and H_max relative to h* for kappa = 1 ... 1e-3 (sand, glass beads, and the Mangeney et al. "
+                "2007 law).")
 def table_kappa(config=None) -> pd.DataFrame:
     return an3.kappa_check_rows()
 
 
-@register_table("ch03", "derived_steady", "Derived steady-channel quantities (section 3.3-3.5): thresholds, nu, existence range, Q_min and the boundary-layer widths (3.27)-(3.28) at H_min for sand and glass beads.")
+@register_table("ch03", "derived_steady",
+                "Derived steady-channel quantities (section 3.3-3.5): thresholds, nu, existence range, Q_min and the "
+                "boundary-layer widths (3.27)-(3.28) at H_min for sand and glass beads.")
 def table_derived(config=None) -> pd.DataFrame:
     return pd.DataFrame([an3.derived_rows(m) for m in (an3.SAND, an3.GLASS)])
 
 
 @register_table("ch03", "simulation_comparison",
-                "Chapter 3 section 4: computed values of the 2-D runs (grid in the 'grid' column) against the steady theory "
-                "(thesislib.channel), the thesis's statements and the quoted data.")
+                "Chapter 3 section 4: computed values of the 2-D runs (grid in the 'grid' column) against the steady "
+                "theory (thesislib.channel), the thesis's statements and the quoted data.")
 def table_simulation_comparison(config=None) -> pd.DataFrame:
     return pd.DataFrame(an3.comparison_rows({r: an3.load_run(r) for r in an3.SIM_RUNS}))
 

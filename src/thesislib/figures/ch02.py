@@ -45,7 +45,9 @@ def fig2a_mu_of_I(config=None):
     return fig
 
 
-@register("ch02", "fig2b_velocity_profiles", "Through-depth velocity profiles u/u_bar: Bagnold (2.1.36), exponential (A 2) with lambda = 2.05, and linear with shear parameter A (ch. 5, 3.5).")
+@register("ch02", "fig2b_velocity_profiles",
+          "Through-depth velocity profiles u/u_bar: Bagnold (2.1.36), exponential (A 2) with lambda = 2.05, and linear "
+          "with shear parameter A (ch. 5, 3.5).")
 def fig2b_velocity_profiles(config=None):
     n = _n(config)
     z = np.linspace(0.0, 1.0, n)
@@ -53,7 +55,8 @@ def fig2b_velocity_profiles(config=None):
     ax.plot(pr.bagnold(z), z, color="k", label="Bagnold")
     lam = 2.05
     ax.plot(pr.exponential(z, lam), z, color="tab:purple", label=rf"exponential, $\lambda$ = {lam}")
-    for A, ls, c in ((0.0, ":", "tab:olive"), (0.5, "-.", "tab:green"), (6 / 7, "--", "tab:cyan"), (1.0, "--", "tab:blue")):
+    for A, ls, c in ((0.0, ":", "tab:olive"), (0.5, "-.", "tab:green"), (6 / 7, "--", "tab:cyan"),
+                     (1.0, "--", "tab:blue")):
         lab = "6/7" if abs(A - 6 / 7) < 1e-12 else f"{A:g}"
         ax.plot(pr.linear(z, A), z, color=c, ls=ls, label=f"linear, A = {lab}")
     ax.set_xlabel(r"$u/\bar u$")
@@ -64,7 +67,10 @@ def fig2b_velocity_profiles(config=None):
     return fig
 
 
-@register("ch02", "fig2c_friction_law", "The non-monotonic friction law mu_b(h, Fr) (ch. 3 eqs 2.7-2.12) for sand (32 deg) and glass beads (25 deg): static (Fr = 0), intermediate (grey, 0 < Fr < beta*) and dynamic regimes, at h = h*, 8 mm / 3.2 mm (the experiments' thicknesses) and 2 h*.")
+@register("ch02", "fig2c_friction_law",
+          "The non-monotonic friction law mu_b(h, Fr) (ch. 3 eqs 2.7-2.12) for sand (32 deg) and glass beads (25 deg): "
+          "static (Fr = 0), intermediate (grey, 0 < Fr < beta*) and dynamic regimes, at h = h*, 8 mm / 3.2 mm (the "
+          "experiments' thicknesses) and 2 h*.")
 def fig2c_friction_law(config=None):
     n = _n(config)
     fig, axes = new_figure(ncols=2, width=3.4, height=3.1)
@@ -87,7 +93,8 @@ def fig2c_friction_law(config=None):
     return fig
 
 
-@register("ch02", "fig2d_hstop_hstart", "h_stop(zeta) (2.1.62), h*(zeta) = Lambda h_stop and h_start(zeta) (2.1.63) for sand and glass beads.")
+@register("ch02", "fig2d_hstop_hstart",
+          "h_stop(zeta) (2.1.62), h*(zeta) = Lambda h_stop and h_start(zeta) (2.1.63) for sand and glass beads.")
 def fig2d_hstop_hstart(config=None):
     n = _n(config)
     fig, ax = new_figure(width=3.8)
@@ -106,7 +113,9 @@ def fig2d_hstop_hstart(config=None):
     return fig
 
 
-@register("ch02", "fig2e_nu", "The viscosity coefficient nu(zeta) (2.1.61): positive on (zeta1, zeta2), negative outside, where the viscous model does not hold.")
+@register("ch02", "fig2e_nu",
+          "The viscosity coefficient nu(zeta) (2.1.61): positive on (zeta1, zeta2), negative outside, where the "
+          "viscous model does not hold.")
 def fig2e_nu(config=None):
     n = _n(config)
     fig, axes = new_figure(ncols=2, width=3.3)
@@ -114,7 +123,8 @@ def fig2e_nu(config=None):
         inside = np.linspace(mat.zeta1 + 1e-3, mat.zeta2, n)
         lo = np.linspace(mat.zeta1 - deg(3.0), mat.zeta1 - deg(0.4), n // 4)
         hi = np.linspace(mat.zeta2, mat.zeta2 + deg(3.0), n // 4)
-        ax.plot(np.degrees(inside), fr.nu(mat, inside, check=False), color=colour, label=r"$\nu$ on $(\zeta_1,\zeta_2)$")
+        ax.plot(np.degrees(inside), fr.nu(mat, inside, check=False), color=colour,
+                label=r"$\nu$ on $(\zeta_1,\zeta_2)$")
         for part in (lo, hi):
             ax.plot(np.degrees(part), fr.nu(mat, part, check=False), color=colour, ls="--")
         ax.axhline(0, color="k", lw=0.6)
@@ -131,7 +141,9 @@ def fig2e_nu(config=None):
     return fig
 
 
-@register("ch02", "fig2f_segregation_flux", "Segregation flux G(phi) (2.3.13): quadratic A phi (1 - phi) for several A against the Bagnold flux; A = 6/7 is the least-squares linear fit to Bagnold.")
+@register("ch02", "fig2f_segregation_flux",
+          "Segregation flux G(phi) (2.3.13): quadratic A phi (1 - phi) for several A against the Bagnold flux; A = 6/7 "
+          "is the least-squares linear fit to Bagnold.")
 def fig2f_segregation_flux(config=None):
     n = _n(config)
     phi = np.linspace(0.0, 1.0, n)
