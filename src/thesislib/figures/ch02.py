@@ -46,8 +46,8 @@ def fig2a_mu_of_I(config=None):
 
 
 @register("ch02", "fig2b_velocity_profiles",
-          "Through-depth velocity profiles u/u_bar: Bagnold (2.1.36), exponential (A 2) with lambda = 2.05, and linear "
-          "with shear parameter A (ch. 5, 3.5).")
+          "Through-depth velocity profiles u/u_bar: Bagnold (2.1.36), exponential (A 2) with lambda = 2.05, and "
+          "linear with shear parameter A (ch. 5, 3.5).")
 def fig2b_velocity_profiles(config=None):
     n = _n(config)
     z = np.linspace(0.0, 1.0, n)
@@ -68,9 +68,9 @@ def fig2b_velocity_profiles(config=None):
 
 
 @register("ch02", "fig2c_friction_law",
-          "The non-monotonic friction law mu_b(h, Fr) (ch. 3 eqs 2.7-2.12) for sand (32 deg) and glass beads (25 deg): "
-          "static (Fr = 0), intermediate (grey, 0 < Fr < beta*) and dynamic regimes, at h = h*, 8 mm / 3.2 mm (the "
-          "experiments' thicknesses) and 2 h*.")
+          "The non-monotonic friction law mu_b(h, Fr) (ch. 3 eqs 2.7-2.12) for sand (32 deg) and glass beads "
+          "(25 deg): static (Fr = 0), intermediate (grey, 0 < Fr < beta*) and dynamic regimes, at h = h*, 8 mm / "
+          "3.2 mm (the experiments' thicknesses) and 2 h*.")
 def fig2c_friction_law(config=None):
     n = _n(config)
     fig, axes = new_figure(ncols=2, width=3.4, height=3.1)
@@ -142,8 +142,8 @@ def fig2e_nu(config=None):
 
 
 @register("ch02", "fig2f_segregation_flux",
-          "Segregation flux G(phi) (2.3.13): quadratic A phi (1 - phi) for several A against the Bagnold flux; A = 6/7 "
-          "is the least-squares linear fit to Bagnold.")
+          "Segregation flux G(phi) (2.3.13): quadratic A phi (1 - phi) for several A against the Bagnold flux; "
+          "A = 6/7 is the least-squares linear fit to Bagnold.")
 def fig2f_segregation_flux(config=None):
     n = _n(config)
     phi = np.linspace(0.0, 1.0, n)

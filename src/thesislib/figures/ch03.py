@@ -29,7 +29,9 @@ FIG9_FLUXES = (0.05, 0.10, 0.15, 0.20, 0.25)  # fig 3.9 [kg/s]
 
 
 # ------------------------------------------------------------------ fig 3.6
-@register("ch03", "fig3_6_friction", caption="(a) h_stop, h* and h_start against slope for sand and glass beads (table 3.1); (b) basal friction mu_b against Fr at h = 8 mm, 32 deg (sand) and h = 3.2 mm, 25 deg (glass).")
+@register("ch03", "fig3_6_friction",
+          caption="(a) h_stop, h* and h_start against slope for sand and glass beads (table 3.1); (b) basal friction "
+                  "mu_b against Fr at h = 8 mm, 32 deg (sand) and h = 3.2 mm, 25 deg (glass).")
 def fig3_6(config=None):
     o = _opts(config)
     fig, (a, b) = new_figure(2, 1, width=3.4, height=2.8)
@@ -44,10 +46,12 @@ def fig3_6(config=None):
     a.set_xlabel(r"$\zeta$ [deg]")
     a.set_ylabel("thickness [mm]")
     a.legend(ncol=2, fontsize=6)
-    a.text(0.98, 0.6, "experimental $h_{stop}$ points\nare not quoted in the text", transform=a.transAxes, ha="right", fontsize=6)
+    a.text(0.98, 0.6, "experimental $h_{stop}$ points\nare not quoted in the text", transform=a.transAxes, ha="right",
+           fontsize=6)
     panel_label(a, "a")
     Fr = np.linspace(0, 1.2, 1200)
-    for m, h, col, lab in ((SAND, 0.008, SAND_COLOUR, "sand, 8 mm, 32°"), (GLASS, 0.0032, GLASS_COLOUR, "glass, 3.2 mm, 25°")):
+    for m, h, col, lab in ((SAND, 0.008, SAND_COLOUR, "sand, 8 mm, 32°"),
+                           (GLASS, 0.0032, GLASS_COLOUR, "glass, 3.2 mm, 25°")):
         b.plot(Fr, fr.mu_basal(h, Fr, m), color=col, label=lab)
         b.axhline(m.tan_zeta, color=col, lw=0.6, ls="--")
         b.plot([m.beta_star], [fr.mu_basal(h, m.beta_star, m)], "o", color=col, ms=3)
@@ -68,7 +72,10 @@ def _section_axes(ax, sec, vmax, cmap="viridis"):
     return pc
 
 
-@register("ch03", "fig3_7_inviscid", caption="Inviscid channels of glass beads at 25 deg, Q_M = 12 g/s: u(y, z) (exponential profile, lambda = 2.05) for H = h*, (h* + h_start)/2, h_start with minimal levees, and the widths W(H), W_total(H).")
+@register("ch03", "fig3_7_inviscid",
+          caption="Inviscid channels of glass beads at 25 deg, Q_M = 12 g/s: u(y, z) (exponential profile, "
+                  "lambda = 2.05) for H = h*, (h* + h_start)/2, h_start with minimal levees, and the widths W(H), "
+                  "W_total(H).")
 def fig3_7(config=None):
     o = _opts(config)
     Q = 0.012
@@ -81,7 +88,8 @@ def fig3_7(config=None):
     for k, (ax, c, s) in enumerate(zip(axes[:3], chans, secs)):
         pc = _section_axes(ax, s, vmax)
         ax.set_xlim(-15, 15)
-        ax.set_title(f"H = {c.H * MM:.3f} mm: W = {c.W * CM:.2f} cm, $W_{{total}}$ = {c.W_total * CM:.2f} cm", fontsize=7)
+        ax.set_title(f"H = {c.H * MM:.3f} mm: W = {c.W * CM:.2f} cm, $W_{{total}}$ = {c.W_total * CM:.2f} cm",
+                     fontsize=7)
         panel_label(ax, "abc"[k])
     fig.colorbar(pc, ax=axes[:3], label="u [m/s]", shrink=0.8)
     H = np.linspace(hs, hst, o["n_branch"])
@@ -102,7 +110,10 @@ def _fig8_fluxes(mat):
     return [Qmin * f for f in (1.15, 1.6, 2.5, 5.0)]
 
 
-@register("ch03", "fig3_8_phase_plane", caption="Sand, 32 deg: (a) closed orbits in the phase plane (u, du/dy) with transition (yellow), inflection (green) and centre-line (red) points, the saddle (light blue), and the limiting orbits at H_min (homoclinic, green dashed) and H_max (black dashed); (b) the same solutions across the channel.")
+@register("ch03", "fig3_8_phase_plane",
+          caption="Sand, 32 deg: (a) closed orbits in the phase plane (u, du/dy) with transition (yellow), inflection "
+                  "(green) and centre-line (red) points, the saddle (light blue), and the limiting orbits at H_min "
+                  "(homoclinic, green dashed) and H_max (black dashed); (b) the same solutions across the channel.")
 def fig3_8(config=None):
     o = _opts(config)
     mat = SAND
@@ -142,7 +153,10 @@ def fig3_8(config=None):
 
 
 # ------------------------------------------------------------------ fig 3.9
-@register("ch03", "fig3_9_boundary_layers", caption="Sand, Q_M = 50-250 g/s: (a) phase plane with centre and saddle (inset near the saddle), (b) profiles across the channel, (c) profiles against the levee-centred yhat with the inner (pink, 3.27) and outer (green, 3.28) boundary-layer widths, (d) forces over rho g H sin(zeta) at 150 g/s.")
+@register("ch03", "fig3_9_boundary_layers",
+          caption="Sand, Q_M = 50-250 g/s: (a) phase plane with centre and saddle (inset near the saddle), (b) "
+                  "profiles across the channel, (c) profiles against the levee-centred yhat with the inner (pink, "
+                  "3.27) and outer (green, 3.28) boundary-layer widths, (d) forces over rho g H sin(zeta) at 150 g/s.")
 def fig3_9(config=None):
     o = _opts(config)
     mat = SAND
@@ -226,7 +240,10 @@ def _HW_axes(ax_H, ax_W, mat, col, config):
     return d
 
 
-@register("ch03", "fig3_10_sand_thickness_width", caption="Sand, 32 deg: (a) thickness H and (b) channel width W against Q_M; blue: dynamic core present, red dashed: intermediate only; magenta dashed: approximate width (3.29); band: Takagi et al. (2011) H = 8.3 +- 0.4 mm (their W(Q_M) points are not quoted in the text).")
+@register("ch03", "fig3_10_sand_thickness_width",
+          caption="Sand, 32 deg: (a) thickness H and (b) channel width W against Q_M; blue: dynamic core present, red "
+                  "dashed: intermediate only; magenta dashed: approximate width (3.29); band: Takagi et al. (2011) "
+                  "H = 8.3 +- 0.4 mm (their W(Q_M) points are not quoted in the text).")
 def fig3_10(config=None):
     fig, (a, b) = new_figure(2, 1, width=3.4, height=2.8)
     d = _HW_axes(a, b, SAND, SAND_COLOUR, config)
@@ -245,7 +262,10 @@ def fig3_10(config=None):
 
 
 # ------------------------------------------------------------------ fig 3.11
-@register("ch03", "fig3_11_surface_velocity", caption="Sand: (a) maximum depth-averaged velocity (blue) and maximum surface velocity u_s = 2.35 u (green) against Q_M; (b) surface velocity across the channel at 50 g/s (Takagi et al.'s PIV data are not quoted in the text).")
+@register("ch03", "fig3_11_surface_velocity",
+          caption="Sand: (a) maximum depth-averaged velocity (blue) and maximum surface velocity u_s = 2.35 u (green) "
+                  "against Q_M; (b) surface velocity across the channel at 50 g/s (Takagi et al.'s PIV data are not "
+                  "quoted in the text).")
 def fig3_11(config=None):
     o = _opts(config)
     fig, (a, b) = new_figure(2, 1, width=3.4, height=2.8)
@@ -268,7 +288,11 @@ def fig3_11(config=None):
 
 
 # ------------------------------------------------------------------ fig 3.12
-@register("ch03", "fig3_12_glass", caption="Glass beads, 25 deg: (a) H(Q_M) with Felix & Thomas's (2004) thicknesses at 8 and 17.5 g/s, (b) W (solid) and W_total with minimal levees (dot-dash), (c) whole cross-section thickness profiles with minimal levees at 3.7, 8.0, 17.5, 38 g/s (the measured laser profiles are not quoted in the text).")
+@register("ch03", "fig3_12_glass",
+          caption="Glass beads, 25 deg: (a) H(Q_M) with Felix & Thomas's (2004) thicknesses at 8 and 17.5 g/s, (b) W "
+                  "(solid) and W_total with minimal levees (dot-dash), (c) whole cross-section thickness profiles "
+                  "with minimal levees at 3.7, 8.0, 17.5, 38 g/s (the measured laser profiles are not quoted in the "
+                  "text).")
 def fig3_12(config=None):
     o = _opts(config)
     fig, (a, b, c) = new_figure(3, 1, width=3.0, height=2.6)
@@ -282,7 +306,8 @@ def fig3_12(config=None):
     Wlev = np.array([ch.minimal_levee(GLASS, h, n=2).width for h in dy["H"]])
     b.plot(dy["QM"] * G_PER_S, (dy["W"] + 2 * Wlev) * CM, "k-.", label=r"$W_{total}$")
     b.legend(fontsize=6)
-    b.text(0.98, 0.05, "measured $W_{total}$ points\nnot quoted in the text", transform=b.transAxes, ha="right", fontsize=6)
+    b.text(0.98, 0.05, "measured $W_{total}$ points\nnot quoted in the text", transform=b.transAxes, ha="right",
+           fontsize=6)
     panel_label(b, "b")
     for Q in GLASS_FLUXES:
         s = ch.steady_channel(GLASS, Q, n=o["n_profile"])
@@ -296,7 +321,9 @@ def fig3_12(config=None):
 
 
 # ------------------------------------------------------------------ fig 3.13
-@register("ch03", "fig3_13_glass_velocity", caption="Glass beads, 25 deg: reconstructed downslope velocity u(y, z) (exponential profile, lambda = 2.05) with minimal levees at Q_M = 3.7, 8.0, 17.5, 38 g/s.")
+@register("ch03", "fig3_13_glass_velocity",
+          caption="Glass beads, 25 deg: reconstructed downslope velocity u(y, z) (exponential profile, lambda = 2.05) "
+                  "with minimal levees at Q_M = 3.7, 8.0, 17.5, 38 g/s.")
 def fig3_13(config=None):
     o = _opts(config)
     sols = [ch.steady_channel(GLASS, Q, n=o["n_profile"]) for Q in GLASS_FLUXES]
@@ -315,7 +342,9 @@ def fig3_13(config=None):
 # ------------------------------------------------------------------ kappa check
 
 
-@register("ch03", "fig3_kappa_check", caption="Existence range [H_min, H_max] relative to h* against the intermediate-friction power kappa: for kappa = 1e-3 (Pouliquen & Forterre 2002) both collapse onto h* (sections 3.5.1, 4.5).")
+@register("ch03", "fig3_kappa_check",
+          caption="Existence range [H_min, H_max] relative to h* against the intermediate-friction power kappa: for "
+                  "kappa = 1e-3 (Pouliquen & Forterre 2002) both collapse onto h* (sections 3.5.1, 4.5).")
 def fig_kappa(config=None):
     k = np.logspace(-3, 0, 25)
     df = kappa_check_rows(tuple(k))
@@ -337,20 +366,25 @@ def fig_kappa(config=None):
 
 
 # ------------------------------------------------------------------ red sand (figs 3.1-3.4): data only
-@register("ch03", "fig3_4_red_sand_widths", caption="Red sand at 34 deg (figs 3.1-3.4): measured channel width W and total width W_total against Q_M. The thesis gives no friction parameters for the red sand, so no model curve is drawn.")
+@register("ch03", "fig3_4_red_sand_widths",
+          caption="Red sand at 34 deg (figs 3.1-3.4): measured channel width W and total width W_total against Q_M. "
+                  "The thesis gives no friction parameters for the red sand, so no model curve is drawn.")
 def fig_red_sand(config=None):
     ds = data.load("ch3_red_sand_channels")
     Q = ds.column("mass_flux") * G_PER_S
     fig, ax = new_figure(1, 1, width=3.4, height=2.6)
-    ax.errorbar(Q, ds.column("channel_width") * CM, xerr=ds.uncertainty("mass_flux") * G_PER_S, yerr=ds.uncertainty("channel_width") * CM, fmt="o", color="firebrick", label="W (figs 3.1-3.4)")
+    ax.errorbar(Q, ds.column("channel_width") * CM, xerr=ds.uncertainty("mass_flux") * G_PER_S,
+                yerr=ds.uncertainty("channel_width") * CM, fmt="o", color="firebrick", label="W (figs 3.1-3.4)")
     ok = np.isfinite(ds.column("total_width"))
-    ax.errorbar(Q[ok], ds.column("total_width")[ok] * CM, yerr=ds.uncertainty("total_width")[ok] * CM, fmt="s", mfc="white", color="firebrick", label=r"$W_{total}$ (figs 3.1-3.3)")
+    ax.errorbar(Q[ok], ds.column("total_width")[ok] * CM, yerr=ds.uncertainty("total_width")[ok] * CM, fmt="s",
+                mfc="white", color="firebrick", label=r"$W_{total}$ (figs 3.1-3.3)")
     for q, w, lab in zip(Q, ds.column("channel_width") * CM, ds.table["figure"]):
         ax.annotate(str(lab), (q, w), textcoords="offset points", xytext=(4, -8), fontsize=6)
     ax.set_xlim(0, 30)
     ax.set_ylim(0, 7)
     ax.set_xlabel(r"$Q_M$ [g/s]")
     ax.set_ylabel("width [cm]")
-    ax.text(0.03, 0.97, "no friction parameters given for\nthe red sand: no model curve", transform=ax.transAxes, va="top", fontsize=6)
+    ax.text(0.03, 0.97, "no friction parameters given for\nthe red sand: no model curve", transform=ax.transAxes,
+            va="top", fontsize=6)
     ax.legend(fontsize=6, loc="lower right")
     return fig

@@ -156,13 +156,18 @@ def plot_fig3_15(d: dict, field_times=QM85_FIELD_TIMES, drain_times=QM85_DRAIN_T
 
 
 @register("ch03", "fig3_14_qm85_velocity", inputs=_inputs("qm85"),
-          caption="2-D run, sand at 32 deg, Q_M = 85 g/s (inflow stopped at 100 s): downslope velocity at (a) 20 s (front laying down levees), (b) 80 s (steady channel), (c) 105 s (draining); (d) u(y) at x = 1.75 m at t = 31-91 s (markers) against the steady BVP solution (line). The grid is printed on the figure.")
+          caption="2-D run, sand at 32 deg, Q_M = 85 g/s (inflow stopped at 100 s): downslope velocity at (a) 20 s "
+                  "(front laying down levees), (b) 80 s (steady channel), (c) 105 s (draining); (d) u(y) at "
+                  "x = 1.75 m at t = 31-91 s (markers) against the steady BVP solution (line). The grid is printed on "
+                  "the figure.")
 def fig3_14(config=None):
     return plot_fig3_14(load_run("qm85"))
 
 
 @register("ch03", "fig3_15_qm85_thickness", inputs=_inputs("qm85"),
-          caption="As fig. 3.14, thickness h at (a) 20, (b) 80, (c) 105 s; (d) h(y) at x = 1.75 m at t = 100, 105.3 and 110 s (drainage leaves super-elevated levees and a central deposit just above h_stop), with the steady BVP thickness H and h_stop.")
+          caption="As fig. 3.14, thickness h at (a) 20, (b) 80, (c) 105 s; (d) h(y) at x = 1.75 m at t = 100, 105.3 "
+                  "and 110 s (drainage leaves super-elevated levees and a central deposit just above h_stop), with "
+                  "the steady BVP thickness H and h_stop.")
 def fig3_15(config=None):
     return plot_fig3_15(load_run("qm85"))
 
@@ -213,7 +218,11 @@ def plot_fig3_16(d: dict):
 
 
 @register("ch03", "fig3_16_flux_changes", inputs=_inputs("flux_change"),
-          caption="Changes of the inflow flux, sand at 32 deg: Q_M = 85 -> 70 g/s at 100 s and 70 -> 100 g/s at 150 s. Velocity (a, c) and thickness (b, d) at 105.5 s (the channel narrows by deposition on the inside of the levees) and 155 s (it widens by eroding them); (e) h(y) and (f) u(y) at x = 1.75 m at 100, 150, 200 s (markers) against the steady BVP for 85, 70 and 100 g/s (lines). The grid is printed on the figure.")
+          caption="Changes of the inflow flux, sand at 32 deg: Q_M = 85 -> 70 g/s at 100 s and 70 -> 100 g/s at "
+                  "150 s. Velocity (a, c) and thickness (b, d) at 105.5 s (the channel narrows by deposition on the "
+                  "inside of the levees) and 155 s (it widens by eroding them); (e) h(y) and (f) u(y) at x = 1.75 m "
+                  "at 100, 150, 200 s (markers) against the steady BVP for 85, 70 and 100 g/s (lines). The grid is "
+                  "printed on the figure.")
 def fig3_16(config=None):
     return plot_fig3_16(load_run("flux_change"))
 
@@ -264,7 +273,9 @@ def plot_fig3_19(d: dict):
 
 
 @register("ch03", "fig3_17_qm16_velocity", inputs=_inputs("qm16"),
-          caption="2-D run, sand at 32 deg, Q_M = 16 g/s: downslope velocity at (a) 125.5 s, (b) 127.3 s, (c) 250 s: erosion-deposition waves run over the deposit laid down by earlier waves and stop at its front. The grid is printed on the figure.")
+          caption="2-D run, sand at 32 deg, Q_M = 16 g/s: downslope velocity at (a) 125.5 s, (b) 127.3 s, (c) 250 s: "
+                  "erosion-deposition waves run over the deposit laid down by earlier waves and stop at its front. "
+                  "The grid is printed on the figure.")
 def fig3_17(config=None):
     return plot_fig3_17_18(load_run("qm16"), "u")
 
@@ -276,7 +287,10 @@ def fig3_18(config=None):
 
 
 @register("ch03", "fig3_19_qm16_probe", inputs=_inputs("qm16"),
-          caption="Q_M = 16 g/s: thickness at x = 1.25 m, y = 0 against time (every step) with h_stop and h*, the computed wave period (median interval between up-crossings of the mid level after 150 s; the thesis's own value is withheld in this copy; Takagi et al. 2011 measured about 11.5 s), and (inset) h along y = 0 against x and t over 200-240 s.")
+          caption="Q_M = 16 g/s: thickness at x = 1.25 m, y = 0 against time (every step) with h_stop and h*, the "
+                  "computed wave period (median interval between up-crossings of the mid level after 150 s; the "
+                  "thesis's own value is withheld in this copy; Takagi et al. 2011 measured about 11.5 s), and "
+                  "(inset) h along y = 0 against x and t over 200-240 s.")
 def fig3_19(config=None):
     return plot_fig3_19(load_run("qm16"))
 
@@ -310,7 +324,8 @@ def plot_mangeney(d: dict):
     for (_, row), ls in zip(ft.iterrows(), (":", "-.")):
         refs.append((float(row["thickness"]), "tab:red", ls,
                      f"Félix & Thomas, {row['mass_flux'] * G_PER_S:g} g/s: {row['thickness'] * MM:g} mm"))
-    refs.append((c["h_start"], "tab:purple", ":", rf"$h_{{start}}$ = {c['h_start'] * MM:.3f} mm (inviscid family: [$h_*$, $h_{{start}}$])"))
+    refs.append((c["h_start"], "tab:purple", ":",
+                 rf"$h_{{start}}$ = {c['h_start'] * MM:.3f} mm (inviscid family: [$h_*$, $h_{{start}}$])"))
     ac.plot(sec["y"] * CM, sec["h"] * MM, "ko", ms=2)
     ac2 = ac.twinx()
     ac2.plot(sec["y"] * CM, sec["u"], "s", color="tab:orange", ms=2)
@@ -322,7 +337,8 @@ def plot_mangeney(d: dict):
     ac.set_xlim(-0.1 * CM, 0.1 * CM)
     ac.set_xlabel("y [cm]")
     ac.set_ylabel("h [mm] (black)")
-    ac.set_title(f"x = {c['x']:.3g} m, t = {tl:g} s: H = {c['H'] * MM:.3f} mm = {c['H/h_stop']:.3f} $h_{{stop}}$", fontsize=7)
+    ac.set_title(f"x = {c['x']:.3g} m, t = {tl:g} s: H = {c['H'] * MM:.3f} mm = {c['H/h_stop']:.3f} $h_{{stop}}$",
+                 fontsize=7)
     panel_label(ac, "c")
     t, h = probe_series(d)
     ad.plot(t, h / hs, "k-", lw=0.8, label="computed, y = 0")
@@ -339,6 +355,10 @@ def plot_mangeney(d: dict):
 
 
 @register("ch03", "fig3_mangeney2007", inputs=_inputs("mangeney2007"),
-          caption="Section 4.5: the inviscid model (nu = 0) with the Pouliquen & Forterre (2002) friction law of Mangeney et al. (2007) (Gamma = 0, beta* = beta, kappa = 1e-3, L = 0.8 mm), glass beads at 25 deg, Q_M = 12 g/s, t = 145 s: (a) velocity, (b) thickness, (c) h(y) and u(y) at x = 1.5 m against h_stop, Mangeney et al.'s 1.03 h_stop = 2.754 mm and Felix & Thomas's (2004) 3.12 and 3.37 mm, (d) h/h_stop at x = 1.5 m, y = 0 against time. The grid is printed on the figure.")
+          caption="Section 4.5: the inviscid model (nu = 0) with the Pouliquen & Forterre (2002) friction law of "
+                  "Mangeney et al. (2007) (Gamma = 0, beta* = beta, kappa = 1e-3, L = 0.8 mm), glass beads at 25 deg, "
+                  "Q_M = 12 g/s, t = 145 s: (a) velocity, (b) thickness, (c) h(y) and u(y) at x = 1.5 m against "
+                  "h_stop, Mangeney et al.'s 1.03 h_stop = 2.754 mm and Felix & Thomas's (2004) 3.12 and 3.37 mm, (d) "
+                  "h/h_stop at x = 1.5 m, y = 0 against time. The grid is printed on the figure.")
 def fig_mangeney(config=None):
     return plot_mangeney(load_run("mangeney2007"))

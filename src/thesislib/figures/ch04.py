@@ -100,8 +100,8 @@ def plot_developed_cone(geom: dict | None = None):
 
 @register("ch04", "fig4_6_developed_cone",
           caption="Fig. 4.6: (a) the cone of slope zeta = 28.6 deg (section through the apex); (b) its development, a "
-                  "flat disk of radius L_r with a removed wedge of angle 2 pi (1 - cos zeta), so that a circle r = "
-                  "const has perimeter 2 pi r cos zeta; red: inside the gate radius R_gate = 85 mm.")
+                  "flat disk of radius L_r with a removed wedge of angle 2 pi (1 - cos zeta), so that a circle "
+                  "r = const has perimeter 2 pi r cos zeta; red: inside the gate radius R_gate = 85 mm.")
 def fig4_6(config=None):
     return plot_developed_cone()
 
@@ -151,8 +151,8 @@ def plot_axisymmetric(d: dict, crit: "fg.CriticalRadius | None" = None):
 
 @register("ch04", "fig4_7_axisymmetric_q37", inputs=inputs_main,
           caption="Fig. 4.7: axisymmetric run at Q = 37 cm^3/s (gate at R = 85 mm with Fr = 1, eq. 4.3): (a) "
-                  "thickness, (b) depth-averaged radial velocity, (c) Froude number against r at several times; r_crit "
-                  "is the front when the minimum of Fr behind it reaches beta* = 0.2.")
+                  "thickness, (b) depth-averaged radial velocity, (c) Froude number against r at several times; "
+                  "r_crit is the front when the minimum of Fr behind it reaches beta* = 0.2.")
 def fig4_7(config=None):
     return plot_axisymmetric(get_run(config, MAIN_RUN))
 

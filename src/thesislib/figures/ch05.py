@@ -122,7 +122,8 @@ def fig5_8(config=None):
         t = load("ch5_rollwave_experiments").table
         top = a.get_ylim()[1]
         for k, (_, r) in enumerate(t.iterrows()):
-            a.axvspan(r["wave_speed"] - r["wave_speed_unc"], r["wave_speed"] + r["wave_speed_unc"], color="0.85", zorder=0)
+            a.axvspan(r["wave_speed"] - r["wave_speed_unc"], r["wave_speed"] + r["wave_speed_unc"], color="0.85",
+                      zorder=0)
             a.text(r["wave_speed"], top * (0.95 - 0.06 * k), str(r["mixture"]), fontsize=6, ha="center", va="top")
     except Exception:  # data module unavailable: plot the theory alone
         pass
@@ -138,8 +139,9 @@ def fig5_8(config=None):
 
 # ---------------------------------------------------------------------------- 5.9
 @register("ch05", "fig5_9_concentration_roots",
-          caption="Concentration roots phi(1) (5.3, blue) and phi(2) (5.4, red) against h for several Q2: solid Q2 < Q1, "
-                  "dashed Q2 > Q1, bold Q2 = Q1; black marker: bifurcation h_b (5.14). h* = 2 mm, phi0 = 0.5, A = 0.25.")
+          caption="Concentration roots phi(1) (5.3, blue) and phi(2) (5.4, red) against h for several Q2: solid "
+                  "Q2 < Q1, dashed Q2 > Q1, bold Q2 = Q1; black marker: bifurcation h_b (5.14). h* = 2 mm, "
+                  "phi0 = 0.5, A = 0.25.")
 def fig5_9(config=None):
     o = _opts(config)
     m = bidisperse_mixture(0.5)
@@ -186,9 +188,10 @@ def _fig10_solutions(w, A, phi0):
 
 
 @register("ch05", "fig5_10_concentration_regimes",
-          caption="Concentration solutions phi(xi) (a, c, e) and interfaces eta = h phi (b, d, f) on the wave h* = 2.05 mm, "
-                  "h+ = 1.38 mm, phi0 = 0.8 for A = 0.2 (continuous), 0.6 (full internal shock) and 0.9 (partial "
-                  "internal shock); green: large particles of the solution with the inflow small-particle flux.")
+          caption="Concentration solutions phi(xi) (a, c, e) and interfaces eta = h phi (b, d, f) on the wave "
+                  "h* = 2.05 mm, h+ = 1.38 mm, phi0 = 0.8 for A = 0.2 (continuous), 0.6 (full internal shock) and 0.9 "
+                  "(partial internal shock); green: large particles of the solution with the inflow small-particle "
+                  "flux.")
 def fig5_10(config=None):
     o = _opts(config)
     m = bidisperse_mixture(0.8)
@@ -253,7 +256,8 @@ def fig5_11(config=None):
     present = sorted(set(pd.classes.ravel().tolist()))
     from matplotlib.patches import Patch
 
-    ax.legend(handles=[Patch(color=PHASE_COLOURS[i], label=rw.CLASSES[i]) for i in present], fontsize=6, loc="upper right")
+    ax.legend(handles=[Patch(color=PHASE_COLOURS[i], label=rw.CLASSES[i]) for i in present], fontsize=6,
+              loc="upper right")
     ax.axvline(pd.f_min, color="k", lw=0.8, ls=":")
     ax.set_xlim(fe[0], fe[-1])
     ax.set_ylim(0, 1)
@@ -276,8 +280,9 @@ def _viscous_family(o):
 
 
 @register("ch05", "fig5_16_viscous_bvp",
-          caption="Viscous travelling waves from the BVP (A 6)-(A 10), h0 = 2 mm, phi0 = 0.4, nu from (3.19): (a) h(xi), "
-                  "(b) phase plane (n, h). Black: continuation steps (all with the inflow flux q0); red: wavelength 0.3 m.")
+          caption="Viscous travelling waves from the BVP (A 6)-(A 10), h0 = 2 mm, phi0 = 0.4, nu from (3.19): (a) "
+                  "h(xi), (b) phase plane (n, h). Black: continuation steps (all with the inflow flux q0); red: "
+                  "wavelength 0.3 m.")
 def fig5_16(config=None):
     o = _opts(config)
     m, waves = _viscous_family(o)
@@ -299,8 +304,8 @@ def fig5_16(config=None):
 
 
 @register("ch05", "fig5_17_viscous_vs_inviscid",
-          caption="Viscous (BVP, nu from (3.19)) against inviscid travelling waves of the same wavelength 0.3 m and inflow "
-                  "flux (h0 = 2 mm, phi0 = 0.4): (a) three periods, (b) close-up of the last wave front.")
+          caption="Viscous (BVP, nu from (3.19)) against inviscid travelling waves of the same wavelength 0.3 m and "
+                  "inflow flux (h0 = 2 mm, phi0 = 0.4): (a) three periods, (b) close-up of the last wave front.")
 def fig5_17(config=None):
     o = _opts(config)
     m, waves = _viscous_family(o)
@@ -331,8 +336,9 @@ def fig5_17(config=None):
 # Figures 5.12-5.15 read results/ch05/rollwaves1d/<run> (thesislib.models.rollwaves1d, runs a01,
 # a05, random_phi08, random_phi04 under ch05: simulations: runs: of the active config) through
 # thesislib.analysis.ch05 (thesislib.results: a missing result raises MissingResultError naming its
-# Snakemake target) and name them through ``inputs``; the measurements are thesislib.analysis.ch05.  The plot_* functions take the loaded result dicts, so the chapter notebook can
-# draw the same figures from small runs computed on the spot.  Every figure states the grid.
+# Snakemake target) and name them through ``inputs``; the measurements are thesislib.analysis.ch05.
+# The plot_* functions take the loaded result dicts, so the chapter notebook can draw the same
+# figures from small runs computed on the spot.  Every figure states the grid.
 TRACER_RED = "#d62728"
 
 
@@ -384,10 +390,11 @@ def plot_fig5_12(d01: dict, d05: dict, t: float = 20.0):
 
 
 @register("ch05", "fig5_12_pde_periodic", inputs=sim_inputs("a01", "a05"),
-          caption="PDE runs (3.7), (3.9)-(3.10) at t = 20 s from h0 = 2 mm, phi0 = 0.8 with a 2 Hz inflow perturbation "
-                  "delta = h0/100: thickness h (black) and interface eta (large grains green, small white) for (a) A = 0.1, "
-                  "(b) A = 0.5; (c, d) the last wave against the inviscid travelling wave with the inflow total and "
-                  "small-particle fluxes and the forcing frequency (red). The grid is printed on the figure.")
+          caption="PDE runs (3.7), (3.9)-(3.10) at t = 20 s from h0 = 2 mm, phi0 = 0.8 with a 2 Hz inflow "
+                  "perturbation delta = h0/100: thickness h (black) and interface eta (large grains green, small "
+                  "white) for (a) A = 0.1, (b) A = 0.5; (c, d) the last wave against the inviscid travelling wave "
+                  "with the inflow total and small-particle fluxes and the forcing frequency (red). The grid is "
+                  "printed on the figure.")
 def fig5_12(config=None):
     return plot_fig5_12(load_sim("a01"), load_sim("a05"))
 
@@ -514,7 +521,8 @@ def plot_fig5_15(d08: dict, d04: dict):
 
 
 @register("ch05", "fig5_15_pde_random_internal", inputs=sim_inputs("random_phi08", "random_phi04"),
-          caption="Internal space-time plots at x = 3.25 m of the runs of fig. 5.14: thickness h (black), large grains "
-                  "(green) above the interface eta = h phi, small grains (white) below; (a) phi0 = 0.8, (b) phi0 = 0.4.")
+          caption="Internal space-time plots at x = 3.25 m of the runs of fig. 5.14: thickness h (black), large "
+                  "grains (green) above the interface eta = h phi, small grains (white) below; (a) phi0 = 0.8, (b) "
+                  "phi0 = 0.4.")
 def fig5_15(config=None):
     return plot_fig5_15(load_sim("random_phi08"), load_sim("random_phi04"))
