@@ -294,10 +294,12 @@ def test_missing_required_key(tmp_path, monkeypatch):
 
 
 def test_column_without_unit(tmp_path, monkeypatch):
-    _write(tmp_path, monkeypatch, GOOD.replace("#     unit: g/s\n#     description: flux\n", "#     description: flux\n"))
+    _write(tmp_path, monkeypatch,
+           GOOD.replace("#     unit: g/s\n#     description: flux\n", "#     description: flux\n"))
     with pytest.raises(data.DatasetFormatError, match=r"'q'.*unit"):
         data.load("t")
-    _write(tmp_path, monkeypatch, GOOD.replace("#     unit: g/s\n#     description: flux\n", "#     unit:\n#     description: flux\n"))
+    _write(tmp_path, monkeypatch,
+           GOOD.replace("#     unit: g/s\n#     description: flux\n", "#     unit:\n#     description: flux\n"))
     with pytest.raises(data.DatasetFormatError, match=r"'q' has no unit"):
         data.load("t")
 

@@ -63,6 +63,7 @@ def test_table_registry_needs_no_figure_module():
     import subprocess
     import sys
 
-    code = "import sys; from thesislib import tables; tables.registry(); print(any(m.startswith('thesislib.figures') for m in sys.modules))"
+    code = ("import sys; from thesislib import tables; tables.registry(); "
+            "print(any(m.startswith('thesislib.figures') for m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip()
     assert out == "False"

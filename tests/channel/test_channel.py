@@ -134,10 +134,12 @@ def test_existence_range_limits(mat):
     Hmin, Hmax = ch.existence_range(mat)
     assert fr.h_star(mat) < Hmin < Hmax < fr.h_start(mat)
     # H_max: the intermediate orbit reaches u_t with zero slope (2b = a u_t for kappa = 1)
-    assert abs(_p2_intermediate_quad(mat, Hmax)) < 1e-9 * ch.coefficients(mat, Hmax).u_transition ** 2 * ch.coefficients(mat, Hmax).K
+    assert (abs(_p2_intermediate_quad(mat, Hmax))
+            < 1e-9 * ch.coefficients(mat, Hmax).u_transition ** 2 * ch.coefficients(mat, Hmax).K)
     # H_min: homoclinic, the slope at u_t from the intermediate side equals that of the orbit through the saddle
     co = ch.coefficients(mat, Hmin)
-    assert _p2_intermediate_quad(mat, Hmin) == pytest.approx(_p2_dynamic_quad(mat, Hmin, co.u_steady, co.u_transition), rel=1e-8)
+    assert _p2_intermediate_quad(mat, Hmin) == pytest.approx(
+        _p2_dynamic_quad(mat, Hmin, co.u_steady, co.u_transition), rel=1e-8)
 
 
 def test_kappa_1e3_collapses_onto_h_star():
@@ -268,7 +270,8 @@ def test_minimal_levee_is_on_the_brink_of_yield():
         lambda h: 1 / math.sqrt(max(fr.mu_start(h, mat) ** 2 - mat.tan_zeta**2, 1e-300)), 0, hst, epsrel=1e-8, limit=200
     )
     assert ch.minimal_levee(mat, hst).width == pytest.approx(w_start, rel=1e-6)
-    assert ch.steady_channel(mat, 0.05, n=2).W_levee == pytest.approx(ch.minimal_levee(mat, ch.steady_channel(mat, 0.05, n=2).H).width, rel=1e-12)
+    assert ch.steady_channel(mat, 0.05, n=2).W_levee == pytest.approx(
+        ch.minimal_levee(mat, ch.steady_channel(mat, 0.05, n=2).H).width, rel=1e-12)
 
 
 def test_velocity_reconstruction():
