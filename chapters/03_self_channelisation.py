@@ -104,10 +104,12 @@ show(figs.fig3_7(cfg))
 
 # %%
 hs, hst = fr.h_star(GLASS), fr.h_start(GLASS)
-inv = {name: ch.inviscid_channel(GLASS, 0.012, H) for name, H in (("h*", hs), ("mid", 0.5 * (hs + hst)), ("h_start", hst))}
+inv = {name: ch.inviscid_channel(GLASS, 0.012, H)
+       for name, H in (("h*", hs), ("mid", 0.5 * (hs + hst)), ("h_start", hst))}
 display(
     pd.DataFrame(
-        {k: {"H [mm]": c.H * 1e3, "W [cm]": c.W * 100, "u_steady [m/s]": c.u, "W_total [cm]": c.W_total * 100} for k, c in inv.items()}
+        {k: {"H [mm]": c.H * 1e3, "W [cm]": c.W * 100, "u_steady [m/s]": c.u, "W_total [cm]": c.W_total * 100}
+         for k, c in inv.items()}
     )
 )
 print(f"widest/narrowest channel: {inv['h*'].W / inv['h_start'].W:.3f}")
@@ -140,7 +142,9 @@ print(f"widest/narrowest channel: {inv['h*'].W / inv['h_start'].W:.3f}")
 # (a saddle at $\bar u_{steady}$), with first integral, for zero slope at the
 # centre-line velocity $\bar u_c$,
 #
-# $$\Bigl(\frac{d\bar u}{d\hat y}\Bigr)^2 = \frac{2}{c^2}\Bigl[(c\bar u_{steady}+d)\ln\frac{c\bar u_c + d}{c\bar u + d} - c(\bar u_c - \bar u)\Bigr]. \tag{3.23}$$
+# $$\Bigl(\frac{d\bar u}{d\hat y}\Bigr)^2
+# = \frac{2}{c^2}\Bigl[(c\bar u_{steady}+d)\ln\frac{c\bar u_c + d}{c\bar u + d} - c(\bar u_c - \bar u)\Bigr].
+# \tag{3.23}$$
 #
 # Equating the two slopes at $\bar u_t$ (3.24) gives $\bar u_c(H)$; the width is
 # the quadrature (3.25) and the flux follows from (3.8).  Solutions exist for
@@ -201,7 +205,8 @@ for m, Q in ((SAND, 0.02), (GLASS, 0.005)):
     s = ch.steady_channel(m, Q)
     r = direct_bvp(m, [Q], 1.002 * s.H, 1.1 * s.W)[0]
     print(f"{m.name:34s} Q = {Q * 1e3:4.1f} g/s: semi-analytic H = {s.H * 1e3:.6f} mm, W = {s.W * 100:.4f} cm; "
-          f"solve_bvp H = {r.p[0] * 1e3:.6f} mm, W = {r.p[1] * 100:.4f} cm (rel. diff {r.p[0] / s.H - 1:+.1e}, {r.p[1] / s.W - 1:+.1e})")
+          f"solve_bvp H = {r.p[0] * 1e3:.6f} mm, W = {r.p[1] * 100:.4f} cm "
+          f"(rel. diff {r.p[0] / s.H - 1:+.1e}, {r.p[1] / s.W - 1:+.1e})")
 
 # %% [markdown]
 # ## Boundary layers and the force balance (section 3.4, figure 3.9)
@@ -226,7 +231,8 @@ Fr150 = s150.u / math.sqrt(SAND.g * s150.H * math.cos(SAND.zeta))
 net150 = (SAND.tan_zeta - np.asarray(fr.mu_basal(s150.H, Fr150, SAND))) / SAND.tan_zeta  # = -viscous force
 flat = s150.yhat[half][np.where(np.abs(net150[half]) > 1e-4)[0][-1] + 1]
 print(f"sand, W_inner = {s150.W_inner * 100:.3f} cm, W_outer = {s150.W_outer * 100:.3f} cm; at 150 g/s the viscous "
-      f"force is below 1e-4 rho g H sin(zeta) beyond yhat = {flat * 100:.2f} cm (thesis: 'extremely small' for yhat > 5 cm)")
+      f"force is below 1e-4 rho g H sin(zeta) beyond yhat = {flat * 100:.2f} cm "
+      "(thesis: 'extremely small' for yhat > 5 cm)")
 
 # %% [markdown]
 # ## Comparison with Takagi et al. (2011): sand at 32° (figures 3.10, 3.11)
@@ -236,7 +242,8 @@ print(f"sand, W_inner = {s150.W_inner * 100:.3f} cm, W_outer = {s150.W_outer * 1
 # $H$ rising steeply to $h_{start}$.  The band is Takagi et al.'s measured
 # thickness $H = 8.3 \pm 0.4$ mm (the individual $H$, $W$ points of their
 # figure are not quoted in the thesis text, so they are not drawn).  The
-# approximate width (3.29), $W \approx 2\sqrt{c\bar u_{steady}+d}\cosh^{-1}[\bar u_{steady}/(\bar u_{steady}-\bar u_c)]$,
+# approximate width (3.29),
+# $W \approx 2\sqrt{c\bar u_{steady}+d}\cosh^{-1}[\bar u_{steady}/(\bar u_{steady}-\bar u_c)]$,
 # runs parallel to the exact width, about $2W_{inner}$ narrower.
 
 # %%
@@ -319,24 +326,30 @@ rows = [
      "H at 50 g/s (H_min = %.3f mm for Q -> inf); inside the measured band (7.9-8.7 mm)" % (sand_lo * 1e3)),
     ("glass H at 8 g/s (Félix & Thomas 2004)", "3.12 mm", 3.12, H8 * 1e3, "model H is almost flux-independent"),
     ("glass H at 17.5 g/s (Félix & Thomas 2004)", "3.37 mm", 3.37, H175 * 1e3,
-     "differs: the model's H decreases with Q_M (-> H_min) and cannot rise from 3.12 to 3.37 mm; the slope angle of these "
-     "measurements is not stated with them"),
-    ("kappa = 1e-3, sand: H_min/h* - 1", "~0.1 %", 0.1, kc_s["H_min/h* - 1 [%]"], "order of magnitude as stated ('slightly, ~0.1 %')"),
+     "differs: the model's H decreases with Q_M (-> H_min) and cannot rise from 3.12 to 3.37 mm; "
+     "the slope angle of these measurements is not stated with them"),
+    ("kappa = 1e-3, sand: H_min/h* - 1", "~0.1 %", 0.1, kc_s["H_min/h* - 1 [%]"],
+     "order of magnitude as stated ('slightly, ~0.1 %')"),
     ("kappa = 1e-3, sand: H_max/h* - 1", "~0.1 %", 0.1, kc_s["H_max/h* - 1 [%]"], "order of magnitude as stated"),
     ("kappa = 1e-3, sand with the full Pouliquen & Forterre law (Gamma = 0, beta* = beta)", "~0.1 %", 0.1,
      (ch.existence_range(SAND.pouliquen_forterre_2002())[1] / fr.h_star(SAND.pouliquen_forterre_2002()) - 1) * 100,
      "[%]; which variant the thesis used is not stated; both are 'slightly (~0.1 %)' above h*"),
-    ("kappa = 1e-3, glass: H_min, H_max / h* - 1", "extremely close to h*", float("nan"), kc_g["H_max/h* - 1 [%]"], "[%] above h*"),
-    ("kappa = 1e-3, Mangeney et al. law: [H_min, H_max]/h_stop - 1 (§4.5)", "~0.1 %", 0.1, kc_m["H_max/h* - 1 [%]"], "h* = h_stop for this law"),
+    ("kappa = 1e-3, glass: H_min, H_max / h* - 1", "extremely close to h*", float("nan"), kc_g["H_max/h* - 1 [%]"],
+     "[%] above h*"),
+    ("kappa = 1e-3, Mangeney et al. law: [H_min, H_max]/h_stop - 1 (§4.5)", "~0.1 %", 0.1, kc_m["H_max/h* - 1 [%]"],
+     "h* = h_stop for this law"),
     ("lambda for u_s = 2.35 u (A 3)", "2.05", 2.05, lam, "rounding"),
-    ("lambda for u_s = 2.7 u (Russell et al. 2019)", "2.45", 2.45, profiles.exponential_lambda(2.7), "thesis value is 1 % low"),
+    ("lambda for u_s = 2.7 u (Russell et al. 2019)", "2.45", 2.45, profiles.exponential_lambda(2.7),
+     "thesis value is 1 % low"),
     ("Bagnold u_s/u", "1.67", 1.67, profiles.BAGNOLD_SURFACE_RATIO, "5/3, rounding"),
     ("(2.7 - 2.35)/2.35 'within 15 %'", "< 15 %", 15.0, (2.7 - 2.35) / 2.35 * 100, "14.9 %"),
-    ("Mangeney et al.: 1.03 h_stop (L = 0.8 mm) (§4.5)", "2.754 mm", 2.754, 1.03 * hstop_M * 1e3, "h_stop from friction.h_stop"),
+    ("Mangeney et al.: 1.03 h_stop (L = 0.8 mm) (§4.5)", "2.754 mm", 2.754, 1.03 * hstop_M * 1e3,
+     "h_stop from friction.h_stop"),
     ("Mangeney h_stop vs experimental-fit h_stop (L 0.8 vs 0.65 mm)", "about 25 % larger", 25.0,
      (hstop_M / fr.h_stop(GLASS) - 1) * 100, "'about'"),
     ("Mangeney shear layer in grid cells, (ny/Ly) W_boundary", "3.3", 3.3, 300 / 0.2 * 0.0022, "arithmetic"),
-    ("sand 150 g/s: viscous force negligible for yhat > (fig 3.9d)", "5 cm", 5.0, flat * 100, "|viscous| < 1e-4 rho g H sin(zeta)"),
+    ("sand 150 g/s: viscous force negligible for yhat > (fig 3.9d)", "5 cm", 5.0, flat * 100,
+     "|viscous| < 1e-4 rho g H sin(zeta)"),
     ("sand, 100 g/s: steeper slope (31.5 -> 32.5 deg) gives a thinner, slower channel", "H, u decrease", float("nan"),
      ch.steady_channel(SAND.at_slope(32.5), 0.1, n=2).H / ch.steady_channel(SAND.at_slope(31.5), 0.1, n=2).H,
      "ratio H(32.5)/H(31.5); u_c ratio %.3f" % (ch.steady_channel(SAND.at_slope(32.5), 0.1, n=2).u_centre
@@ -377,7 +390,8 @@ withheld = [
     ("kappa = 1e-3 sand h* [mm]", kc_s["h* [mm]"]),
     ("kappa = 1e-3 glass h* [mm]", kc_g["h* [mm]"]),
     ("§4.5: thickest layer stopped by mu_I at Fr = 1e-16 (Mangeney law) [mm]",
-     brentq(lambda h: fr.mu_intermediate(h, 1e-16, GLASS_MANGENEY2007) - GLASS_MANGENEY2007.tan_zeta, 1e-5, 0.02) * 1e3),
+     brentq(lambda h: fr.mu_intermediate(h, 1e-16, GLASS_MANGENEY2007) - GLASS_MANGENEY2007.tan_zeta,
+            1e-5, 0.02) * 1e3),
 ]
 wh = pd.DataFrame(withheld, columns=["quantity (withheld in this copy: computed)", "computed"])
 display(wh)
@@ -533,7 +547,8 @@ if "qm16" in runs:
     show(sim.plot_fig3_17_18(runs["qm16"], "h"))
     show(sim.plot_fig3_19(runs["qm16"]))
     per = an3.wave_period(*an3.probe_series(runs["qm16"]))
-    print(f"period {per['period']:.3f} s (mean {per['period_mean']:.3f} +- {per['period_std']:.3f} s over {per['n_waves']} waves)")
+    print(f"period {per['period']:.3f} s (mean {per['period_mean']:.3f} +- {per['period_std']:.3f} s "
+          f"over {per['n_waves']} waves)")
     print("steady theory at 16 g/s:", ch.steady_channel(SAND, 0.016, n=2).regime, "channel, Q_min =",
           f"{ch.Q_min(SAND) * 1e3:.2f} g/s")
 

@@ -76,8 +76,8 @@ pd.set_option("display.width", 160)
 # %%
 display(tables.get("ch04", "table4_1_parameters").func(cfg).T)
 th = fr.thresholds(M)
-print(f"h_stop = {th['h_stop'] * 1e3:.3f} mm, h* = {th['h_star'] * 1e3:.3f} mm, h_start = {th['h_start'] * 1e3:.3f} mm, "
-      f"nu = {th['nu']:.4g} m^1.5/s")
+print(f"h_stop = {th['h_stop'] * 1e3:.3f} mm, h* = {th['h_star'] * 1e3:.3f} mm, "
+      f"h_start = {th['h_start'] * 1e3:.3f} mm, nu = {th['nu']:.4g} m^1.5/s")
 
 # %% [markdown]
 # A circle at distance $r$ from the apex, measured along the generatrix, has
@@ -206,8 +206,8 @@ def monotone_before(d, crit, skip_gate=2e-3, skip_tip=1e-3):
 
 h0 = q37["h"][0].astype(float)
 k_max = int(np.argmax(h0[:40]))
-print(f"gate adjustment: h rises from h_gate = {info['h_gate'] * 1e3:.2f} mm to {h0[k_max] * 1e3:.2f} mm over the first "
-      f"{(q37['r'][k_max] - 0.085) * 1e3:.1f} mm (Fr drops from 1 to "
+print(f"gate adjustment: h rises from h_gate = {info['h_gate'] * 1e3:.2f} mm to {h0[k_max] * 1e3:.2f} mm "
+      f"over the first {(q37['r'][k_max] - 0.085) * 1e3:.1f} mm (Fr drops from 1 to "
       f"{an4.froude_profile(h0, q37['hu'][0], M)[k_max]:.2f})")
 mono, nmono = monotone_before(q37, crit37)
 print(f"h(r) and u(r) strictly decreasing beyond the gate adjustment at all {nmono} outputs before t_crit: {mono}")
@@ -317,9 +317,10 @@ resid = (ok_sw["r_crit"] * 1e3 - (lin[0] * ok_sw["Q"] * 1e6 + lin[1])).abs().max
 wmeas = float(data.load("ch4_finger_width").table.iloc[0]["mean_finger_width"]) * 1e3
 gz, slant = cone.cone_slope_from_geometry(0.4464, 0.2444)
 rows = [
-    ("developed cone: removed wedge [deg]", "2 pi (1 - cos zeta) (fig. 4.6)", f"{rad(cone.removed_wedge_angle(M.zeta)):.2f}",
-     "formula checked: perimeter 2 pi r cos zeta"),
-    ("slope from base radius and height [deg]", "28.6 (quoted)", f"{rad(gz):.2f}", "quoted geometry slightly inconsistent"),
+    ("developed cone: removed wedge [deg]", "2 pi (1 - cos zeta) (fig. 4.6)",
+     f"{rad(cone.removed_wedge_angle(M.zeta)):.2f}", "formula checked: perimeter 2 pi r cos zeta"),
+    ("slope from base radius and height [deg]", "28.6 (quoted)", f"{rad(gz):.2f}",
+     "quoted geometry slightly inconsistent"),
     ("slant length [mm]", "508.4 (L_r, 'same length as the cone')", f"{slant * 1e3:.1f}", "as above"),
     ("gate at Q = 37 cm3/s: Fr, flux", "Fr = 1, Q (4.3)",
      f"Fr = 1, h = {info['h_gate'] * 1e3:.3f} mm, u = {info['u_gate'] * 1e3:.1f} mm/s", "exact"),
@@ -338,7 +339,8 @@ rows = [
      f"{(mtab['model/measured'][1] - 1) * 100:+.0f} %"),
     ("gradient dr_crit/dQ [mm per cm3/s]", f"{slope_meas:.2f} (measured, 2 points)", f"{slope_model:.2f}",
      "thesis: model gradient 'slightly' higher"),
-    ("number of fingers n(Q)", "linear in Q, gradient above experiment", f"{ok_sw['n'].min():.0f}-{ok_sw['n'].max():.0f} "
+    ("number of fingers n(Q)", "linear in Q, gradient above experiment",
+     f"{ok_sw['n'].min():.0f}-{ok_sw['n'].max():.0f} "
      f"over Q = {ok_sw['Q'].min() * 1e6:.0f}-{ok_sw['Q'].max() * 1e6:.0f} cm3/s", "measured numbers not quoted"),
     ("finger width W_total [mm]", f"{wmeas:.0f} (measured mean)",
      f"{ok_sw['W_total'].min() * 1e3:.1f}-{ok_sw['W_total'].max() * 1e3:.1f}", "ch. 3 channel + minimal levees"),

@@ -57,7 +57,8 @@ print("configuration:", config.get("resolution"))
 #
 # with the dynamic friction law of Pouliquen & Forterre (2002)
 #
-# $$\mu_b(h, Fr) = \mu_1 + \frac{\mu_2 - \mu_1}{\beta h/(L\,Fr) + 1},\qquad Fr = \frac{|\bar u|}{\sqrt{g h\cos\zeta}}, \qquad (3.12)$$
+# $$\mu_b(h, Fr) = \mu_1 + \frac{\mu_2 - \mu_1}{\beta h/(L\,Fr) + 1},\qquad
+# Fr = \frac{|\bar u|}{\sqrt{g h\cos\zeta}}, \qquad (3.12)$$
 #
 # whose coefficients are concentration-weighted averages of the two pure
 # phases (3.14)-(3.17) with the parameters of table 5.1. The
@@ -120,7 +121,8 @@ pd.DataFrame(
 #
 # and L'Hôpital's rule gives the slope at the critical point,
 #
-# $$\left.\frac{dh}{d\xi}\right|_{h^*} = \frac{\mu_2 - \tan\zeta}{2Fr^*(\gamma + 1)}\Bigl(Fr^* - \frac23\Bigr), \qquad (4.20)$$
+# $$\left.\frac{dh}{d\xi}\right|_{h^*} = \frac{\mu_2 - \tan\zeta}{2Fr^*(\gamma + 1)}\Bigl(Fr^* - \frac23\Bigr),
+# \qquad (4.20)$$
 #
 # positive only for $h^* > h^*_{min} = 2L\gamma/(3\beta)$ (4.21), the
 # Forterre & Pouliquen (2003) instability threshold $Fr > 2/3$.
