@@ -65,11 +65,14 @@ def fig5_6(config=None):
         b.plot(xs, cs.u_star, "x", color=c)
     for v in (cs.h_min, cs.h_max):
         a.axhline(v * MM, color="k", ls=":", lw=0.8)
-    a.set_xlabel("xi [m]"); a.set_ylabel("h [mm]")
-    b.set_xlabel("xi [m]"); b.set_ylabel("u [m/s]")
+    a.set_xlabel("xi [m]")
+    a.set_ylabel("h [mm]")
+    b.set_xlabel("xi [m]")
+    b.set_ylabel("u [m/s]")
     b.legend(fontsize=6)
     a.set_title(f"u_w = {cs.speed:.3f} m/s", fontsize=8)
-    panel_label(a, "a"); panel_label(b, "b")
+    panel_label(a, "a")
+    panel_label(b, "b")
     return fig
 
 
@@ -119,21 +122,26 @@ def fig5_8(config=None):
         t = load("ch5_rollwave_experiments").table
         top = a.get_ylim()[1]
         for k, (_, r) in enumerate(t.iterrows()):
-            a.axvspan(r["wave_speed"] - r["wave_speed_unc"], r["wave_speed"] + r["wave_speed_unc"], color="0.85", zorder=0)
+            a.axvspan(r["wave_speed"] - r["wave_speed_unc"], r["wave_speed"] + r["wave_speed_unc"], color="0.85",
+                      zorder=0)
             a.text(r["wave_speed"], top * (0.95 - 0.06 * k), str(r["mixture"]), fontsize=6, ha="center", va="top")
     except Exception:  # data module unavailable: plot the theory alone
         pass
-    a.set_xlabel("u_w [m/s]"); a.set_ylabel("amplitude h- - h+ [mm]")
-    b.set_xlabel("wavelength [m]"); b.set_ylabel("amplitude h- - h+ [mm]")
+    a.set_xlabel("u_w [m/s]")
+    a.set_ylabel("amplitude h- - h+ [mm]")
+    b.set_xlabel("wavelength [m]")
+    b.set_ylabel("amplitude h- - h+ [mm]")
     a.legend(fontsize=6)
-    panel_label(a, "a"); panel_label(b, "b")
+    panel_label(a, "a")
+    panel_label(b, "b")
     return fig
 
 
 # ---------------------------------------------------------------------------- 5.9
 @register("ch05", "fig5_9_concentration_roots",
-          caption="Concentration roots phi(1) (5.3, blue) and phi(2) (5.4, red) against h for several Q2: solid Q2 < Q1, "
-                  "dashed Q2 > Q1, bold Q2 = Q1; black marker: bifurcation h_b (5.14). h* = 2 mm, phi0 = 0.5, A = 0.25.")
+          caption="Concentration roots phi(1) (5.3, blue) and phi(2) (5.4, red) against h for several Q2: solid "
+                  "Q2 < Q1, dashed Q2 > Q1, bold Q2 = Q1; black marker: bifurcation h_b (5.14). h* = 2 mm, "
+                  "phi0 = 0.5, A = 0.25.")
 def fig5_9(config=None):
     o = _opts(config)
     m = bidisperse_mixture(0.5)
@@ -151,7 +159,8 @@ def fig5_9(config=None):
     ax.plot(hb * MM, 1.0, "ko")
     ax.axhspan(0, 1, color="0.95", zorder=0)
     ax.set_ylim(0, 2.0)
-    ax.set_xlabel("h [mm]"); ax.set_ylabel("phi")
+    ax.set_xlabel("h [mm]")
+    ax.set_ylabel("phi")
     ax.set_title(f"h_b = {hb * MM:.3f} mm", fontsize=8)
     return fig
 
@@ -179,9 +188,10 @@ def _fig10_solutions(w, A, phi0):
 
 
 @register("ch05", "fig5_10_concentration_regimes",
-          caption="Concentration solutions phi(xi) (a, c, e) and interfaces eta = h phi (b, d, f) on the wave h* = 2.05 mm, "
-                  "h+ = 1.38 mm, phi0 = 0.8 for A = 0.2 (continuous), 0.6 (full internal shock) and 0.9 (partial "
-                  "internal shock); green: large particles of the solution with the inflow small-particle flux.")
+          caption="Concentration solutions phi(xi) (a, c, e) and interfaces eta = h phi (b, d, f) on the wave "
+                  "h* = 2.05 mm, h+ = 1.38 mm, phi0 = 0.8 for A = 0.2 (continuous), 0.6 (full internal shock) and 0.9 "
+                  "(partial internal shock); green: large particles of the solution with the inflow small-particle "
+                  "flux.")
 def fig5_10(config=None):
     o = _opts(config)
     m = bidisperse_mixture(0.8)
@@ -212,9 +222,11 @@ def fig5_10(config=None):
             ap.plot(xb, 1.0, "ko", ms=4)
             ae.plot(xb, hb * MM, "ko", ms=4)
         ap.set_ylim(0, 1.05)
-        ap.set_ylabel("phi"); ae.set_ylabel("z [mm]")
+        ap.set_ylabel("phi")
+        ae.set_ylabel("z [mm]")
         ap.set_title(f"A = {A:g}: {match.kind}", fontsize=8)
-        panel_label(ap, labels[2 * row]); panel_label(ae, labels[2 * row + 1])
+        panel_label(ap, labels[2 * row])
+        panel_label(ae, labels[2 * row + 1])
     for ax in axes[-1]:
         ax.set_xlabel("xi [m]")
     return fig
@@ -244,10 +256,13 @@ def fig5_11(config=None):
     present = sorted(set(pd.classes.ravel().tolist()))
     from matplotlib.patches import Patch
 
-    ax.legend(handles=[Patch(color=PHASE_COLOURS[i], label=rw.CLASSES[i]) for i in present], fontsize=6, loc="upper right")
+    ax.legend(handles=[Patch(color=PHASE_COLOURS[i], label=rw.CLASSES[i]) for i in present], fontsize=6,
+              loc="upper right")
     ax.axvline(pd.f_min, color="k", lw=0.8, ls=":")
-    ax.set_xlim(fe[0], fe[-1]); ax.set_ylim(0, 1)
-    ax.set_xlabel("f [Hz]"); ax.set_ylabel("A")
+    ax.set_xlim(fe[0], fe[-1])
+    ax.set_ylim(0, 1)
+    ax.set_xlabel("f [Hz]")
+    ax.set_ylabel("A")
     ax.set_title(f"f_min = {pd.f_min:.3f} Hz (wavelength {_max_wavelength(o):g} m)", fontsize=8)
     return fig
 
@@ -265,8 +280,9 @@ def _viscous_family(o):
 
 
 @register("ch05", "fig5_16_viscous_bvp",
-          caption="Viscous travelling waves from the BVP (A 6)-(A 10), h0 = 2 mm, phi0 = 0.4, nu from (3.19): (a) h(xi), "
-                  "(b) phase plane (n, h). Black: continuation steps (all with the inflow flux q0); red: wavelength 0.3 m.")
+          caption="Viscous travelling waves from the BVP (A 6)-(A 10), h0 = 2 mm, phi0 = 0.4, nu from (3.19): (a) "
+                  "h(xi), (b) phase plane (n, h). Black: continuation steps (all with the inflow flux q0); red: "
+                  "wavelength 0.3 m.")
 def fig5_16(config=None):
     o = _opts(config)
     m, waves = _viscous_family(o)
@@ -277,16 +293,19 @@ def fig5_16(config=None):
     w = waves[-1]
     a.plot(w.xi, w.h * MM, "r", lw=1.5)
     b.plot(w.n, w.h * MM, "r", lw=1.5)
-    a.set_xlabel("xi [m]"); a.set_ylabel("h [mm]")
-    b.set_xlabel("n = dh/dxi"); b.set_ylabel("h [mm]")
+    a.set_xlabel("xi [m]")
+    a.set_ylabel("h [mm]")
+    b.set_xlabel("n = dh/dxi")
+    b.set_ylabel("h [mm]")
     a.set_title(f"u_w = {w.speed:.4f} m/s at {w.wavelength:g} m", fontsize=8)
-    panel_label(a, "a"); panel_label(b, "b")
+    panel_label(a, "a")
+    panel_label(b, "b")
     return fig
 
 
 @register("ch05", "fig5_17_viscous_vs_inviscid",
-          caption="Viscous (BVP, nu from (3.19)) against inviscid travelling waves of the same wavelength 0.3 m and inflow "
-                  "flux (h0 = 2 mm, phi0 = 0.4): (a) three periods, (b) close-up of the last wave front.")
+          caption="Viscous (BVP, nu from (3.19)) against inviscid travelling waves of the same wavelength 0.3 m and "
+                  "inflow flux (h0 = 2 mm, phi0 = 0.4): (a) three periods, (b) close-up of the last wave front.")
 def fig5_17(config=None):
     o = _opts(config)
     m, waves = _viscous_family(o)
@@ -303,10 +322,13 @@ def fig5_17(config=None):
             ax.plot([(j + 1) * inv.wavelength] * 2, [inv.h_minus * MM, inv.h_plus * MM], "r--", lw=lw)
     b.set_xlim(3 * inv.wavelength - 0.03, 3 * inv.wavelength + 0.01)
     a.legend(fontsize=6)
-    a.set_xlabel("xi [m]"); a.set_ylabel("h [mm]")
-    b.set_xlabel("xi [m]"); b.set_ylabel("h [mm]")
+    a.set_xlabel("xi [m]")
+    a.set_ylabel("h [mm]")
+    b.set_xlabel("xi [m]")
+    b.set_ylabel("h [mm]")
     a.set_title(f"u_w: viscous {v.speed:.4f}, inviscid {inv.speed:.4f} m/s", fontsize=8)
-    panel_label(a, "a"); panel_label(b, "b")
+    panel_label(a, "a")
+    panel_label(b, "b")
     return fig
 
 
@@ -314,8 +336,9 @@ def fig5_17(config=None):
 # Figures 5.12-5.15 read results/ch05/rollwaves1d/<run> (thesislib.models.rollwaves1d, runs a01,
 # a05, random_phi08, random_phi04 under ch05: simulations: runs: of the active config) through
 # thesislib.analysis.ch05 (thesislib.results: a missing result raises MissingResultError naming its
-# Snakemake target) and name them through ``inputs``; the measurements are thesislib.analysis.ch05.  The plot_* functions take the loaded result dicts, so the chapter notebook can
-# draw the same figures from small runs computed on the spot.  Every figure states the grid.
+# Snakemake target) and name them through ``inputs``; the measurements are thesislib.analysis.ch05.
+# The plot_* functions take the loaded result dicts, so the chapter notebook can draw the same
+# figures from small runs computed on the spot.  Every figure states the grid.
 TRACER_RED = "#d62728"
 
 
@@ -341,7 +364,8 @@ def plot_fig5_12(d01: dict, d05: dict, t: float = 20.0):
         _layers(ax, x, h, phi, lw=0.9)
         ax.set_xlim(0, p.Lx)
         ax.set_ylim(0, None)
-        ax.set_xlabel("x [m]"); ax.set_ylabel("z [mm]")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("z [mm]")
         ax.set_title(f"A = {p.A:g}, t = {d['t'][k]:g} s", fontsize=8)
         panel_label(ax, "ab"[col])
         c = last_wave_comparison(d, t)
@@ -353,7 +377,8 @@ def plot_fig5_12(d01: dict, d05: dict, t: float = 20.0):
         ax.plot(xi, w.h * MM, "r", lw=1.2, label="inviscid ODE")
         ax.plot(xi, sol.eta * MM, "r", lw=0.8)
         ax.plot([c["x_front"]] * 2, [w.h_plus * MM, w.h_minus * MM], "r", lw=1.2)
-        ax.set_xlabel("x [m]"); ax.set_ylabel("z [mm]")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("z [mm]")
         ax.set_title(f"last wave: u_w {c.get('speed', float('nan')):.3f} m/s (ODE {w.speed:.3f}), "
                      f"wavelength {c['wavelength']:.3f} m (ODE {w.wavelength:.3f})\nODE concentration: {sol.kind}",
                      fontsize=6.5)
@@ -365,10 +390,11 @@ def plot_fig5_12(d01: dict, d05: dict, t: float = 20.0):
 
 
 @register("ch05", "fig5_12_pde_periodic", inputs=sim_inputs("a01", "a05"),
-          caption="PDE runs (3.7), (3.9)-(3.10) at t = 20 s from h0 = 2 mm, phi0 = 0.8 with a 2 Hz inflow perturbation "
-                  "delta = h0/100: thickness h (black) and interface eta (large grains green, small white) for (a) A = 0.1, "
-                  "(b) A = 0.5; (c, d) the last wave against the inviscid travelling wave with the inflow total and "
-                  "small-particle fluxes and the forcing frequency (red). The grid is printed on the figure.")
+          caption="PDE runs (3.7), (3.9)-(3.10) at t = 20 s from h0 = 2 mm, phi0 = 0.8 with a 2 Hz inflow "
+                  "perturbation delta = h0/100: thickness h (black) and interface eta (large grains green, small "
+                  "white) for (a) A = 0.1, (b) A = 0.5; (c, d) the last wave against the inviscid travelling wave "
+                  "with the inflow total and small-particle fluxes and the forcing frequency (red). The grid is "
+                  "printed on the figure.")
 def fig5_12(config=None):
     return plot_fig5_12(load_sim("a01"), load_sim("a05"))
 
@@ -452,7 +478,8 @@ def plot_fig5_14(d08: dict, d04: dict):
         if e:
             txt += f"\nmeasured {e[0][0]:.2f} +- {e[0][1]:.3f} m/s"
         ax.set_title(f"phi0 = {p.phi0:g}, A = {p.A:g}\n{txt}", fontsize=7)
-        ax.set_xlabel("x [m]"); ax.set_ylabel("t [s]")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("t [s]")
         panel_label(ax, "ab"[col])
     fig.suptitle(sim_grid_label(d08), fontsize=7)
     return fig
@@ -494,7 +521,8 @@ def plot_fig5_15(d08: dict, d04: dict):
 
 
 @register("ch05", "fig5_15_pde_random_internal", inputs=sim_inputs("random_phi08", "random_phi04"),
-          caption="Internal space-time plots at x = 3.25 m of the runs of fig. 5.14: thickness h (black), large grains "
-                  "(green) above the interface eta = h phi, small grains (white) below; (a) phi0 = 0.8, (b) phi0 = 0.4.")
+          caption="Internal space-time plots at x = 3.25 m of the runs of fig. 5.14: thickness h (black), large "
+                  "grains (green) above the interface eta = h phi, small grains (white) below; (a) phi0 = 0.8, (b) "
+                  "phi0 = 0.4.")
 def fig5_15(config=None):
     return plot_fig5_15(load_sim("random_phi08"), load_sim("random_phi04"))
