@@ -10,7 +10,8 @@ from thesislib.models import avalanche2d, cone, registry, rollwaves1d
 
 def test_every_model_is_registered_with_its_chapter():
     m = registry.models()
-    assert {k: v.chapter for k, v in m.items()} == {"avalanche2d": "ch03", "cone": "ch04", "rollwaves1d": "ch05"}
+    assert {k: v.chapter for k, v in m.items()} == {"avalanche2d": "ch03", "cone": "ch04", "rollwaves1d": "ch05",
+                                                        "dambreak": "ch02"}
     assert m["avalanche2d"].params is avalanche2d.Avalanche2DParams and m["avalanche2d"].multithreaded
     assert m["cone"].simulate is cone.simulate_from_dict and not m["cone"].multithreaded
     assert callable(m["rollwaves1d"].warm) and callable(m["cone"].warm) and m["avalanche2d"].warm is None
@@ -22,7 +23,7 @@ def test_simulate_and_cli_read_the_registry():
     choices = sub.choices["simulate"]._actions
     model_arg = [a for a in choices if a.dest == "model"][0]
     assert sorted(model_arg.choices) == sorted(registry.models())
-    with pytest.raises(ValueError, match=r"model must be one of \['avalanche2d', 'cone', 'rollwaves1d'\]"):
+    with pytest.raises(ValueError, match=r"model must be one of \['avalanche2d', 'cone', 'dambreak', 'rollwaves1d'\]"):
         simulate.run_params({}, "nope", "r")
 
 
