@@ -277,3 +277,55 @@ assert abs(stated["reproduced"].iloc[2] - 25.0) < 2.5  # 'about 25%': quoted to 
 # quoted: $1.03\,h_{stop} = 2.7546$ mm against 2.754 mm (the factor 1.03 has three
 # significant figures), $\lambda = 2.053$ against 2.05, and a 23.1 % larger
 # $h_{stop}$ against "about 25 %" (the ratio is exactly $0.8/0.65$).
+
+# %% [markdown]
+# ## Verification: the frictionless dam break (Ritter 1892)
+#
+# With $\zeta = 0$, a flat bed, no friction ($\mu = 0$ in $S$) and no viscous
+# term ($\nu = 0$), the balances (2.1.58)–(2.1.59) with $\chi = 1$ are the
+# shallow-water equations. A dam at $x_d$ holding a depth $h_0$ over a dry bed
+# breaks at $t = 0$; with $c_0 = \sqrt{g h_0}$ Ritter's similarity solution is
+#
+# $$h = \frac{\bigl(2c_0 - (x - x_d)/t\bigr)^2}{9g},\qquad
+# \bar u = \tfrac23\Bigl(c_0 + \frac{x - x_d}{t}\Bigr)\qquad (-c_0 t < x - x_d < 2c_0 t),$$
+#
+# $h = h_0$ behind the rarefaction and a dry bed ahead of the front
+# $x_d + 2c_0 t$. The model `thesislib.models.dambreak` (the worked example of
+# `docs/architecture.md`: one physics file and one registration) solves it with
+# the same Kurganov–Tadmor driver as chapters 3–5. The run `ritter` of the
+# configuration is read from `results/ch02/dambreak/ritter.nc` when the workflow
+# has made it, and computed here otherwise (well under a second).
+
+# %%
+from thesislib import results
+from thesislib.analysis import ch02 as an2
+from thesislib.models import dambreak
+from thesislib.simulate import run_params
+
+try:
+    run = an2.load_ritter()
+except results.MissingResultError:
+    run = dambreak.run(dambreak.DamBreakParams.from_dict(run_params(config, "dambreak", "ritter")))
+    print("results/ch02/dambreak/ritter.nc not found: computed here with the active configuration")
+cmp = an2.ritter_comparison(run)
+show(ch02.plot_ritter_dambreak(cmp))
+info = run["info"]
+print(f"{cmp['params']['nx']} cells, {info['nsteps']} steps (binding limits {info['binding']}); "
+      f"volume change {info['final_volume'] - info['initial_volume']:.1e} m^2 of {info['initial_volume']:.4g} m^2")
+pd.DataFrame({"t [s]": cmp["t"], "L1(h) / (h0 L)": cmp["l1_rel"]})
+
+# %%
+assert abs(info["final_volume"] - info["initial_volume"]) <= 1e-14 * info["initial_volume"]  # mass to round-off
+assert info["outflow_volume"] == 0.0
+assert np.all(cmp["l1_rel"] < 1.2e-3 * 400 / cmp["params"]["nx"])  # first order: 1.0e-3 h0 L on 400 cells
+
+# %% [markdown]
+# The $L^1$ error of $h$ is about $10^{-3}\,h_0 L$ on 400 cells and halves with
+# each halving of $\Delta x$ (first order, the rate a limited second-order scheme
+# reaches at the kinks of the rarefaction and at the dry front;
+# `tests/models/test_dambreak.py` measures orders 1.05, 1.02, 1.01 on 100–800
+# cells), and no volume is lost. The wet/dry threshold matters at the front: with
+# the thesis's $h_{dry} = 10^{-5}$ m, $10^{-3} h_0$ here, cells thinner than it
+# carry no momentum, and the error falls ever more slowly (measured:
+# $1.5, 1.1, 0.96\times10^{-3}\,h_0 L$ on 400, 800, 1600 cells), which is why
+# this run sets $h_{dry} = 10^{-8}$ m.

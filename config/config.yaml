@@ -25,6 +25,15 @@ figures:
     viscous_steps: 8         # continuation steps of fig 5.16
     viscous_wavelength_m: 0.3
 
+# Chapter 2 verification of the shared solver (fig. ch02/fig2_ritter_dambreak): the frictionless
+# dam break of thesislib.models.dambreak (any DamBreakParams field), results/ch02/dambreak/<run>.nc.
+# Under a second; h_dry = 1e-8 m: the thesis's 1e-5 m is 1e-3 h0 here and holds the front back.
+ch02:
+  simulations:
+    defaults: {h0: 0.01, L: 1.0, x_dam: 0.5, nx: 400, h_dry: 1.0e-8}
+    runs:
+      ritter: {t_end: 0.5, output_times: [0.1, 0.25, 0.5]}
+
 # Chapter 3 time-dependent simulations (figs 3.14-3.19, section 4.5): one
 # Snakemake job each, results/ch03/avalanche2d/<run>.nc.  Any field of
 # thesislib.models.avalanche2d.Avalanche2DParams may be set; `dt_max: 1.0e-4`

@@ -22,6 +22,12 @@ figures:
     viscous_steps: 4
     viscous_wavelength_m: 0.1
 
+ch02:
+  simulations:
+    defaults: {h0: 0.01, L: 1.0, x_dam: 0.5, nx: 200, h_dry: 1.0e-8}
+    runs:
+      ritter: {t_end: 0.5, output_times: [0.1, 0.25, 0.5]}
+
 ch03:
   simulations:
     # the inflow circle (R = 2.5 cm) needs max(dx, dy) <= R/2, i.e. nx >= 200 and ny >= 24 on 2.5 m x 0.3 m

@@ -1,6 +1,6 @@
 """Measurements on results and the comparison rows of the tables and notebooks.
 
-One module per chapter (:mod:`.ch03`, :mod:`.ch04`, :mod:`.ch05`).  Analysis sits
+One module per chapter (:mod:`.ch02`, :mod:`.ch03`, :mod:`.ch04`, :mod:`.ch05`).  Analysis sits
 between the results and their presentation::
 
     materials, friction, profiles -> channel, rollwaves, numerics -> models

@@ -1,6 +1,8 @@
 """Chapter 2 illustrations (figures 2.a-2.f of FIGURES.md; no thesis numbering).
 
-Every curve is computed by :mod:`thesislib.friction` and :mod:`thesislib.profiles`.
+Every curve is computed by :mod:`thesislib.friction` and :mod:`thesislib.profiles`; the
+verification figure ``fig2_ritter_dambreak`` plots the run ``results/ch02/dambreak/ritter.nc``
+through :mod:`thesislib.analysis.ch02`.
 """
 
 from __future__ import annotations
@@ -9,6 +11,7 @@ import numpy as np
 
 from .. import friction as fr
 from .. import profiles as pr
+from ..analysis import ch02 as an2
 from ..materials import GLASS_FELIX2004, SAND_TAKAGI2011, deg, rad
 from . import register
 from .style import GLASS_COLOUR, MM, SAND_COLOUR, new_figure, panel_label
@@ -146,3 +149,30 @@ def fig2f_segregation_flux(config=None):
     ax.set_ylim(0, None)
     ax.legend(frameon=False)
     return fig
+
+
+# ------------------------------------------------------------------ verification: Ritter's dam break
+def plot_ritter_dambreak(cmp: dict):
+    """h(x) of a dam-break run (:func:`thesislib.analysis.ch02.ritter_comparison`) against Ritter's solution."""
+    p = cmp["params"]
+    fig, ax = new_figure(width=3.6)
+    for k, t in enumerate(cmp["t"]):
+        c = f"C{k}"
+        ax.plot(cmp["x"], cmp["h"][k] * MM, color=c, lw=1.2, label=f"t = {t:g} s, L1 = {cmp['l1_rel'][k]:.1e} h0 L")
+        ax.plot(cmp["x"], cmp["h_exact"][k] * MM, color="k", lw=0.7, ls="--")
+    ax.axvline(p["x_dam"], color="0.6", lw=0.6, ls=":")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("h (mm)")
+    ax.set_xlim(0, p["L"])
+    ax.set_ylim(0, None)
+    ax.set_title(f"KT1D, {p['nx']} cells, h_dry = {p['h_dry']:g} m; dashed: Ritter (1892)", fontsize=7)
+    ax.legend(frameon=False, fontsize=6)
+    return fig
+
+
+@register("ch02", "fig2_ritter_dambreak",
+          "Verification of the shared solver: the frictionless dam break (2.1.58)-(2.1.59) with zeta = 0, mu = 0, "
+          "nu = 0 (run ch02/dambreak/ritter) against Ritter's (1892) solution (dashed), with the L1 error of h.",
+          inputs=an2.inputs)
+def fig2_ritter_dambreak(config=None):
+    return plot_ritter_dambreak(an2.ritter_comparison(an2.load_ritter()))
