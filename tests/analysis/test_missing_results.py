@@ -26,6 +26,7 @@ def empty_root(tmp_path, monkeypatch):
 CFG = [str(ROOT / "config" / "config.yaml"), str(ROOT / "config" / "test.yaml")]
 
 FIGURES = [
+    ("ch02", "fig2_ritter_dambreak", "results/ch02/dambreak/ritter"),
     ("ch03", "fig3_14_qm85_velocity", "results/ch03/avalanche2d/qm85"),
     ("ch03", "fig3_19_qm16_probe", "results/ch03/avalanche2d/qm16"),
     ("ch04", "fig4_7_axisymmetric_q37", "results/ch04/cone/q37"),  # used to run the simulation
