@@ -107,6 +107,15 @@ def kt1d_coulomb() -> dict:
     return {"h": H, "hu": M, "t": np.array([s.t]), "outflow": np.array([s.outflow_volume])}
 
 
+def dambreak_ritter() -> dict:
+    """The dam-break model (added after the refactor, with the model; reference written by
+    ``make_reference.py dambreak_ritter`` when the model was added): 120 cells, three frames."""
+    from thesislib.models import dambreak as db
+
+    res = db.run(db.DamBreakParams(nx=120, t_end=0.3, output_times=(0.1, 0.2, 0.3)))
+    return arrays_of(res, ["t", "h", "hu", "volume", "outflow_volume", "final_h", "final_hu"])
+
+
 CASES = {
     "avalanche2d_channel": avalanche2d_channel,
     "avalanche2d_channel_parallel": avalanche2d_channel_parallel,
@@ -115,4 +124,5 @@ CASES = {
     "rollwaves1d_wavy": rollwaves1d_wavy,
     "kt2d_ritter": kt2d_ritter,
     "kt1d_coulomb": kt1d_coulomb,
+    "dambreak_ritter": dambreak_ritter,
 }
