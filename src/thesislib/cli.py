@@ -10,23 +10,46 @@
 Further subcommands (``simulate``; ``render-notebook`` and ``mathjax``) are added by their
 modules (thesislib.simulate, thesislib.render) through :data:`SUBCOMMANDS`; the models are those
 of :mod:`thesislib.models.registry`.
+
+Errors a user can make (a missing or malformed config file, an unknown run, figure, table,
+option or parameter, a value out of range, an unwritable output) end the command with one
+line ``thesislib: error: <message>`` on stderr and exit status 2, without a traceback and
+before any computation where they can be seen before it; outputs are written to temporaries
+and renamed only when all of them were written (:mod:`thesislib.outputs`).  Set
+``THESISLIB_DEBUG=1`` to get the traceback instead.
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 from pathlib import Path
 from typing import Callable
 
+import yaml
+
+from .config import ConfigError
 from .config import load_config  # noqa: F401  (re-exported: thesislib.cli.load_config)
+from .outputs import OutputError, check_writable, staged
 
 # name -> (module, function adding a subparser); the function registers its own handler
 SUBCOMMANDS: dict[str, str] = {
     "simulate": "thesislib.simulate",
     "render-notebook": "thesislib.render",  # also adds ``mathjax``
 }
+
+
+class UsageError(ValueError):
+    """An unknown figure or table name (the registries raise KeyError)."""
+
+
+def _lookup(get: Callable, chapter: str, name: str):
+    try:
+        return get(chapter, name)
+    except KeyError as exc:
+        raise UsageError(exc.args[0]) from None
 
 
 def _cmd_list(args) -> int:
@@ -46,9 +69,12 @@ def _cmd_figure(args) -> int:
     from . import figures
 
     cfg = load_config(args.config)
-    spec = figures.get(args.chapter, args.name)
+    spec = _lookup(figures.get, args.chapter, args.name)
+    figures.check_options(cfg)
+    check_writable(args.out)
     fig = spec.func(config=cfg)
-    figures.save(fig, args.out)
+    with staged(args.out) as tmp:
+        figures.save(fig, tmp)
     return 0
 
 
@@ -56,9 +82,12 @@ def _cmd_table(args) -> int:
     from . import tables
 
     cfg = load_config(args.config)
-    spec = tables.get(args.chapter, args.name)
+    spec = _lookup(tables.get, args.chapter, args.name)
+    tables.check_formats(args.out)
+    check_writable(args.out)
     df = spec.func(config=cfg)
-    tables.write(df, args.out, spec.caption, f"tab:{args.chapter}:{args.name}")
+    with staged(args.out) as tmp:
+        tables.write(df, tmp, spec.caption, f"tab:{args.chapter}:{args.name}")
     return 0
 
 
@@ -89,6 +118,7 @@ def _cmd_warm(args) -> int:
             mod.warm()
     registry.warm_all()  # every registered model's warm()
     if args.stamp:
+        check_writable(args.stamp, "stamp file")
         Path(args.stamp).parent.mkdir(parents=True, exist_ok=True)
         Path(args.stamp).write_text("numba caches warmed\n")
     return 0
@@ -120,21 +150,36 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--stamp", default=None, help="file to touch when done")
     s.set_defaults(handler=_cmd_warm)
 
-    for name, module in SUBCOMMANDS.items():
+    for module in SUBCOMMANDS.values():
         try:
             mod = importlib.import_module(module)
         except ModuleNotFoundError as exc:
             if exc.name == module:
                 continue
             raise
-        add: Callable = getattr(mod, "add_subparser")
+        add: Callable = mod.add_subparser
         add(sub)
     return p
 
 
+# the errors a user can make: reported in one line, exit status 2 (ConfigError, OutputError and
+# UsageError are ValueErrors; MissingResultError is a FileNotFoundError)
+USER_ERRORS = (ConfigError, OutputError, UsageError, ValueError, FileNotFoundError, IsADirectoryError,
+               PermissionError, yaml.YAMLError)
+
+
 def main(argv: list[str] | None = None) -> int:
+    """Run one command; a user's error prints ``thesislib: error: <message>`` on stderr and returns 2
+    (the traceback is kept with ``THESISLIB_DEBUG=1``)."""
     args = build_parser().parse_args(argv)
-    return int(args.handler(args) or 0)
+    try:
+        return int(args.handler(args) or 0)
+    except USER_ERRORS as exc:
+        if os.environ.get("THESISLIB_DEBUG", "") not in ("", "0"):
+            raise
+        msg = " ".join(str(exc).split()) or type(exc).__name__  # one line
+        print(f"thesislib: error: {msg}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":

@@ -2,11 +2,52 @@
 
 ``thesislib.paths`` (the active configuration), ``thesislib.simulate`` and
 ``thesislib.cli`` read configurations through :func:`load_config`.
+
+Numbers are read as YAML 1.2 reads them: ``1e-4`` is the float 1e-4 (PyYAML's YAML 1.1
+rules would read it as the string ``"1e-4"``).  Every error in a config file (a missing
+file, malformed YAML, a file or a section of the wrong shape) is a :class:`ConfigError`,
+one line naming the file and what is wrong.
 """
 
 from __future__ import annotations
 
+import re
+
 import yaml
+
+
+class ConfigError(ValueError):
+    """A config file that cannot be used: one line naming the file, the key and what is wrong."""
+
+
+class Loader(yaml.SafeLoader):
+    """PyYAML's SafeLoader with the YAML 1.2 floats: ``1e-4``, ``2E5``, ``-3e+2`` are floats."""
+
+
+# YAML 1.2 core schema floats (an exponent without a dot is allowed); YAML 1.1 needs the dot
+Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(
+        r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
+        |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
+        |[-+]?\.[0-9_]+(?:[eE][-+]?[0-9]+)?
+        |[-+]?\.(?:inf|Inf|INF)
+        |\.(?:nan|NaN|NAN))$""",
+        re.X,
+    ),
+    list("-+0123456789."),
+)
+
+
+def loads(text: str, source: str = "<string>"):
+    """Parse YAML text with :class:`Loader`; malformed YAML is a :class:`ConfigError` naming ``source``."""
+    try:
+        return yaml.load(text, Loader=Loader)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise ConfigError(f"config file {source}: malformed YAML{where}: {problem}") from None
 
 
 def merge(a: dict, b: dict) -> dict:
@@ -17,10 +58,66 @@ def merge(a: dict, b: dict) -> dict:
     return out
 
 
+def check_shape(cfg, source: str = "the config") -> dict:
+    """Refuse a config of the wrong shape: the file must be a mapping, ``figures:`` a mapping of
+    chapters to mappings of options, every chapter section (``chNN:``) a mapping and its
+    ``simulations:`` a mapping whose ``runs:`` maps run names to mappings of parameters."""
+    if cfg is None:
+        return {}
+    if not isinstance(cfg, dict):
+        raise ConfigError(f"{source} must be a mapping of sections (figures:, ch03:, ...), "
+                          f"got a {type(cfg).__name__}")
+    figs = cfg.get("figures")
+    if figs is not None:
+        if not isinstance(figs, dict):
+            raise ConfigError(f"{source}: figures: must be a mapping of chapters (ch02:, ...), "
+                              f"got a {type(figs).__name__}")
+        for ch, opts in figs.items():
+            if opts is not None and not isinstance(opts, dict):
+                raise ConfigError(f"{source}: figures: {ch}: must be a mapping of options, got a {type(opts).__name__}")
+    for key, sec in cfg.items():
+        if not (isinstance(key, str) and re.fullmatch(r"ch\d\d", key)) or sec is None:
+            continue
+        if not isinstance(sec, dict):
+            raise ConfigError(f"{source}: {key}: must be a mapping (simulations: ...), got a {type(sec).__name__}")
+        sims = sec.get("simulations")
+        if sims is None:
+            continue
+        if not isinstance(sims, dict):
+            raise ConfigError(f"{source}: {key}: simulations: must be a mapping with defaults: and runs:, "
+                              f"got a {type(sims).__name__}")
+        defaults = sims.get("defaults")
+        if defaults is not None and not isinstance(defaults, dict):
+            raise ConfigError(f"{source}: {key}: simulations: defaults: must be a mapping of parameters, "
+                              f"got a {type(defaults).__name__}")
+        runs = sims.get("runs")
+        if runs is None:
+            continue
+        if not isinstance(runs, dict):
+            raise ConfigError(f"{source}: {key}: simulations: runs: must be a mapping of run names, "
+                              f"got a {type(runs).__name__}")
+        for run, d in runs.items():
+            if d is not None and not isinstance(d, dict):
+                raise ConfigError(f"{source}: {key}: simulations: runs: {run}: must be a mapping of parameters, "
+                                  f"got a {type(d).__name__}")
+    return cfg
+
+
 def load_config(paths: list[str] | None) -> dict:
-    """Merge YAML config files in order (later files override, recursively)."""
+    """Merge YAML config files in order (later files override, recursively).
+
+    Raises :class:`ConfigError` for a missing or unreadable file, malformed YAML or a file of
+    the wrong shape (:func:`check_shape`)."""
     cfg: dict = {}
     for p in paths or []:
-        with open(p) as fh:
-            cfg = merge(cfg, yaml.safe_load(fh) or {})
+        try:
+            with open(p) as fh:
+                text = fh.read()
+        except FileNotFoundError:
+            raise ConfigError(f"config file {p} does not exist") from None
+        except IsADirectoryError:
+            raise ConfigError(f"config file {p} is a directory, not a YAML file") from None
+        except (OSError, UnicodeDecodeError) as exc:
+            raise ConfigError(f"config file {p} cannot be read: {exc}") from None
+        cfg = merge(cfg, check_shape(loads(text, str(p)), f"config file {p}"))
     return cfg

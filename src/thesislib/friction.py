@@ -173,8 +173,15 @@ def _mu_start_array(h, p, out):
 
 # ---------------------------------------------------------------------------
 # validation helpers
+def _as_float(name: str, x) -> np.ndarray:
+    try:
+        return np.asarray(x, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number or an array of real numbers, got {x!r}") from None
+
+
 def _as_nonneg(name: str, x, unit: str) -> np.ndarray:
-    a = np.asarray(x, dtype=np.float64)
+    a = _as_float(name, x)
     if not np.all(np.isfinite(a)):
         raise ValueError(f"{name} must be finite, got non-finite values")
     if np.any(a < 0):
@@ -190,14 +197,15 @@ def _need_static(material: Material, what: str) -> None:
 
 
 def _slope(material: Material, zeta) -> np.ndarray:
-    return np.asarray(material.zeta if zeta is None else zeta, dtype=np.float64)
+    return _as_float("slope angle zeta", material.zeta if zeta is None else zeta)
 
 
 def check_slope(material: Material, zeta=None, what: str = "the model") -> None:
     """Raise ValueError unless zeta1 < zeta < zeta2 (where steady uniform flow exists)."""
     z = _slope(material, zeta)
-    if np.any(z <= material.zeta1) or np.any(z >= material.zeta2):
-        bad = z[(z <= material.zeta1) | (z >= material.zeta2)]
+    outside = ~((z > material.zeta1) & (z < material.zeta2))  # NaN is outside
+    if np.any(outside):
+        bad = z[outside]
         raise ValueError(
             f"slope angle zeta = {rad(float(np.ravel(bad)[0])):.4g} deg is outside the range where {what} holds: "
             f"zeta must lie in (zeta1, zeta2) = ({rad(material.zeta1):.4g}, {rad(material.zeta2):.4g}) deg "
@@ -216,7 +224,10 @@ def froude(material: Material, h, u):
     h = _as_nonneg("thickness h", h, "m ")
     if np.any(h == 0):
         raise ValueError("thickness h must be > 0 to define the Froude number (valid range (0, inf) m)")
-    return _ret(np.abs(np.asarray(u, dtype=np.float64)) / np.sqrt(material.g * h * math.cos(material.zeta)))
+    u = _as_float("velocity u", u)
+    if not np.all(np.isfinite(u)):
+        raise ValueError("velocity u must be finite (valid range (-inf, inf) m/s), got non-finite values")
+    return _ret(np.abs(u) / np.sqrt(material.g * h * math.cos(material.zeta)))
 
 
 def _broadcast(h, Fr):
@@ -313,9 +324,22 @@ def check_hysteresis(material: Material) -> None:
         )
 
 
+def _check_dynamic_thickness(material: Material, h: np.ndarray) -> None:
+    """ValueError unless h >= h* (steady uniform flow on the flow rule exists only there)."""
+    hs = h_star(material)
+    if np.any(h < hs * (1 - 1e-12)):
+        raise ValueError(
+            f"thickness h = {float(np.min(h)) * 1e3:.4g} mm is below h* = {hs * 1e3:.4g} mm: steady uniform "
+            f"flow needs h >= h* (valid range [h*, inf))"
+        )
+
+
 def froude_flow_rule(material: Material, h):
-    """Steady uniform Froude number Fr = beta h/h_stop - Gamma (2.1.65 / 2.9)."""
+    """Steady uniform Froude number Fr = beta h/h_stop - Gamma (2.1.65 / 2.9).
+
+    Valid in the dynamic regime, h >= h* (where Fr >= beta* > 0); thinner layers raise ValueError."""
     h = _as_nonneg("thickness h", h, "m ")
+    _check_dynamic_thickness(material, h)
     return _ret(np.asarray(froude_flow_rule_k(h, material.beta, float(h_stop(material)), material.Gamma)))
 
 
@@ -331,12 +355,7 @@ def u_steady(material: Material, h):
     Valid in the dynamic regime, h >= h*; thinner layers raise ValueError.
     """
     h = _as_nonneg("thickness h", h, "m ")
-    hs = h_star(material)
-    if np.any(h < hs * (1 - 1e-12)):
-        raise ValueError(
-            f"thickness h = {float(np.min(h)) * 1e3:.4g} mm is below h* = {hs * 1e3:.4g} mm: steady uniform "
-            f"flow needs h >= h* (valid range [h*, inf))"
-        )
+    _check_dynamic_thickness(material, h)
     hb = np.array(h, dtype=np.float64, order="C")
     out = np.empty(hb.size)
     _u_steady_array(
@@ -371,8 +390,8 @@ def mu_of_I(I, mu1: float, mu2: float, I0: float):
 
 def I_zeta(zeta, mu1: float, mu2: float, I0: float):
     """Inertial number of steady uniform flow, I = I0 (tan zeta - mu1)/(mu2 - tan zeta) (2.1.33)."""
-    t = np.tan(np.asarray(zeta, dtype=np.float64))
-    if np.any(t <= mu1) or np.any(t >= mu2):
+    t = np.tan(_as_float("slope angle zeta", zeta))
+    if np.any(~((t > mu1) & (t < mu2))):  # NaN is outside
         raise ValueError(
             f"zeta must satisfy mu1 < tan zeta < mu2, i.e. lie in ({math.degrees(math.atan(mu1)):.4g}, "
             f"{math.degrees(math.atan(mu2)):.4g}) deg"

@@ -25,29 +25,50 @@ import numpy as np
 from scipy import integrate, optimize
 
 
+def _as_float_array(name: str, x) -> np.ndarray:
+    try:
+        return np.asarray(x, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number or an array of real numbers, got {x!r}") from None
+
+
 def _zhat(z) -> np.ndarray:
-    z = np.asarray(z, dtype=np.float64)
+    z = _as_float_array("scaled height zhat = z/h", z)
     if np.any(~np.isfinite(z)) or np.any(z < 0) or np.any(z > 1):
         raise ValueError("scaled height zhat = z/h must lie in [0, 1]")
     return z
 
 
+LAMBDA_MAX = 700.0  # exp(lambda) overflows a float64 above ~709.78
+
+
+def _number(name: str, v) -> float:
+    """``v`` as a float; ValueError naming ``name`` for a value that is not a real number."""
+    if isinstance(v, (bool, np.bool_, str, bytes)) or not np.isscalar(v) and np.ndim(v) != 0:
+        raise ValueError(f"{name} must be a real number, got {v!r}")
+    try:
+        return float(v)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number, got {v!r}") from None
+
+
 def _check_A(A: float) -> float:
-    A = float(A)
+    A = _number("shear parameter A", A)
     if not (0.0 <= A <= 1.0):
         raise ValueError(f"shear parameter A must lie in [0, 1], got {A!r}")
     return A
 
 
 def _check_lambda(lam: float) -> float:
-    lam = float(lam)
-    if not (np.isfinite(lam) and lam > 0):
-        raise ValueError(f"exponential-profile parameter lambda must be > 0, got {lam!r}")
+    lam = _number("exponential-profile parameter lambda", lam)
+    if not (np.isfinite(lam) and 0 < lam <= LAMBDA_MAX):
+        raise ValueError(f"exponential-profile parameter lambda must be > 0 and <= {LAMBDA_MAX:g} "
+                         f"(valid range (0, {LAMBDA_MAX:g}]), got {lam!r}")
     return lam
 
 
 def _check_phi(phi) -> np.ndarray:
-    phi = np.asarray(phi, dtype=np.float64)
+    phi = _as_float_array("concentration phi", phi)
     if np.any(~np.isfinite(phi)) or np.any(phi < 0) or np.any(phi > 1):
         raise ValueError("concentration phi must lie in [0, 1]")
     return phi
@@ -85,11 +106,14 @@ def exponential_surface_ratio(lam: float) -> float:
 
 def exponential_lambda(surface_ratio: float) -> float:
     """Invert (A 3): the lambda whose surface/depth-averaged ratio is ``surface_ratio`` (> 1)."""
-    r = float(surface_ratio)
-    if not (np.isfinite(r) and r > 1.0):
-        raise ValueError(f"surface/depth-averaged velocity ratio must be > 1, got {r!r}")
+    r = _number("surface/depth-averaged velocity ratio", surface_ratio)
+    r_max = exponential_surface_ratio(LAMBDA_MAX)
+    if not (np.isfinite(r) and 1.0 < r <= r_max):
+        raise ValueError(f"surface/depth-averaged velocity ratio must be > 1 and <= {r_max:.6g} "
+                         f"(valid range (1, {r_max:.6g}], lambda in (0, {LAMBDA_MAX:g}]), got {r!r}")
     # lambda e^lambda/(e^lambda-1) is increasing from 1 (lambda -> 0) and ~ lambda for large lambda
-    return optimize.brentq(lambda lam: exponential_surface_ratio(lam) - r, 1e-12, r + 10.0, xtol=1e-14, rtol=1e-14)
+    return optimize.brentq(lambda lam: exponential_surface_ratio(lam) - r, 1e-12, min(r + 10.0, LAMBDA_MAX),
+                           xtol=1e-14, rtol=1e-14)
 
 
 def exponential_shape_factor(lam: float) -> float:

@@ -26,7 +26,8 @@ The result is a NetCDF file (:mod:`thesislib.results`), by convention
 
 from __future__ import annotations
 
-from .config import load_config
+from .config import ConfigError, load_config
+from .outputs import check_writable
 from .models import registry
 
 
@@ -35,24 +36,50 @@ def chapter_of(model: str) -> str:
     return registry.get(model).chapter
 
 
+SIMULATION_KEYS = ("defaults", "runs")  # the keys of ``<chapter>: simulations:``
+
+
+def _section(config: dict, model: str) -> dict:
+    """``<chapter>: simulations:`` of ``config`` for ``model``, its keys checked (ConfigError naming the valid ones)."""
+    chapter = chapter_of(model)
+    sec = ((config or {}).get(chapter) or {}).get("simulations") or {}
+    if not isinstance(sec, dict):
+        raise ConfigError(f"{chapter}: simulations: must be a mapping with keys {list(SIMULATION_KEYS)}, "
+                          f"got a {type(sec).__name__}")
+    bad = sorted(set(sec) - set(SIMULATION_KEYS), key=str)
+    if bad:
+        raise ConfigError(f"unknown key(s) {bad} under {chapter}: simulations: in the config; "
+                          f"valid: {list(SIMULATION_KEYS)}")
+    for key in SIMULATION_KEYS:
+        if sec.get(key) is not None and not isinstance(sec[key], dict):
+            raise ConfigError(f"{chapter}: simulations: {key}: must be a mapping, got a {type(sec[key]).__name__}")
+    return sec
+
+
 def run_names(config: dict, model: str) -> list[str]:
     """The runs defined under ``<chapter>: simulations: runs:`` of ``config`` for ``model``."""
-    sec = (config or {}).get(chapter_of(model), {}).get("simulations", {}) or {}
-    return list(sec.get("runs", {}) or {})
+    return list(_section(config, model).get("runs") or {})
 
 
 def run_params(config: dict, model: str, run: str) -> dict:
-    """Merged parameter dict of one run (defaults overridden by the run's entry)."""
+    """Merged parameter dict of one run (defaults overridden by the run's entry).
+
+    Raises :class:`~thesislib.config.ConfigError` (a ValueError) for an unknown key under
+    ``<chapter>: simulations:`` (valid: ``defaults``, ``runs``) and for an undefined run."""
     chapter = chapter_of(model)
-    sec = (config or {}).get(chapter, {}).get("simulations", {}) or {}
-    runs = sec.get("runs", {}) or {}
+    sec = _section(config, model)
+    runs = sec.get("runs") or {}
     if run not in runs:
-        raise ValueError(
+        raise ConfigError(
             f"run {run!r} is not defined under {chapter}: simulations: runs: in the config "
             f"(defined: {sorted(runs)})"
         )
-    d = dict(sec.get("defaults", {}) or {})
-    d.update(runs[run] or {})
+    entry = runs[run] or {}
+    if not isinstance(entry, dict):
+        raise ConfigError(f"{chapter}: simulations: runs: {run}: must be a mapping of parameters, "
+                          f"got a {type(entry).__name__}")
+    d = dict(sec.get("defaults") or {})
+    d.update(entry)
     d.setdefault("name", run)
     return d
 
@@ -60,8 +87,18 @@ def run_params(config: dict, model: str, run: str) -> dict:
 def _cmd_simulate(args) -> int:
     from pathlib import Path
 
+    if args.restart and not args.checkpoint:
+        raise ConfigError("--restart needs --checkpoint FILE (the checkpoint to continue from)")
+    if args.threads < 0:
+        raise ConfigError(f"--threads must be an integer >= 0 (0: numba's default), got {args.threads}")
+    if not args.checkpoint_every > 0:
+        raise ConfigError(f"--checkpoint-every must be > 0 s, got {args.checkpoint_every}")
     cfg = load_config(args.config)
     d = run_params(cfg, args.model, args.run)
+    registry.get(args.model).params.from_dict(d).validate()  # every parameter, before any computation
+    check_writable(args.out, "result file")
+    if args.checkpoint:
+        check_writable(args.checkpoint, "checkpoint file")
     if args.threads:
         import numba
 

@@ -93,16 +93,27 @@ def to_latex(df: pd.DataFrame, caption: str, label: str) -> str:
     return "\n".join(lines)
 
 
+TABLE_FORMATS = (".csv", ".tex")
+
+
+def check_formats(paths) -> None:
+    """ValueError naming the first path whose suffix is not a table format (:data:`TABLE_FORMATS`)."""
+    for p in [paths] if isinstance(paths, (str, Path)) else paths:
+        if Path(p).suffix not in TABLE_FORMATS:
+            raise ValueError(f"unknown table format {Path(p).suffix!r} of {str(p)!r}; valid: {list(TABLE_FORMATS)}")
+
+
 def write(df: pd.DataFrame, paths, caption: str, label: str) -> None:
+    """Write ``df`` to each path, CSV or LaTeX from the suffix (checked first: nothing is written
+    when one suffix is unknown)."""
+    check_formats(paths)
     for p in [paths] if isinstance(paths, (str, Path)) else paths:
         p = Path(p)
         p.parent.mkdir(parents=True, exist_ok=True)
         if p.suffix == ".csv":
             df.to_csv(p, index=False, float_format="%.6g", lineterminator="\n")
-        elif p.suffix == ".tex":
-            p.write_text(to_latex(df, caption, label))
         else:
-            raise ValueError(f"unknown table format {p.suffix!r} (use .csv or .tex)")
+            p.write_text(to_latex(df, caption, label))
 
 
 # ------------------------------------------------------------ parameter tables

@@ -446,7 +446,7 @@ def test_value_errors(kw, match):
         av.run(_small(**kw), progress=False)
 
 
-def test_simulate_cli(tmp_path):
+def test_simulate_cli(tmp_path, capsys):
     """``thesislib simulate avalanche2d --config ... --run NAME --out F`` writes a
     self-describing result file with the run's parameters."""
     from thesislib import cli
@@ -463,8 +463,9 @@ def test_simulate_cli(tmp_path):
     assert d["h"].shape == (2, 30, 20) and list(d["t"]) == [0.25, 0.5]
     assert d["info"]["params"]["schedule"] == [[0.0, 0.085]] and d["info"]["params"]["name"] == "tiny"
     assert abs(d["volume"][-1] - 0.085 * 0.5 / 1500.0) < 1e-15
-    with pytest.raises(ValueError, match="not defined"):
-        cli.main(["simulate", "avalanche2d", "--config", str(cfg), "--run", "nope", "--out", str(out)])
+    # a user's error: one line on stderr, exit status 2 (thesislib.cli.main)
+    assert cli.main(["simulate", "avalanche2d", "--config", str(cfg), "--run", "nope", "--out", str(out)]) == 2
+    assert "not defined" in capsys.readouterr().err
 
 
 # ---------------------------------------------------------------------------

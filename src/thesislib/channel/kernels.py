@@ -65,11 +65,20 @@ def _pack(material: Material) -> np.ndarray:
     return P
 
 
-def _check_flux(QM) -> float:
+def _check_flux(QM, name: str = "mass flux QM") -> float:
+    if isinstance(QM, (bool, np.bool_)) or not isinstance(QM, (int, float, np.integer, np.floating)):
+        raise ValueError(f"{name} must be a number > 0 kg/s (valid range (0, inf) kg/s), got {QM!r}")
     q = float(QM)
     if not (math.isfinite(q) and q > 0):
-        raise ValueError(f"mass flux QM must be > 0 kg/s (valid range (0, inf) kg/s), got {QM!r}")
+        raise ValueError(f"{name} must be > 0 kg/s (valid range (0, inf) kg/s), got {QM!r}")
     return q
+
+
+def _check_points(n, name: str = "n (the number of points)") -> int:
+    """``n`` as an int; ValueError unless it is an integer >= 2."""
+    if isinstance(n, (bool, np.bool_)) or not isinstance(n, (int, np.integer)) or n < 2:
+        raise ValueError(f"{name} must be an integer >= 2, got {n!r}")
+    return int(n)
 
 
 # ---------------------------------------------------------------------------

@@ -10,7 +10,7 @@ import numpy as np
 from .. import friction as fr
 from .. import profiles
 from ..materials import Material
-from .kernels import _GL64_W, _GL64_X, _GL_W, _GL_X
+from .kernels import _GL64_W, _GL64_X, _GL_W, _GL_X, _check_points
 
 
 @dataclass(frozen=True)
@@ -53,7 +53,7 @@ def minimal_levee(material: Material, H: float, n: int = 200) -> LeveeProfile:
     tz = material.tan_zeta
     S = math.sqrt(H)
     # s-variable sigma with h = H - sigma^2; cumulative distance by Gauss-Legendre per interval
-    sig = np.linspace(0.0, S, max(int(n), 2))
+    sig = np.linspace(0.0, S, _check_points(n))
     dist = np.zeros_like(sig)
     for k in range(1, sig.size):
         nodes = sig[k - 1] + 0.5 * (sig[k] - sig[k - 1]) * (_GL_X + 1.0)

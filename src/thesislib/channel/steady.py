@@ -23,6 +23,7 @@ from .kernels import (
     _brent,
     _check_flux,
     _check_material,
+    _check_points,
     _coef,
     _ell_of_Q,
     _p2_dyn,
@@ -253,7 +254,7 @@ def steady_channel(material: Material, QM: float, n: int = 401) -> ChannelSoluti
     """
     _check_material(material, need_kappa_one=True)
     q = _check_flux(QM)
-    n = max(int(n), 2)
+    n = _check_points(n)
     P, PX, Hmin, Hmax = _pack_ext(material)
     Qmin = _Q_int(Hmax, P)
     nh = max(n // 2, 2)
@@ -346,14 +347,14 @@ def dynamic_branch(material: Material, Q_max: float, n: int = 200) -> dict:
     Points are spaced so that Q_M is close to uniform (log gap mapped from a
     uniform flux grid through the monotonic, nearly linear Q(ell))."""
     _check_material(material, need_kappa_one=True)
-    Q_max = _check_flux(Q_max)
+    Q_max = _check_flux(Q_max, "Q_max")
     P, PX, Hmin, Hmax = _pack_ext(material)
     Qmin = _Q_int(Hmax, P)
     if Q_max <= Qmin:
         raise ValueError(f"Q_max = {Q_max:.6g} kg/s must exceed Q_min = {Qmin:.6g} kg/s (valid range (Q_min, inf))")
+    m = _check_points(n)
     ell_end = float(_ell_of_Q(Q_max, PX, LOG_GAP_MIN))
     # a coarse ell grid, then interpolate ell(Q) on a uniform Q grid (Q(ell) is smooth and monotonic)
-    m = max(int(n), 2)
     s = np.linspace(0.0, 1.0, m)
     ells = ell_end * s  # uniform in ell as a start
     out = np.empty((m, 8))
@@ -385,9 +386,13 @@ def intermediate_branch(material: Material, n: int = 200, Q_low: float | None = 
     if not math.isfinite(P[I_HSTART]):
         _no_hstart(material, "the intermediate branch")
     Qmin = _Q_int(Hmax, P)
-    Q_low = Qmin * 1e-3 if Q_low is None else _check_flux(Q_low)
+    n = _check_points(n)
+    Q_low = Qmin * 1e-3 if Q_low is None else _check_flux(Q_low, "Q_low")
+    if not Q_low < Qmin:
+        raise ValueError(f"Q_low = {Q_low:.6g} kg/s must lie below Q_min, the top of the intermediate branch: "
+                         f"valid range (0, {Qmin:.6g}) kg/s")
     H_low = _brent(M_QINT, Hmax, P[I_HSTART] * (1 - 1e-13), P, Q_low, 1e-18, 4e-16, 300)
-    Hs = np.linspace(Hmax, H_low, max(int(n), 2))
+    Hs = np.linspace(Hmax, H_low, n)
     Q = np.empty_like(Hs)
     W = np.empty_like(Hs)
     uc = np.empty_like(Hs)

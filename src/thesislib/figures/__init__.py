@@ -8,6 +8,10 @@ figure.  Figures that plot simulation results name their input files through
 ``inputs`` (a callable of the config returning paths), so that Snakemake
 tracks them.
 
+The options of ``figures: <chapter>:`` in the config are those of :data:`FIGURE_OPTIONS`;
+:func:`check_options` refuses any other (a typo would otherwise be ignored in silence) and
+values of the wrong type, naming the option and the valid ones.
+
 Saving goes through :func:`save`, which writes PDF/PNG/SVG without
 timestamps, so that a rerun reproduces the files byte for byte.
 """
@@ -15,6 +19,7 @@ timestamps, so that a rerun reproduces the files byte for byte.
 from __future__ import annotations
 
 import importlib
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
@@ -22,6 +27,48 @@ from typing import Callable
 import matplotlib.pyplot as plt
 
 CHAPTER_MODULES = ("ch02", "ch03", "ch03_sim", "ch04", "ch05")
+
+# ``figures: <chapter>:`` options of the config, as the figure functions read them: integer
+# counts (points per curve, members, samples) and numbers (or lists of numbers)
+_COUNTS = ("n_points", "n_branch", "n_profile", "nz", "family_members", "fig5_8_members", "profile_points",
+           "phase_nf", "phase_nA", "viscous_steps")
+FIGURE_OPTIONS: dict[str, tuple[str, ...]] = {
+    "ch02": ("n_points",),
+    "ch03": ("n_branch", "n_profile", "nz", "Q_max_sand", "Q_max_glass"),
+    "ch05": ("max_wavelength_m", "family_members", "fig5_6_trough_fractions", "fig5_8_members", "fig5_8_phi0",
+             "fig5_9_Q2_ratios", "profile_points", "n_points", "phase_nf", "phase_nA", "phase_fmax_hz",
+             "viscous_steps", "viscous_wavelength_m"),
+}
+
+
+def _is_number(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def check_options(config) -> None:
+    """Refuse unknown chapters or options under ``figures:`` of ``config`` and values of the wrong
+    type: ValueError naming the option and the valid ones (:data:`FIGURE_OPTIONS`)."""
+    figs = (config or {}).get("figures") or {}
+    if not isinstance(figs, dict):
+        raise ValueError(f"figures: must be a mapping of chapters {sorted(FIGURE_OPTIONS)}, got {figs!r}")
+    for chapter, opts in figs.items():
+        if chapter not in FIGURE_OPTIONS:
+            raise ValueError(f"unknown chapter {chapter!r} under figures: in the config; "
+                             f"valid: {sorted(FIGURE_OPTIONS)}")
+        opts = opts or {}
+        if not isinstance(opts, dict):
+            raise ValueError(f"figures: {chapter}: must be a mapping of options, got {opts!r}")
+        valid = FIGURE_OPTIONS[chapter]
+        bad = sorted(set(opts) - set(valid), key=str)
+        if bad:
+            raise ValueError(f"unknown figure option(s) {bad} under figures: {chapter}:; valid: {sorted(valid)}")
+        for k, v in opts.items():
+            if k in _COUNTS:
+                if not (isinstance(v, int) and not isinstance(v, bool) and v >= 1):
+                    raise ValueError(f"figures: {chapter}: {k} must be an integer >= 1, got {v!r}")
+            elif not (_is_number(v) or (isinstance(v, list) and v and all(_is_number(a) for a in v))):
+                raise ValueError(f"figures: {chapter}: {k} must be a finite number or a list of finite numbers, "
+                                 f"got {v!r}")
 
 
 @dataclass(frozen=True)

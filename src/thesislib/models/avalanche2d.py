@@ -156,9 +156,9 @@ class Avalanche2DParams(ModelParams):
             px, py = xy
             if not (0 <= px <= self.Lx and abs(py) <= 0.5 * self.Ly):
                 raise ValueError(f"probe {xy!r} lies outside the domain")
-        # the viscous model holds only where nu > 0, i.e. zeta1 < zeta < zeta2
-        if self.viscous:
-            fr.nu(self.material)  # raises ValueError naming zeta and its valid range
+        # the friction law (steady uniform flow, and nu > 0 for the viscous model) holds only for
+        # zeta1 < zeta < zeta2, viscous or not: ValueError naming zeta and its valid range
+        fr.check_slope(self.material, what="avalanche2d (the basal friction law and nu)")
         if self.material.zeta3 is None:
             raise ValueError(f"material {self.material.name!r} has no static friction law (zeta3); "
                              "avalanche2d needs it")

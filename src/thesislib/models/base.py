@@ -10,6 +10,10 @@ Every model's parameter dataclass (``Avalanche2DParams``, ``ConeParams``,
   unknown key at any level (top level or inside the material dict) is refused with one line
   naming it and listing the valid keys, a renamed key (:data:`RENAMED`) with the key that
   replaces it;
+* :meth:`ModelParams.check_types` - every field of the type its annotation names (run on
+  construction): a bool a bool (``viscous: no_thanks`` is refused), a number a number (not a
+  string such as ``"1e-4"``, not a bool), an integer an integer, a string a string, the
+  sequences sequences of numbers, each error naming the parameter;
 * :meth:`ModelParams.check_common` - the numerical options (``cfl``, ``theta``, ``h_dry``,
   ``dt_max`` through :func:`thesislib.numerics.options.check_options`), ``t_end``,
   ``output_times`` and ``output_dtype``, validated in one place;
@@ -21,7 +25,10 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import numbers
 from typing import ClassVar
+
+import numpy as np
 
 from ..materials import PRESETS, Material, deg
 from ..numerics.options import check_options
@@ -60,6 +67,13 @@ def parse_material(mat) -> Material:
         return PRESETS[mat]
     if isinstance(mat, dict):
         _refuse_unknown("material", mat, MATERIAL_FIELDS)
+        for k, v in mat.items():
+            if k in ("name", "source"):
+                if not isinstance(v, str):
+                    raise ValueError(f"material {k} must be a string, got {v!r}")
+            elif not (v is None or (_is_real(v) and math.isfinite(v))):
+                raise ValueError(f"material parameter {k} must be a finite number"
+                                 f"{' of degrees' if k in MATERIAL_ANGLES else ''}, got {v!r}")
         md = dict(mat)
         for k in MATERIAL_ANGLES:
             if md.get(k) is not None:
@@ -69,10 +83,37 @@ def parse_material(mat) -> Material:
                      f"got {type(mat).__name__}")
 
 
-def _as_tuple(v):
+def _is_real(v) -> bool:
+    return isinstance(v, numbers.Real) and not isinstance(v, (bool, np.bool_))
+
+
+def _is_int(v) -> bool:
+    return isinstance(v, numbers.Integral) and not isinstance(v, (bool, np.bool_))
+
+
+def _as_tuple(v, name: str = "the parameter"):
+    """A config sequence (of numbers or of sequences of numbers) as a tuple; ValueError naming ``name``."""
     if v is None:
         return None
+    if not isinstance(v, (list, tuple)):
+        raise ValueError(f"{name} must be a list, got {v!r}")
+    for a in v:
+        ok = all(_is_real(b) for b in a) if isinstance(a, (list, tuple)) else _is_real(a)
+        if not ok:
+            raise ValueError(f"{name} must be a list of numbers (or of lists of numbers), got {v!r}")
     return tuple(tuple(a) if isinstance(a, (list, tuple)) else float(a) for a in v)
+
+
+# annotation (as written in the dataclasses) -> (test, what the value must be)
+_TYPES = {
+    "float": (_is_real, "a number"),
+    "float | None": (lambda v: v is None or _is_real(v), "a number or null"),
+    "int": (_is_int, "an integer"),
+    "bool": (lambda v: isinstance(v, (bool, np.bool_)), "true or false"),
+    "str": (lambda v: isinstance(v, str), "a string"),
+    "tuple": (lambda v: isinstance(v, tuple), "a list"),
+    "Material": (lambda v: isinstance(v, Material), "a material preset name or a dict of Material fields"),
+}
 
 
 def _jsonable(v):
@@ -118,12 +159,15 @@ class ModelParams:
         if "material" in fields:
             mat = parse_material(d.pop("material", fields["material"].default))
             if "zeta_deg" in d and "zeta_deg" not in fields:
-                mat = mat.at_slope(float(d.pop("zeta_deg")))
+                z = d.pop("zeta_deg")
+                if not (_is_real(z) and math.isfinite(z)):
+                    raise ValueError(f"zeta_deg (the slope) must be a finite number of degrees, got {z!r}")
+                mat = mat.at_slope(float(z))
             extra["material"] = mat
         cls._convert(d)
         for k in cls.TUPLE_FIELDS:
             if k in d:
-                d[k] = _as_tuple(d[k])
+                d[k] = _as_tuple(d[k], k)
         return cls(**extra, **d)
 
     def to_json(self) -> dict:
@@ -131,6 +175,18 @@ class ModelParams:
         return {f.name: _jsonable(getattr(self, f.name)) for f in dataclasses.fields(self)}
 
     # ------------------------------------------------------------- validation
+    def __post_init__(self) -> None:
+        self.check_types()
+
+    def check_types(self) -> None:
+        """Every field of the type of its annotation: ValueError naming the parameter."""
+        for f in dataclasses.fields(self):
+            test, what = _TYPES.get(f.type if isinstance(f.type, str) else getattr(f.type, "__name__", ""),
+                                    (None, None))
+            v = getattr(self, f.name)
+            if test is not None and not test(v):
+                raise ValueError(f"{self.MODEL} parameter {f.name} must be {what}, got {v!r}")
+
     def check_common(self) -> None:
         """The options every model shares: ValueError naming the parameter and its valid range."""
         check_options(cfl=self.cfl, theta=self.theta, h_dry=self.h_dry, dt_max=self.dt_max)

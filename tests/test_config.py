@@ -1,0 +1,123 @@
+"""The config loader (thesislib.config) and the config sections read by thesislib.simulate and
+thesislib.figures: YAML 1.2 numbers, malformed or mis-shaped files, unknown keys at every level."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+
+from thesislib import figures
+from thesislib.config import ConfigError, Loader, load_config, loads
+from thesislib.models.avalanche2d import Avalanche2DParams
+from thesislib.simulate import run_names, run_params
+
+ROOT = Path(__file__).resolve().parents[1]
+CONFIGS = sorted((ROOT / "config").glob("*.yaml"))
+
+
+@pytest.mark.parametrize(
+    "text, value",
+    [("1e-4", 1e-4), ("1.0e-4", 1e-4), ("2E5", 2e5), ("-3e+2", -300.0), ("+1e0", 1.0), (".5", 0.5),
+     ("1.5", 1.5), ("7", 7), ("1_000", 1000)],
+)
+def test_numbers_are_read_as_yaml_1_2_reads_them(text, value):
+    # PyYAML's YAML 1.1 rules read "1e-4" as the string "1e-4"; YAML 1.2 reads a float
+    got = loads(f"x: {text}")["x"]
+    assert got == value and type(got) is type(value)
+
+
+def test_non_numbers_stay_strings():
+    d = loads("a: 1.2.3\nb: e5\nc: 1e\nd: sand\n")
+    assert d == {"a": "1.2.3", "b": "e5", "c": "1e", "d": "sand"}
+
+
+@pytest.mark.parametrize("path", CONFIGS, ids=lambda p: p.name)
+def test_the_repository_configs_read_as_before(path):
+    # the YAML 1.2 floats change nothing in the committed configs
+    assert load_config([str(path)]) == yaml.safe_load(path.read_text())
+    assert yaml.load(path.read_text(), Loader=Loader) == yaml.safe_load(path.read_text())
+
+
+def test_dt_max_1e_4_reaches_the_parameters_as_a_float(tmp_path):
+    cfg = tmp_path / "c.yaml"
+    cfg.write_text("ch03:\n  simulations:\n    defaults: {dt_max: 1e-4}\n    runs:\n      a: {t_end: 1.0}\n")
+    p = Avalanche2DParams.from_dict(run_params(load_config([str(cfg)]), "avalanche2d", "a"))
+    assert p.dt_max == 1e-4
+
+
+def test_missing_file_is_one_line_naming_it(tmp_path):
+    with pytest.raises(ConfigError, match=r"config file .*nope.yaml does not exist") as e:
+        load_config([str(tmp_path / "nope.yaml")])
+    assert "\n" not in str(e.value)
+    with pytest.raises(ConfigError, match="is a directory"):
+        load_config([str(tmp_path)])
+
+
+def test_malformed_yaml_names_the_file_and_the_line(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("figures:\n  ch02:\n    n_points: [1, 2\n")
+    with pytest.raises(ConfigError, match=r"bad.yaml: malformed YAML at line \d+, column \d+") as e:
+        load_config([str(bad)])
+    assert "\n" not in str(e.value)
+
+
+@pytest.mark.parametrize(
+    "text, match",
+    [("- a\n- b\n", r"must be a mapping of sections"),
+     ("figures: 3\n", r"figures: must be a mapping of chapters"),
+     ("figures:\n  ch02: [1]\n", r"figures: ch02: must be a mapping of options"),
+     ("ch03: 5\n", r"ch03: must be a mapping"),
+     ("ch03:\n  simulations: [a]\n", r"ch03: simulations: must be a mapping"),
+     ("ch03:\n  simulations:\n    defaults: 1\n", r"defaults: must be a mapping of parameters"),
+     ("ch03:\n  simulations:\n    runs: [a, b]\n", r"runs: must be a mapping of run names"),
+     ("ch03:\n  simulations:\n    runs:\n      a: 3\n", r"runs: a: must be a mapping of parameters")],
+)
+def test_yaml_of_the_wrong_shape_is_refused(tmp_path, text, match):
+    f = tmp_path / "c.yaml"
+    f.write_text(text)
+    with pytest.raises(ConfigError, match=match):
+        load_config([str(f)])
+
+
+def test_an_empty_file_is_an_empty_config(tmp_path):
+    f = tmp_path / "empty.yaml"
+    f.write_text("# nothing\n")
+    assert load_config([str(f)]) == {}
+
+
+def test_simulations_default_typo_is_refused_naming_the_valid_keys():
+    # `default:` (for `defaults:`) used to fall back in silence to the dataclass defaults: the 1000 x 300 grid
+    cfg = {"ch03": {"simulations": {"default": {"nx": 50}, "runs": {"a": {}}}}}
+    with pytest.raises(ConfigError, match=r"unknown key\(s\) \['default'\] under ch03: simulations:.*"
+                                          r"valid: \['defaults', 'runs'\]"):
+        run_params(cfg, "avalanche2d", "a")
+    with pytest.raises(ConfigError, match="default"):
+        run_names(cfg, "avalanche2d")
+
+
+def test_undefined_run_names_the_defined_ones():
+    cfg = {"ch03": {"simulations": {"runs": {"a": {}, "b": None}}}}
+    with pytest.raises(ValueError, match=r"run 'c' is not defined .* \(defined: \['a', 'b'\]\)"):
+        run_params(cfg, "avalanche2d", "c")
+    assert run_params(cfg, "avalanche2d", "b") == {"name": "b"}
+
+
+def test_unknown_figure_options_and_chapters_are_refused():
+    with pytest.raises(ValueError, match=r"unknown figure option\(s\) \['n_point'\] under figures: ch02:; "
+                                         r"valid: \['n_points'\]"):
+        figures.check_options({"figures": {"ch02": {"n_point": 10}}})
+    with pytest.raises(ValueError, match=r"unknown chapter 'ch3' under figures:.*valid: \['ch02', 'ch03', 'ch05'\]"):
+        figures.check_options({"figures": {"ch3": {"n_branch": 10}}})
+    with pytest.raises(ValueError, match=r"figures: ch03: n_branch must be an integer >= 1, got 'many'"):
+        figures.check_options({"figures": {"ch03": {"n_branch": "many"}}})
+    with pytest.raises(ValueError, match=r"figures: ch03: Q_max_sand must be a finite number"):
+        figures.check_options({"figures": {"ch03": {"Q_max_sand": True}}})
+    figures.check_options({})
+    figures.check_options({"figures": {"ch05": {"fig5_9_Q2_ratios": [0.5, 1.0], "phase_fmax_hz": 5}}})
+
+
+@pytest.mark.parametrize("path", CONFIGS, ids=lambda p: p.name)
+def test_the_repository_figure_options_are_all_known(path):
+    figures.check_options(load_config([str(ROOT / "config/config.yaml"), str(path)]))
