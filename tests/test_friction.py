@@ -178,3 +178,42 @@ def test_intermediate_regime_interpolates_monotonically(h, s1, s2):
     ms, md = fr.mu_start(h, mat), fr.mu_dynamic(h, mat.beta_star, mat)
     assert min(ms, md) - 1e-15 <= m_hi <= max(ms, md) + 1e-15
     assert (m_hi - m_lo) * (md - ms) >= -1e-15
+
+
+# ------------------------------------------------------------------ bad inputs (issue 11, item 5)
+@pytest.mark.parametrize("func", [fr.h_stop, fr.h_star, fr.h_start, fr.gamma, fr.nu])
+def test_nan_slope_is_refused(func):
+    # NaN compared False against both limits and went through: h_stop was NaN, h_start inf
+    with pytest.raises(ValueError, match=r"zeta must lie in \(zeta1, zeta2\) = \(29, 45\.5\) deg"):
+        func(SAND_TAKAGI2011, math.nan)
+    with pytest.raises(ValueError, match="zeta must lie in"):
+        fr.check_slope(SAND_TAKAGI2011, np.array([deg(30.0), math.nan]))
+    with pytest.raises(ValueError, match=r"mu1 < tan zeta < mu2"):
+        fr.I_zeta(math.nan, 0.38, 0.64, 0.3)
+
+
+def test_flow_rule_refuses_thickness_below_h_star():
+    # Fr = beta h/h_stop - Gamma < 0 for h < Gamma h_stop/beta < h*: the flow rule holds only for h >= h*
+    m = SAND_TAKAGI2011
+    hs = fr.h_star(m)
+    # at h = h*: Fr = beta Lambda - Gamma = beta* (2.13)
+    assert fr.froude_flow_rule(m, hs) == pytest.approx(m.beta_star, rel=1e-12)
+    for h in (0.0, 0.5 * m.Gamma * fr.h_stop(m) / m.beta, 0.99 * hs):
+        with pytest.raises(ValueError, match=r"below h\* = .* mm: steady uniform flow needs h >= h\* "
+                                             r"\(valid range \[h\*, inf\)\)"):
+            fr.froude_flow_rule(m, h)
+
+
+def test_froude_checks_the_velocity():
+    m = SAND_TAKAGI2011
+    # Fr = |u|/sqrt(g h cos zeta): u = sqrt(g h cos zeta) gives Fr = 1 for either sign
+    h = 4e-3
+    u = math.sqrt(m.g * h * math.cos(m.zeta))
+    assert fr.froude(m, h, -u) == pytest.approx(1.0, rel=1e-15)
+    for bad in (math.nan, math.inf, [0.1, math.nan]):
+        with pytest.raises(ValueError, match=r"velocity u must be finite"):
+            fr.froude(m, h, bad)
+    with pytest.raises(ValueError, match=r"velocity u must be a real number"):
+        fr.froude(m, h, "fast")
+    with pytest.raises(ValueError, match=r"thickness h must be a real number"):
+        fr.mu_basal("thick", 0.5, m)

@@ -78,3 +78,16 @@ def test_material_errors():
         SAND_TAKAGI2011.replace(L=-1.0)
     with pytest.raises(ValueError, match=r"beta\* = Lambda beta - Gamma must be > 0"):
         SAND_TAKAGI2011.replace(Lambda=1.0)  # 0.71 - 0.84 < 0: sand needs Lambda > Gamma/beta
+
+
+def test_gamma_is_refused_outside_zeta1_zeta2():
+    # gamma = (mu2 - tan zeta)/(tan zeta - mu1) divided by zero at zeta1 (ch. 3 eq. 3.10)
+    m = SAND_TAKAGI2011
+    for z in (rad(m.zeta1), rad(m.zeta2), 15.0, 50.0):
+        with pytest.raises(ValueError, match=r"gamma \(h_stop = gamma L\) needs zeta1 < zeta < zeta2: .* "
+                                             r"must lie in \(29, 45\.5\) deg"):
+            _ = m.at_slope(z).gamma
+    # inside: gamma = (tan 45.5 - tan 32)/(tan 32 - tan 29) (table 3.1), computed independently
+    t = math.tan(math.radians(32.0))
+    g = (math.tan(math.radians(45.5)) - t) / (t - math.tan(math.radians(29.0)))
+    assert m.at_slope(32.0).gamma == pytest.approx(g, rel=1e-12)

@@ -203,7 +203,9 @@ def _slope(material: Material, zeta) -> np.ndarray:
 def check_slope(material: Material, zeta=None, what: str = "the model") -> None:
     """Raise ValueError unless zeta1 < zeta < zeta2 (where steady uniform flow exists)."""
     z = _slope(material, zeta)
-    outside = ~((z > material.zeta1) & (z < material.zeta2))  # NaN is outside
+    with np.errstate(invalid="ignore"):  # tan(inf) is NaN: refused below
+        t = np.tan(z)  # the formulas divide by tan zeta - mu1: refuse the slopes one rounding away from the limits too
+    outside = ~((z > material.zeta1) & (z < material.zeta2) & (t > material.mu1) & (t < material.mu2))  # NaN too
     if np.any(outside):
         bad = z[outside]
         raise ValueError(

@@ -165,7 +165,7 @@ class Material:
         """gamma = (mu2 - tan zeta)/(tan zeta - mu1) (ch. 3 eq. 3.10); h_stop = gamma L.
 
         Defined (finite and > 0) for zeta1 < zeta < zeta2; another slope raises ValueError."""
-        if not (self.zeta1 < self.zeta < self.zeta2):
+        if not (self.zeta1 < self.zeta < self.zeta2 and self.mu1 < self.tan_zeta < self.mu2):
             raise ValueError(
                 f"gamma (h_stop = gamma L) needs zeta1 < zeta < zeta2: zeta = {rad(self.zeta):.4g} deg must lie in "
                 f"({rad(self.zeta1):.4g}, {rad(self.zeta2):.4g}) deg for {self.name!r}"

@@ -340,3 +340,32 @@ def test_other_materials_and_slopes():
     assert ch.steady_channel(low, 0.3, n=2).regime == "dynamic"
     with pytest.raises(ValueError, match="zeta3"):
         ch.steady_channel(low, 0.01)
+
+
+# ---------------------------------------------------------------- bad inputs (issue 11, item 5)
+def test_intermediate_branch_refuses_Q_low_above_Q_min():
+    m = SAND_TAKAGI2011
+    qmin = ch.dynamic_branch(m, 0.02, n=2)["QM"][0]  # the branch starts at Q_min
+    for q in (2.0 * qmin, 1.0):
+        with pytest.raises(ValueError, match=r"Q_low = .* kg/s must lie below Q_min.*valid range \(0, .*\) kg/s"):
+            ch.intermediate_branch(m, n=5, Q_low=q)
+    b = ch.intermediate_branch(m, n=5, Q_low=0.5 * qmin)
+    assert np.all(np.isfinite(b["QM"])) and b["QM"][-1] == pytest.approx(0.5 * qmin, rel=1e-9)
+    with pytest.raises(ValueError, match=r"Q_low must be > 0 kg/s"):
+        ch.intermediate_branch(m, n=5, Q_low=-1.0)
+
+
+@pytest.mark.parametrize("n", [0, 1, -3, 2.5, "10", True])
+def test_point_counts_are_integers_from_two(n):
+    # steady_channel(n=0) clamped n to 2 in silence
+    with pytest.raises(ValueError, match=r"n \(the number of points\) must be an integer >= 2"):
+        ch.steady_channel(SAND_TAKAGI2011, 0.05, n=n)
+    with pytest.raises(ValueError, match=r"n \(the number of points\) must be an integer >= 2"):
+        ch.intermediate_branch(SAND_TAKAGI2011, n=n)
+    with pytest.raises(ValueError, match=r"n \(the number of points\) must be an integer >= 2"):
+        ch.minimal_levee(SAND_TAKAGI2011, 5e-3, n=n)
+
+
+def test_flux_must_be_a_number():
+    with pytest.raises(ValueError, match=r"mass flux QM must be a number > 0 kg/s"):
+        ch.steady_channel(SAND_TAKAGI2011, "0.05")

@@ -93,3 +93,56 @@ def test_to_json_round_trips_through_from_dict(cls):
     for k, v in mat_p.items():  # angles: degrees -> radians -> degrees, to round-off
         assert mat_q[k] == (pytest.approx(v, rel=1e-15) if isinstance(v, float) else v), k
     assert base.ModelParams.to_json is cls.to_json
+
+
+# ------------------------------------------------------------------ types (issue 11, item 3)
+@pytest.mark.parametrize("cls", PARAMS)
+@pytest.mark.parametrize("key, value, what", [
+    ("t_end", "1e-4", "a number"),  # PyYAML 1.1 read 1e-4 as a string; the comparison's TypeError named nothing
+    ("dt_max", "1e-4", "a number or null"),
+    ("cfl", True, "a number"),
+    ("output_dtype", 32, "a string"),
+    ("name", ["a"], "a string"),
+])
+def test_wrong_types_are_refused_naming_the_parameter(cls, key, value, what):
+    with pytest.raises(ValueError, match=rf"{cls.MODEL} parameter {key} must be {what}, got "):
+        cls.from_dict({key: value})
+
+
+@pytest.mark.parametrize("cls", [av.Avalanche2DParams, cone.ConeParams])
+def test_viscous_must_be_a_bool(cls):
+    # `viscous: no_thanks` was accepted as true
+    for bad in ("no_thanks", "false", 0, 1.0, None):
+        with pytest.raises(ValueError, match=rf"{cls.MODEL} parameter viscous must be true or false"):
+            cls.from_dict({"viscous": bad})
+    assert cls.from_dict({"viscous": False}).viscous is False
+
+
+@pytest.mark.parametrize("cls, key", [(av.Avalanche2DParams, "nx"), (cone.ConeParams, "nr"),
+                                      (rw1.RollWaves1DParams, "nx")])
+def test_integers_must_be_integers(cls, key):
+    for bad in (100.5, 100.0, "100", True):
+        with pytest.raises(ValueError, match=rf"parameter {key} must be an integer, got "):
+            cls.from_dict({key: bad})
+
+
+def test_material_values_and_sequences_are_typed():
+    with pytest.raises(ValueError, match=r"material parameter zeta1 must be a finite number of degrees, got '29'"):
+        av.Avalanche2DParams.from_dict({"material": {**SAND_TAKAGI2011.as_dict(degrees=True), "zeta1": "29"}})
+    with pytest.raises(ValueError, match=r"output_times must be a list of numbers"):
+        av.Avalanche2DParams.from_dict({"output_times": [1.0, "2"]})
+    with pytest.raises(ValueError, match=r"probes must be a list, got 3"):
+        av.Avalanche2DParams.from_dict({"probes": 3})
+    with pytest.raises(ValueError, match=r"zeta_deg \(the slope\) must be a finite number of degrees"):
+        cone.ConeParams.from_dict({"zeta_deg": math.nan})
+
+
+def test_inviscid_avalanche2d_refuses_a_slope_outside_zeta1_zeta2():
+    # the viscous model refused it through nu; the inviscid one accepted it, unlike everything else
+    small = {"Lx": 0.3, "Ly": 0.2, "nx": 30, "ny": 20, "t_end": 1.0}
+    for viscous in (True, False):
+        for z in (20.0, 50.0):
+            p = av.Avalanche2DParams.from_dict({**small, "zeta_deg": z, "viscous": viscous})
+            with pytest.raises(ValueError, match=r"zeta must lie in \(zeta1, zeta2\) = \(29, 45\.5\) deg"):
+                p.validate()
+        av.Avalanche2DParams.from_dict({**small, "zeta_deg": 32.0, "viscous": viscous}).validate()
