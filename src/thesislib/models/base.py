@@ -95,6 +95,8 @@ def _as_tuple(v, name: str = "the parameter"):
     """A config sequence (of numbers or of sequences of numbers) as a tuple; ValueError naming ``name``."""
     if v is None:
         return None
+    if isinstance(v, np.ndarray):
+        v = v.tolist()
     if not isinstance(v, (list, tuple)):
         raise ValueError(f"{name} must be a list, got {v!r}")
     for a in v:
