@@ -10,7 +10,7 @@ import sys
 
 import pytest
 
-from thesislib import cli, tables
+from thesislib import cli, figures, tables
 from thesislib.models import registry
 from thesislib.outputs import OutputError, check_writable, staged
 
@@ -134,11 +134,23 @@ def test_restart_needs_checkpoint(tmp_path, capsys, no_compute):
     assert rc == 2 and "--restart needs --checkpoint" in _error(capsys)
 
 
-def test_one_failed_output_leaves_none_behind(tmp_path, capsys):
-    # b.xyz fails while saving (no such format) after a.pdf was written: a.pdf must not remain
+def test_one_failed_output_leaves_none_behind(tmp_path, capsys, monkeypatch):
+    # b.xyz is refused before computing; a writer failing on the second output after the first
+    # was written leaves neither behind (a.pdf must not remain)
     a, b = tmp_path / "a.pdf", tmp_path / "b.xyz"
     rc = cli.main(["figure", "ch02", "fig2a_mu_of_I", "--out", str(a), str(b)])
-    assert rc == 2 and "xyz" in _error(capsys)
+    assert rc == 2 and "unknown figure format '.xyz'" in _error(capsys)
+    assert list(tmp_path.iterdir()) == []
+    save = figures.save
+
+    def save_then_fail(fig, paths):
+        save(fig, paths[:1])
+        assert paths[0].exists()  # the temporary of a.pdf was written
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(figures, "save", save_then_fail)
+    with pytest.raises(OSError):  # not a user's error: the traceback is kept
+        cli.main(["figure", "ch02", "fig2a_mu_of_I", "--out", str(a), str(tmp_path / "b.png")])
     assert list(tmp_path.iterdir()) == []
 
 

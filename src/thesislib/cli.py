@@ -71,6 +71,7 @@ def _cmd_figure(args) -> int:
     cfg = load_config(args.config)
     spec = _lookup(figures.get, args.chapter, args.name)
     figures.check_options(cfg)
+    figures.check_formats(args.out)
     check_writable(args.out)
     fig = spec.func(config=cfg)
     with staged(args.out) as tmp:

@@ -118,8 +118,21 @@ def get(chapter: str, name: str) -> FigureSpec:
 
 
 def make(chapter: str, name: str, **options):
-    """Build one figure and return it."""
-    return get(chapter, name).func(**options)
+    """Build one figure and return it (the ``figures:`` options of ``config`` checked first)."""
+    spec = get(chapter, name)
+    if options.get("config") is not None:
+        check_options(options["config"])
+    return spec.func(**options)
+
+
+def check_formats(paths) -> None:
+    """ValueError naming the first path whose suffix is not a format matplotlib writes."""
+    from matplotlib.backend_bases import FigureCanvasBase
+
+    known = FigureCanvasBase.get_supported_filetypes()
+    for p in [paths] if isinstance(paths, (str, Path)) else paths:
+        if Path(p).suffix.lower().lstrip(".") not in known:
+            raise ValueError(f"unknown figure format {Path(p).suffix!r} of {str(p)!r}; valid: {sorted(known)}")
 
 
 def save(fig, paths) -> list[Path]:
