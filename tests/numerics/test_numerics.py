@@ -665,8 +665,10 @@ def test_driver_ssp_rk2_order_of_hooks_and_budget():
     assert s.inflow_volume == pytest.approx(3.0 * 5 * dt, rel=1e-14)
     assert s.outflow_volume == pytest.approx(out_expected, rel=1e-14)
     t4 = 4 * dt
-    assert s.calls[-9:] == [("fill", pytest.approx(t4)), ("speeds",), ("begin",), ("fluxes",), ("update", 0.0, 1.0),
-                            ("fill", pytest.approx(t4 + dt)), ("fluxes",), ("update", 0.5, 0.5), ("end",)]
+    # (the second "speeds": the stage-2 positivity check of the driver)
+    assert s.calls[-10:] == [("fill", pytest.approx(t4)), ("speeds",), ("begin",), ("fluxes",), ("update", 0.0, 1.0),
+                             ("fill", pytest.approx(t4 + dt)), ("speeds",), ("fluxes",), ("update", 0.5, 0.5),
+                             ("end",)]
 
 
 def test_driver_time_step_limits():

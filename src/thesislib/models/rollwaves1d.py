@@ -244,6 +244,8 @@ class RollWaves1DParams(ModelParams):
 class RollWaveSolver(KT1D):
     """:class:`KT1D` for the bulk with the inflow (6.2), plus phi, phi_R and surface particles."""
 
+    _retry_attrs = ("clipped",)  # a step redone by the driver (positivity) counts its clippings once
+
     def __init__(self, p: RollWaves1DParams):
         p.validate()
         m = p.material

@@ -39,8 +39,9 @@ What a model supplies (the hooks; ``U`` is the tuple of padded state arrays)
 
 What the driver does, in this order, in :meth:`Solver.step`
     1. ``_fill(U^n, t)``; 2. ``_speeds()`` and :meth:`_choose_dt` (below);
-    3. ``_begin_step(dt)``; 4. stage 1 into ``_fields1()``; 5. ``_fill(U^(1), t + dt)``;
-    6. stage 2 into ``_fields()``; 7. ``_end_step(dt, s0, s1)``; 8. the volume budget,
+    3. ``_begin_step(dt)``; 4. stage 1 into ``_fields1()``; 5. ``_fill(U^(1), t + dt)`` and
+    ``_speeds()``, the positivity check of stage 2 (below: if it fails, back to 3 with a
+    shorter dt); 6. stage 2 into ``_fields()``; 7. ``_end_step(dt, s0, s1)``; 8. the volume budget,
     ``t += dt``, the step count and the record of the binding limit.
 
 Time step: the minimum of (``REASONS``, ties to the earlier)
@@ -55,7 +56,20 @@ Time step: the minimum of (``REASONS``, ties to the earlier)
               a source S_max filling a dry cell would reach the CFL limit (binds only
               on an empty domain);
     cap       an optional user maximum ``dt_max`` (the thesis's 1e-4 s), off by default;
-    event     ``dt_limit``: the next output time or change of the inflow schedule.
+    event     ``dt_limit``: the next output time or change of the inflow schedule;
+    positivity  the step is redone, shorter (dt <- min(dt/2, CFL/a1)), when the speeds of the
+              intermediate state U^(1) give dt a1 > 1/2, a1 = sum_d max(|u_d| + c)/dx_d of U^(1).
+
+Positivity (h >= 0 for every h_dry > 0).  Each stage is a forward-Euler step of the KT scheme,
+which keeps h >= 0 when dt sum_d max(|u_d| + c)/dx_d <= 1/2 at the stage's own state (Kurganov &
+Tadmor 2000; the reconstructed face velocities lie between the cell velocities and the mass
+diffusion speed of :func:`.core.face_speeds` is at least their modulus); SSP-RK2 is a convex
+combination of such steps.  The step chosen from U^n satisfies this for stage 1, not
+necessarily for stage 2: a cell below h_dry (zero momentum) that stage 1 wets just above h_dry
+receives a momentum dt * (flux divergence) that is independent of its tiny thickness, so its
+velocity m/h in U^(1) can exceed the speeds of U^n by orders of magnitude (with h_dry = 1e-7 m
+on a coarse grid, dt a1 reached 30 and h went to -1e2 m).  With the thesis's h_dry = 1e-5 m
+the check never fires on the reference runs, whose results are unchanged.
 :attr:`Solver.binding` counts which one set each step, :attr:`Solver.last_reason` the last.
 
 The split follows the usual one of conservation-law frameworks: Basilisk's
@@ -83,13 +97,18 @@ from .core import LAWS, LAW_BASAL
 from .options import check_options, pack_friction
 from ..friction import P_BETA_STAR
 
-REASONS = ("cfl", "viscous", "inflow", "cap", "event")
+REASONS = ("cfl", "viscous", "inflow", "cap", "event", "positivity")
+POSITIVITY_BOUND = 0.5  # dt sum_d max(|u_d| + c)/dx_d at which a forward-Euler KT stage keeps h >= 0
+MAX_RETRIES = 60  # halvings of a step before giving up (module doc, positivity)
 
 
 class Solver:
     """SSP-RK2 template around the KT kernels: time step, stages, volume budget (module doc)."""
 
     # ------------------------------------------------------------- set-up
+    #: attributes that a stage changes besides the fields (counters); restored when a step is redone
+    _retry_attrs: tuple = ()
+
     def _init_common(self, g, zeta, nu, law, params, theta, cfl, h_dry, dt_max):
         """Validate and store the physical and numerical options; zero the clock and budget."""
         check_options(cfl=cfl, theta=theta, h_dry=h_dry, nu=nu, law=law, dt_max=dt_max)
@@ -186,9 +205,22 @@ class Solver:
         self._fill(U0, t)
         a_dx, hmax = self._speeds()
         dt, reason = self._choose_dt(a_dx, hmax, qsrc, dt_limit)
-        self._begin_step(dt)
-        s0 = self._stage(U0, U0, 0.0, 1.0, dt, qsrc, U1)
-        self._fill(U1, t + dt)
+        kept = {k: getattr(self, k) for k in self._retry_attrs}
+        for _ in range(MAX_RETRIES + 1):
+            self._begin_step(dt)
+            s0 = self._stage(U0, U0, 0.0, 1.0, dt, qsrc, U1)
+            self._fill(U1, t + dt)
+            a_dx1 = self._speeds()[0]
+            if not (dt * a_dx1 > POSITIVITY_BOUND):  # (a NaN speed is left to the caller's state check)
+                break
+            # the stage-2 speeds break the positivity bound: redo the step with a shorter dt
+            dt = min(0.5 * dt, self.cfl / a_dx1) if a_dx1 < math.inf else 0.5 * dt
+            reason = "positivity"
+            for k, v in kept.items():
+                setattr(self, k, v)
+        else:
+            raise FloatingPointError(f"t = {t!r} s: no time step >= {dt:.3g} s keeps the stage-2 CFL number "
+                                     f"below {POSITIVITY_BOUND} (speeds {a_dx1!r} 1/s)")
         s1 = self._stage(U0, U1, 0.5, 0.5, dt, qsrc, U0)
         self._end_step(dt, s0, s1)
         # volume budget: boundary rates averaged with the stage weights, plus the source
