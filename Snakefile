@@ -87,6 +87,9 @@ rule simulate:
     params:
         configs=CONFIG_ARGS,
         checkpoint="results/{chapter}/{model}/{run}.ckpt.npz",
+        # a checkpoint every 2 wall-clock minutes and every 10 s of simulated time (the runs last
+        # 14-300 s simulated and minutes to hours of wall clock), and on SIGINT/SIGTERM
+        every="--checkpoint-every 120 --checkpoint-every-sim 10",
     threads: lambda wildcards: workflow.cores if SIM_MODELS[wildcards.model].multithreaded else 1
     resources:
         runtime=720,
@@ -96,7 +99,7 @@ rule simulate:
         "envs/thesislib.yaml"
     shell:
         "thesislib simulate {wildcards.model} --config {params.configs} --run {wildcards.run} "
-        "--out {output} --checkpoint {params.checkpoint} --restart --threads {threads} > {log} 2>&1"
+        "--out {output} --checkpoint {params.checkpoint} {params.every} --restart --threads {threads} > {log} 2>&1"
 
 
 rule figure:

@@ -120,6 +120,34 @@ def to_dataset(arrays: dict, info: dict, schema: dict, *, model: str = ""):
     return xr.Dataset(data_vars=data, coords=coords, attrs=attrs)
 
 
+def tmp_path(path, suffix: str = ".tmp") -> Path:
+    """The temporary file of an atomic write of ``path`` by this process: ``.<name>.<pid><suffix>``
+    in the same folder (:func:`remove_stale_tmp` recognises it)."""
+    path = Path(path)
+    return path.with_name(f".{path.name}.{os.getpid()}{suffix}")
+
+
+def remove_stale_tmp(path) -> list[Path]:
+    """Delete the temporary files of atomic writes of ``path`` (:func:`tmp_path`) left by processes
+    that no longer run (killed mid-write); returns the deleted paths."""
+    path = Path(path)
+    gone = []
+    for f in path.parent.glob(f".{path.name}.*.tmp*"):
+        pid = f.name[len(path.name) + 2:].split(".", 1)[0]
+        if not pid.isdigit() or int(pid) == os.getpid():
+            continue
+        try:
+            os.kill(int(pid), 0)
+            continue  # that writer still runs
+        except ProcessLookupError:
+            pass
+        except PermissionError:
+            continue
+        f.unlink(missing_ok=True)
+        gone.append(f)
+    return gone
+
+
 def write(path, arrays: dict, info: dict, schema: dict, *, model: str = "") -> Path:
     """Write a result as NetCDF (h5netcdf), atomically: a temporary file in the same folder, then a rename."""
     path = Path(path)
@@ -131,7 +159,8 @@ def write(path, arrays: dict, info: dict, schema: dict, *, model: str = "") -> P
         if var.size > 0 and var.ndim > 0:
             e.update(compression="gzip", compression_opts=4)
         enc[n] = e
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    remove_stale_tmp(path)
+    tmp = tmp_path(path)
     try:
         ds.to_netcdf(tmp, engine="h5netcdf", encoding=enc)
         os.replace(tmp, path)

@@ -58,8 +58,21 @@ def run_params(config: dict, model: str, run: str) -> dict:
 
 
 def _cmd_simulate(args) -> int:
+    """Exit status: 0 done; 2 bad checkpoint (one line: what to delete); 3 inadmissible state
+    (h < 0 or not finite: time, cell, variable); 128 + signal number after SIGINT/SIGTERM
+    (checkpoint written: rerun with --restart)."""
+    import sys
     from pathlib import Path
 
+    from .models.runner import CheckpointError, Interrupted, StateError
+
+    for name in ("checkpoint_every", "checkpoint_every_sim"):
+        v = getattr(args, name)
+        if not (v >= 0.0 if name.endswith("sim") else v > 0.0):
+            flag = "--" + name.replace("_", "-")
+            print(f"thesislib simulate: {flag} must be {'>= 0' if name.endswith('sim') else '> 0'} s, got {v!r}",
+                  file=sys.stderr)
+            return 2
     cfg = load_config(args.config)
     d = run_params(cfg, args.model, args.run)
     if args.threads:
@@ -69,9 +82,20 @@ def _cmd_simulate(args) -> int:
     restart = None
     if args.checkpoint and args.restart and Path(args.checkpoint).exists():
         restart = args.checkpoint
-    registry.get(args.model).simulate(d, out=args.out, checkpoint=args.checkpoint,
-                                      checkpoint_every=args.checkpoint_every, restart=restart,
-                                      progress=not args.no_progress)
+    try:
+        registry.get(args.model).simulate(d, out=args.out, checkpoint=args.checkpoint,
+                                          checkpoint_every=args.checkpoint_every, restart=restart,
+                                          progress=not args.no_progress, checkpoint_every_sim=args.checkpoint_every_sim)
+    except CheckpointError as exc:
+        print(f"thesislib simulate: {exc}", file=sys.stderr)
+        return 2
+    except StateError as exc:
+        print(f"thesislib simulate: {exc}", file=sys.stderr)
+        return 3
+    except Interrupted as exc:
+        hint = "; rerun with --restart to continue" if exc.checkpoint is not None else ""
+        print(f"thesislib simulate: {args.model} run {args.run!r} {exc}{hint}", file=sys.stderr)
+        return 128 + exc.signum
     if args.checkpoint:
         Path(args.checkpoint).unlink(missing_ok=True)  # the run finished: the result file is complete
     return 0
@@ -83,8 +107,11 @@ def add_subparser(subparsers) -> None:
     s.add_argument("--config", nargs="*", default=[], help="workflow config files (YAML), merged in order")
     s.add_argument("--run", required=True, help="run name under <chapter>: simulations: runs:")
     s.add_argument("--out", required=True, help="result file (NetCDF, results/<chapter>/<model>/<run>.nc)")
-    s.add_argument("--checkpoint", default=None, help="checkpoint file, rewritten every --checkpoint-every s")
+    s.add_argument("--checkpoint", default=None, help="checkpoint file, rewritten every --checkpoint-every s, "
+                   "every --checkpoint-every-sim s of simulated time and on SIGINT/SIGTERM")
     s.add_argument("--checkpoint-every", type=float, default=600.0, help="wall-clock seconds between checkpoints")
+    s.add_argument("--checkpoint-every-sim", type=float, default=0.0,
+                   help="simulated seconds between checkpoints (0: off)")
     s.add_argument("--restart", action="store_true", help="continue from --checkpoint if it exists")
     s.add_argument("--threads", type=int, default=0, help="numba threads (0: numba's default)")
     s.add_argument("--no-progress", action="store_true", help="no progress bar")

@@ -227,15 +227,15 @@ SCHEMA = {
 
 
 def simulate_from_dict(d: dict, out, *, checkpoint=None, checkpoint_every: float = 600.0, restart=None,
-                       progress: bool = True) -> dict:
+                       progress: bool = True, checkpoint_every_sim: float = 0.0) -> dict:
     """The ``thesislib simulate avalanche2d`` entry point: a merged config dict of one run."""
     return run(Avalanche2DParams.from_dict(d), out=out, checkpoint=checkpoint, checkpoint_every=checkpoint_every,
-               restart=restart, progress=progress)
+               restart=restart, progress=progress, checkpoint_every_sim=checkpoint_every_sim)
 
 
 def run(p: Avalanche2DParams, out: str | os.PathLike | None = None, *, checkpoint: str | os.PathLike | None = None,
         checkpoint_every: float = 600.0, restart: str | os.PathLike | None = None, progress: bool = True,
-        stop_after_steps: int | None = None) -> dict:
+        stop_after_steps: int | None = None, checkpoint_every_sim: float = 0.0) -> dict:
     """Run one simulation; returns the result dict (also written to ``out`` if given).
 
     ``checkpoint``: file rewritten every ``checkpoint_every`` wall-clock seconds
@@ -266,7 +266,7 @@ def run(p: Avalanche2DParams, out: str | os.PathLike | None = None, *, checkpoin
     runner = Runner(solver, p, trackers=[probes, frames], events=_events(p), desc=p.name or "avalanche2d",
                     step=lambda r, dt_limit: solver.step(qsrc=p.qm_at(solver.t) / p.material.rho, dt_limit=dt_limit))
     if not runner.run(checkpoint=checkpoint, checkpoint_every=checkpoint_every, restart=restart, progress=progress,
-                      stop_after_steps=stop_after_steps):
+                      stop_after_steps=stop_after_steps, checkpoint_every_sim=checkpoint_every_sim):
         return runner.interruption()
     x, y = p.grid()
     info = runner.info(FORMAT)

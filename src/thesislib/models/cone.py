@@ -226,10 +226,10 @@ def make_solver(p: ConeParams) -> KTRadial:
 
 
 def simulate_from_dict(d: dict, out, *, checkpoint=None, checkpoint_every: float = 600.0, restart=None,
-                       progress: bool = True) -> dict:
+                       progress: bool = True, checkpoint_every_sim: float = 0.0) -> dict:
     """The ``thesislib simulate cone`` entry point: a merged config dict of one run."""
     return run(ConeParams.from_dict(d), out=out, checkpoint=checkpoint, checkpoint_every=checkpoint_every,
-               restart=restart, progress=progress)
+               restart=restart, progress=progress, checkpoint_every_sim=checkpoint_every_sim)
 
 
 DIAG_FIELDS = ("t", "r_front", "Fr_min", "r_Fr_min", "n_wet", "n_static")
@@ -281,7 +281,7 @@ class FrontDiagnostics(Series):
 
 def run(p: ConeParams, out: str | os.PathLike | None = None, *, checkpoint: str | os.PathLike | None = None,
         checkpoint_every: float = 600.0, restart: str | os.PathLike | None = None, progress: bool = True,
-        stop_after_steps: int | None = None) -> dict:
+        stop_after_steps: int | None = None, checkpoint_every_sim: float = 0.0) -> dict:
     """Run one simulation; returns the result dict (also written to ``out`` if given).
 
     ``checkpoint``: file rewritten every ``checkpoint_every`` wall-clock seconds (and
@@ -306,7 +306,7 @@ def run(p: ConeParams, out: str | os.PathLike | None = None, *, checkpoint: str 
     runner = Runner(solver, p, trackers=[diag, frames], events=events, record={"t_crit": math.nan},
                     desc=p.name or "cone")
     if not runner.run(checkpoint=checkpoint, checkpoint_every=checkpoint_every, restart=restart, progress=progress,
-                      stop_after_steps=stop_after_steps):
+                      stop_after_steps=stop_after_steps, checkpoint_every_sim=checkpoint_every_sim):
         return runner.interruption()
     h_gate, u_gate = p.gate()
     info = runner.info(FORMAT)

@@ -23,8 +23,8 @@ class ModelSpec:
 
     ``chapter``: the config section (``<chapter>: simulations:``) and the result folder;
     ``params``: its parameter class (``from_dict``, ``to_json``);
-    ``simulate``: ``simulate(d, out, *, checkpoint, checkpoint_every, restart, progress)``, ``d`` the
-    merged run dict of :func:`thesislib.simulate.run_params`;
+    ``simulate``: ``simulate(d, out, *, checkpoint, checkpoint_every, restart, progress,
+    checkpoint_every_sim)``, ``d`` the merged run dict of :func:`thesislib.simulate.run_params`;
     ``multithreaded``: its kernels run in parallel (numba prange), so its Snakemake jobs get every core;
     ``warm``: compiles (or loads from the numba cache) its kernels on a tiny problem."""
 

@@ -244,6 +244,7 @@ class RollWaves1DParams(ModelParams):
 class RollWaveSolver(KT1D):
     """:class:`KT1D` for the bulk with the inflow (6.2), plus phi, phi_R and surface particles."""
 
+    _field_names = ("h", "hu", "phi", "phi_R")
     _retry_attrs = ("clipped",)  # a step redone by the driver (positivity) counts its clippings once
 
     def __init__(self, p: RollWaves1DParams):
@@ -460,10 +461,10 @@ def _st_slice(p: RollWaves1DParams) -> slice:
 
 
 def simulate_from_dict(d: dict, out, *, checkpoint=None, checkpoint_every: float = 600.0, restart=None,
-                       progress: bool = True) -> dict:
+                       progress: bool = True, checkpoint_every_sim: float = 0.0) -> dict:
     """The ``thesislib simulate rollwaves1d`` entry point: a merged config dict of one run."""
     return run(RollWaves1DParams.from_dict(d), out=out, checkpoint=checkpoint, checkpoint_every=checkpoint_every,
-               restart=restart, progress=progress)
+               restart=restart, progress=progress, checkpoint_every_sim=checkpoint_every_sim)
 
 
 # result arrays: dimensions, CF units, long names (thesislib.results); volumes are per unit width
@@ -510,7 +511,7 @@ SCHEMA = {
 
 def run(p: RollWaves1DParams, out: str | os.PathLike | None = None, *, checkpoint: str | os.PathLike | None = None,
         checkpoint_every: float = 600.0, restart: str | os.PathLike | None = None, progress: bool = True,
-        stop_after_steps: int | None = None) -> dict:
+        stop_after_steps: int | None = None, checkpoint_every_sim: float = 0.0) -> dict:
     """Run one simulation; returns the result dict (also written to ``out`` if given).
 
     ``checkpoint``: file rewritten every ``checkpoint_every`` wall-clock seconds (and when
@@ -564,7 +565,7 @@ def run(p: RollWaves1DParams, out: str | os.PathLike | None = None, *, checkpoin
     runner = Runner(s, p, trackers=trackers, events=_events(p), state=(s.full_state, s.restore),
                     record={"v0": s.volumes(), "tracer_xy": [math.nan, math.nan]}, desc=p.name or "rollwaves1d")
     if not runner.run(checkpoint=checkpoint, checkpoint_every=checkpoint_every, restart=restart, progress=progress,
-                      stop_after_steps=stop_after_steps):
+                      stop_after_steps=stop_after_steps, checkpoint_every_sim=checkpoint_every_sim):
         return runner.interruption()
     x = p.grid()
     fin = s.full_state()

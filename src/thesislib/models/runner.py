@@ -11,14 +11,24 @@ the step loop, in this order every step:
 2. ``dt, reason = step(nxt - t)`` (the solver's step with ``dt_limit``); a step that lands
    within 1e-12 (relative) of ``nxt`` snaps ``t = nxt`` exactly;
 3. ``dt_min``/``dt_max`` over the steps not shortened to land on an event;
-4. every tracker's :meth:`Tracker.after_step`, in the declared order;
-5. the progress bar, a checkpoint every ``checkpoint_every`` wall-clock seconds, and the
-   step budget ``stop_after_steps`` (writes a checkpoint and interrupts the run).
+4. the state check (:meth:`thesislib.numerics.driver.Solver.invalid_cell`): h < 0 or a value
+   that is not finite stops the run with :class:`StateError` naming the time, the cell and the
+   variable (before anything records the state; no result file is written);
+5. every tracker's :meth:`Tracker.after_step`, in the declared order;
+6. the progress bar, a checkpoint every ``checkpoint_every`` wall-clock seconds and every
+   ``checkpoint_every_sim`` seconds of simulated time, and the step budget
+   ``stop_after_steps`` (writes a checkpoint and interrupts the run);
+7. SIGINT or SIGTERM received during the step (the handlers, installed for the duration of
+   :meth:`Runner.run`, only set a flag): the checkpoint is written at the end of the step and
+   :class:`Interrupted` (a ``KeyboardInterrupt``) is raised; a second signal interrupts at once.
+   The previous handlers are restored when ``run`` returns.
 
 A checkpoint (internal ``.npz``) holds the parameter record, the solver state and
 ``state_dict``, the trackers' records, ``dt_min``/``dt_max`` and :attr:`Runner.record`
 (JSON-serialisable values of the run, e.g. the initial volumes); restarting from it gives
-bit-for-bit the result of an uninterrupted run (same thread count).
+bit-for-bit the result of an uninterrupted run (same thread count).  It is written atomically
+(a temporary file, then a rename; stale temporary files of killed writers are removed); a
+truncated or foreign checkpoint raises :class:`CheckpointError`, one line saying what to delete.
 """
 
 from __future__ import annotations
@@ -26,20 +36,46 @@ from __future__ import annotations
 import json
 import math
 import os
+import signal
+import threading
 import time
+import zipfile
 from pathlib import Path
 from typing import Callable, Sequence
 
 import numpy as np
 
+from ..results import remove_stale_tmp, tmp_path
+
+
+class StateError(ArithmeticError):
+    """The solver state became inadmissible (h < 0 or a value that is not finite)."""
+
+
+class CheckpointError(ValueError):
+    """A checkpoint that cannot be restarted from (truncated, unreadable or of another run)."""
+
+
+class Interrupted(KeyboardInterrupt):
+    """SIGINT or SIGTERM stopped a run at the end of a step (``signum``, ``t``, ``checkpoint``)."""
+
+    def __init__(self, signum: int, t: float, checkpoint):
+        self.signum, self.t, self.checkpoint = int(signum), float(t), checkpoint
+        where = f"checkpoint written to {checkpoint}" if checkpoint is not None else "no checkpoint file given"
+        super().__init__(f"interrupted by {signal.Signals(signum).name} at t = {t:.6g} s; {where}")
+
 
 def atomic_savez(path, **arrays) -> None:
-    """``np.savez_compressed`` to a temporary file, then an atomic rename (no half-written files)."""
+    """``np.savez_compressed`` to a temporary file, then an atomic rename (no half-written files;
+    the temporary file is removed if the write fails)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp.npz")
-    np.savez_compressed(tmp, **arrays)
-    os.replace(tmp, path)
+    tmp = tmp_path(path, ".tmp.npz")
+    try:
+        np.savez_compressed(tmp, **arrays)
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
 
 
 def stack(rows: Sequence, tail: tuple, dtype) -> np.ndarray:
@@ -207,24 +243,30 @@ class ProgressBar(Tracker):
 
 
 class Checkpointer(Tracker):
-    """A checkpoint every ``every`` wall-clock seconds; after ``stop_after_steps`` steps of this
-    session (when the run is not finished) a last checkpoint and the interruption of the run."""
+    """A checkpoint every ``every`` wall-clock seconds and every ``every_sim`` seconds of simulated
+    time (0: none; counted from the start of this session); after ``stop_after_steps`` steps of
+    this session (when the run is not finished) a last checkpoint and the interruption of the run."""
 
     name = "checkpoint"
 
-    def __init__(self, path, every: float, stop_after_steps: int | None):
+    def __init__(self, path, every: float, stop_after_steps: int | None, every_sim: float = 0.0):
         self.path, self.every, self.stop_after_steps = path, float(every), stop_after_steps
+        self.every_sim = float(every_sim)
         self.steps = 0
 
     def start(self, run):
         self._last = time.monotonic()
+        self._last_sim = run.solver.t
 
     def after_step(self, run):
         self.steps += 1
         now = time.monotonic()
-        if self.path is not None and now - self._last >= self.every:
+        t = run.solver.t
+        due_sim = self.every_sim > 0.0 and t >= self._last_sim + self.every_sim and t < run.t_stop
+        if self.path is not None and (now - self._last >= self.every or due_sim):
             run.write_checkpoint(self.path)
             self._last = now
+            self._last_sim = t
         if self.stop_after_steps is not None and self.steps >= self.stop_after_steps and run.solver.t < run.t_stop:
             run.close()
             if self.path is not None:
@@ -266,6 +308,7 @@ class Runner:
         self.t_stop = params.t_end
         self.dt_min, self.dt_max = math.inf, 0.0
         self.interrupted = False
+        self._signal = None
         self._bar = None
         self.wall0 = time.monotonic()
 
@@ -279,28 +322,85 @@ class Runner:
         atomic_savez(path, **arrays)
 
     def _restart(self, path) -> None:
-        with np.load(path, allow_pickle=False) as z:
-            ck = {k: z[k] for k in z.files}
-        if str(ck["params"]) != self.pj:
-            raise ValueError(f"restart file {path} was written for different parameters")
-        self._put_state({k[7:]: v for k, v in ck.items() if k.startswith("state__")})
-        self.solver.load_state_dict(json.loads(str(ck["solver"])))
-        self.record = json.loads(str(ck["record"]))
-        self.dt_min, self.dt_max = float(ck["dt_range"][0]), float(ck["dt_range"][1])
-        for tr in self.trackers:
-            pre = f"{tr.name}__"
-            tr.load({k[len(pre):]: v for k, v in ck.items() if k.startswith(pre)})
+        try:
+            with np.load(path, allow_pickle=False) as z:
+                ck = {k: z[k] for k in z.files}
+        except (zipfile.BadZipFile, EOFError, ValueError, OSError, KeyError) as exc:
+            raise CheckpointError(f"checkpoint {path} is truncated or unreadable ({type(exc).__name__}); "
+                                  "delete it to start afresh") from None
+        if "params" not in ck or str(ck["params"]) != self.pj:
+            raise CheckpointError(f"checkpoint {path} was written by another run/model (different parameters); "
+                                  "delete it to start afresh")
+        try:
+            self._put_state({k[7:]: v for k, v in ck.items() if k.startswith("state__")})
+            self.solver.load_state_dict(json.loads(str(ck["solver"])))
+            self.record = json.loads(str(ck["record"]))
+            self.dt_min, self.dt_max = float(ck["dt_range"][0]), float(ck["dt_range"][1])
+            for tr in self.trackers:
+                pre = f"{tr.name}__"
+                tr.load({k[len(pre):]: v for k, v in ck.items() if k.startswith(pre)})
+        except (KeyError, ValueError, TypeError, IndexError) as exc:
+            raise CheckpointError(f"checkpoint {path} is incomplete or of another version "
+                                  f"({type(exc).__name__}: {exc}); delete it to start afresh") from None
+
+    def check_state(self) -> None:
+        """Raise :class:`StateError` if the solver's state holds h < 0 or a non-finite value."""
+        check = getattr(self.solver, "invalid_cell", None)
+        bad = check() if check is not None else None
+        if bad is None:
+            return
+        var, cell, value = bad
+        what = "not finite" if not math.isfinite(value) else f"{var} < 0"
+        raise StateError(f"{self.desc}: at t = {self.solver.t!r} s (step {self.solver.nsteps}) {var} = {value!r} "
+                         f"in cell {cell} ({what}); the run is stopped and no result is written")
+
+    # --------------------------------------------------------------- signals
+    def _install_handlers(self):
+        """SIGINT/SIGTERM handlers that set a flag (main thread only); returns the old ones."""
+        self._signal = None
+        if threading.current_thread() is not threading.main_thread():
+            return {}
+
+        def handler(signum, frame):
+            if self._signal is not None:  # a second signal: stop at once
+                raise KeyboardInterrupt(f"second {signal.Signals(signum).name}: stopped mid-step")
+            self._signal = signum
+
+        old = {}
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            old[sig] = signal.signal(sig, handler)
+        return old
 
     # ------------------------------------------------------------------- loop
     def run(self, *, checkpoint=None, checkpoint_every: float = 600.0, restart=None, progress: bool = True,
-            stop_after_steps: int | None = None) -> bool:
-        """Run to ``t_stop``; True when finished, False when ``stop_after_steps`` interrupted it."""
+            stop_after_steps: int | None = None, checkpoint_every_sim: float = 0.0) -> bool:
+        """Run to ``t_stop``; True when finished, False when ``stop_after_steps`` interrupted it.
+
+        Raises :class:`Interrupted` after SIGINT/SIGTERM (checkpoint written), :class:`StateError`
+        for an inadmissible state, :class:`CheckpointError` for a bad ``restart`` file."""
+        if not (checkpoint_every > 0.0):
+            raise ValueError(f"checkpoint_every must be > 0 s (wall clock), got {checkpoint_every!r}")
+        if not (checkpoint_every_sim >= 0.0) or not math.isfinite(checkpoint_every_sim):
+            raise ValueError(f"checkpoint_every_sim must be >= 0 s of simulated time (0: off), "
+                             f"got {checkpoint_every_sim!r}")
+        if checkpoint is not None:
+            remove_stale_tmp(checkpoint)
         if restart is not None:
             self._restart(restart)
+        old = self._install_handlers()
+        try:
+            return self._loop(checkpoint, checkpoint_every, checkpoint_every_sim, progress, stop_after_steps)
+        finally:
+            for sig, h in old.items():
+                signal.signal(sig, h)
+            self.close()
+
+    def _loop(self, checkpoint, checkpoint_every, checkpoint_every_sim, progress, stop_after_steps) -> bool:
         s = self.solver
+        self.check_state()
         for tr in self.trackers:
             tr.start(self)
-        loop = [Checkpointer(checkpoint, checkpoint_every, stop_after_steps)]
+        loop = [Checkpointer(checkpoint, checkpoint_every, stop_after_steps, checkpoint_every_sim)]
         if progress:
             self._bar = ProgressBar(self.params.t_end, self.desc)
             loop.insert(0, self._bar)
@@ -312,6 +412,7 @@ class Runner:
             dt, reason = self._step(self, nxt - s.t)
             if abs(nxt - s.t) <= 1e-12 * max(1.0, nxt):
                 s.t = nxt
+            self.check_state()
             if reason != "event":  # steps shortened to land on an event are not representative
                 self.dt_min, self.dt_max = min(self.dt_min, dt), max(self.dt_max, dt)
             for tr in self.trackers:
@@ -320,7 +421,13 @@ class Runner:
                 tr.after_step(self)
             if self.interrupted:
                 return False
-        self.close()
+            if self._signal is not None and s.t < self.t_stop:
+                self.close()
+                if checkpoint is not None:
+                    run_sig, self._signal = self._signal, None  # (a signal during the write: ignored)
+                    self.write_checkpoint(checkpoint)
+                    self._signal = run_sig
+                raise Interrupted(self._signal, s.t, checkpoint)
         return True
 
     def close(self) -> None:

@@ -106,6 +106,8 @@ class Solver:
     """SSP-RK2 template around the KT kernels: time step, stages, volume budget (module doc)."""
 
     # ------------------------------------------------------------- set-up
+    #: names of the fields of ``_fields()`` in messages (:meth:`invalid_cell`); the first is h
+    _field_names: tuple = ("h", "hu", "hv")
     #: attributes that a stage changes besides the fields (counters); restored when a step is redone
     _retry_attrs: tuple = ()
 
@@ -255,6 +257,21 @@ class Solver:
         self.src = src
         self._src_max = float(src.max())
         self._src_integral = float(np.sum(src)) * self._cell
+
+    def invalid_cell(self):
+        """None when the state is admissible, else ``(variable, cell, value)`` of the first
+        offending interior cell: h < 0, or a value of any field that is not finite.  ``variable``
+        is one of :attr:`_field_names`, ``cell`` the interior index tuple.  (Two reductions per
+        field; the cell is located only when one fails.)"""
+        for k, (name, a) in enumerate(zip(self._field_names, self._fields())):
+            v = self._interior(a)
+            lo, hi = float(v.min()), float(v.max())  # a NaN propagates into both
+            if (lo >= 0.0 if k == 0 else lo > -math.inf) and hi < math.inf:
+                continue
+            bad = ~np.isfinite(v) | (v < 0.0) if k == 0 else ~np.isfinite(v)
+            idx = np.unravel_index(int(np.argmax(bad)), v.shape)
+            return name, tuple(int(i) for i in idx), float(v[idx])
+        return None
 
     def volume(self) -> float:
         """Total volume sum(h) dx [dy] [m^3 (2-D) or m^2 (1-D)]."""

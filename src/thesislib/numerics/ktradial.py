@@ -202,6 +202,10 @@ class KTRadial(Solver):
     def shape(self):
         return (self.nx,)
 
+    @staticmethod
+    def _interior(a):
+        return a[2:-2]
+
     def set_gate(self, h_gate: float, u_gate: float) -> None:
         """Gate state (ghost cells and the physical flux through the gate face)."""
         if not (h_gate >= 0 and math.isfinite(h_gate) and math.isfinite(u_gate)):
