@@ -13,8 +13,9 @@ Modules, from the bottom up (imports run downward only)
                       array kernels over whole grids (boundary fill, primitives, face fluxes,
                       stage update), each calling the point kernels of :mod:`.core`;
     :mod:`.driver`    :class:`Solver`, the SSP-RK2 template: time step (CFL, viscous, inflow,
-                      cap, event limits and the record of the binding one), the two stages
-                      and the volume budget, written once;
+                      cap, event, positivity limits and the record of the binding one), the
+                      two stages, the volume budget and the state check (``invalid_cell``),
+                      written once;
     :mod:`.solver`    :class:`KT2D`, :class:`KT1D`; :mod:`.ktradial` :class:`KTRadial` (the cone).
 
 The driver contract (details in :mod:`.driver`)
@@ -27,7 +28,8 @@ The driver contract (details in :mod:`.driver`)
     4. ``_stage(U^n, U^n, 0, 1, dt, qsrc, U^(1))``: by default ``_face_fluxes(U)`` (returns the
        boundary (inflow, outflow) rates) then ``_stage_update(...)``, one array kernel for the
        flux divergence, the sources and, last on each cell, the friction projection;
-    5. ``_fill(U^(1), t + dt)``;
+    5. ``_fill(U^(1), t + dt)`` and ``_speeds()``: when dt times the speeds of U^(1) exceeds 1/2
+       (stage 2 would not keep h >= 0), back to 3 with a shorter dt (reason ``positivity``);
     6. ``_stage(U^n, U^(1), 1/2, 1/2, dt, qsrc, U^n)``;
     7. ``_end_step(dt, s0, s1)`` optional (the model's own budgets, particles);
     8. the driver books the volume budget (rates averaged over the stages), t, the step count
