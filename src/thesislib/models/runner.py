@@ -385,6 +385,7 @@ class Runner:
                              f"got {checkpoint_every_sim!r}")
         if checkpoint is not None:
             remove_stale_tmp(checkpoint)
+            Path(str(checkpoint) + ".tmp.npz").unlink(missing_ok=True)  # the temporary name of earlier versions
         if restart is not None:
             self._restart(restart)
         old = self._install_handlers()

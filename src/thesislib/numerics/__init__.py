@@ -28,9 +28,10 @@ The driver contract (details in :mod:`.driver`)
     4. ``_stage(U^n, U^n, 0, 1, dt, qsrc, U^(1))``: by default ``_face_fluxes(U)`` (returns the
        boundary (inflow, outflow) rates) then ``_stage_update(...)``, one array kernel for the
        flux divergence, the sources and, last on each cell, the friction projection;
-    5. ``_fill(U^(1), t + dt)`` and ``_speeds()``: when dt times the speeds of U^(1) exceeds 1/2
-       (stage 2 would not keep h >= 0), back to 3 with a shorter dt (reason ``positivity``);
-    6. ``_stage(U^n, U^(1), 1/2, 1/2, dt, qsrc, U^n)``;
+    5. ``_fill(U^(1), t + dt)`` and ``_speeds()``;
+    6. ``_stage(U^n, U^(1), 1/2, 1/2, dt, qsrc, U^n)``; when dt times the speeds of U^(1) exceeds
+       1/2 (beyond the positivity bound) and h < 0 results, U^n is restored and the step redone
+       from 3 with a shorter dt (reason ``positivity``);
     7. ``_end_step(dt, s0, s1)`` optional (the model's own budgets, particles);
     8. the driver books the volume budget (rates averaged over the stages), t, the step count
        and the binding limit.

@@ -40,8 +40,8 @@ What a model supplies (the hooks; ``U`` is the tuple of padded state arrays)
 What the driver does, in this order, in :meth:`Solver.step`
     1. ``_fill(U^n, t)``; 2. ``_speeds()`` and :meth:`_choose_dt` (below);
     3. ``_begin_step(dt)``; 4. stage 1 into ``_fields1()``; 5. ``_fill(U^(1), t + dt)`` and
-    ``_speeds()``, the positivity check of stage 2 (below: if it fails, back to 3 with a
-    shorter dt); 6. stage 2 into ``_fields()``; 7. ``_end_step(dt, s0, s1)``; 8. the volume budget,
+    ``_speeds()``; 6. stage 2 into ``_fields()`` (with the positivity check, below: if it
+    fails, U^n is restored and back to 3 with a shorter dt); 7. ``_end_step(dt, s0, s1)``; 8. the volume budget,
     ``t += dt``, the step count and the record of the binding limit.
 
 Time step: the minimum of (``REASONS``, ties to the earlier)
@@ -58,7 +58,8 @@ Time step: the minimum of (``REASONS``, ties to the earlier)
     cap       an optional user maximum ``dt_max`` (the thesis's 1e-4 s), off by default;
     event     ``dt_limit``: the next output time or change of the inflow schedule;
     positivity  the step is redone, shorter (dt <- min(dt/2, CFL/a1)), when the speeds of the
-              intermediate state U^(1) give dt a1 > 1/2, a1 = sum_d max(|u_d| + c)/dx_d of U^(1).
+              intermediate state U^(1) give dt a1 > 1/2, a1 = sum_d max(|u_d| + c)/dx_d of U^(1),
+              and stage 2 made h < 0 somewhere (U^n is kept for that case only).
 
 Positivity (h >= 0 for every h_dry > 0).  Each stage is a forward-Euler step of the KT scheme,
 which keeps h >= 0 when dt sum_d max(|u_d| + c)/dx_d <= 1/2 at the stage's own state (Kurganov &
@@ -68,8 +69,12 @@ combination of such steps.  The step chosen from U^n satisfies this for stage 1,
 necessarily for stage 2: a cell below h_dry (zero momentum) that stage 1 wets just above h_dry
 receives a momentum dt * (flux divergence) that is independent of its tiny thickness, so its
 velocity m/h in U^(1) can exceed the speeds of U^n by orders of magnitude (with h_dry = 1e-7 m
-on a coarse grid, dt a1 reached 30 and h went to -1e2 m).  With the thesis's h_dry = 1e-5 m
-the check never fires on the reference runs, whose results are unchanged.
+on a coarse grid, dt a1 reached 30 and h went to -1e2 m).  Where dt a1 > 1/2 the stage-2 result
+is checked (h >= 0 in every cell) and the step redone with a shorter dt if it fails; the
+shortened steps converge to the bound, within which h >= 0 is proven.  A step whose stage 2
+keeps h >= 0 is taken unchanged, so every run that stayed non-negative before gives the same
+result bit for bit (the reference runs, the thesis's h_dry = 1e-5 m); only steps that produced
+h < 0 change.
 :attr:`Solver.binding` counts which one set each step, :attr:`Solver.last_reason` the last.
 
 The split follows the usual one of conservation-law frameworks: Basilisk's
@@ -213,17 +218,23 @@ class Solver:
             s0 = self._stage(U0, U0, 0.0, 1.0, dt, qsrc, U1)
             self._fill(U1, t + dt)
             a_dx1 = self._speeds()[0]
-            if not (dt * a_dx1 > POSITIVITY_BOUND):  # (a NaN speed is left to the caller's state check)
+            # stage 2 is proven to keep h >= 0 only within the bound; beyond it, keep U^n to redo the step
+            # (a NaN speed is left to the caller's state check)
+            guarded = dt * a_dx1 > POSITIVITY_BOUND
+            saved = [a.copy() for a in U0] if guarded else None
+            s1 = self._stage(U0, U1, 0.5, 0.5, dt, qsrc, U0)
+            if not guarded or not (float(self._interior(U0[0]).min()) < 0.0):
                 break
-            # the stage-2 speeds break the positivity bound: redo the step with a shorter dt
-            dt = min(0.5 * dt, self.cfl / a_dx1) if a_dx1 < math.inf else 0.5 * dt
-            reason = "positivity"
+            # h < 0: back to U^n, redo the step with a shorter dt (it converges to the bound)
+            for a, b in zip(U0, saved):
+                a[...] = b
             for k, v in kept.items():
                 setattr(self, k, v)
+            dt = min(0.5 * dt, self.cfl / a_dx1) if a_dx1 < math.inf else 0.5 * dt
+            reason = "positivity"
         else:
-            raise FloatingPointError(f"t = {t!r} s: no time step >= {dt:.3g} s keeps the stage-2 CFL number "
-                                     f"below {POSITIVITY_BOUND} (speeds {a_dx1!r} 1/s)")
-        s1 = self._stage(U0, U1, 0.5, 0.5, dt, qsrc, U0)
+            raise FloatingPointError(f"t = {t!r} s: no time step >= {dt:.3g} s keeps h >= 0 "
+                                     f"(stage-2 speeds {a_dx1!r} 1/s)")
         self._end_step(dt, s0, s1)
         # volume budget: boundary rates averaged with the stage weights, plus the source
         self.inflow_volume += self._budget_scale * 0.5 * dt * (s0[0] + s1[0]) + dt * qsrc * self._src_integral
