@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 import os
 import signal
 import subprocess
@@ -186,3 +187,34 @@ def test_stale_tmp_files_of_dead_writers_are_removed(tmp_path):
     r = Runner(Clock(), ClockParams(t_end=1.0), trackers=[], events=(1.0,))
     r.run(checkpoint=ck, progress=False, stop_after_steps=2)
     assert ck.is_file() and not stale.exists() and live.exists()
+
+
+@pytest.mark.parametrize("model", ["cone", "rollwaves1d"])
+def test_state_check_in_the_1d_models(tmp_path, monkeypatch, model):
+    """The same check in the radial (cone) and 1-D (roll waves) models: the variable names are theirs."""
+    from thesislib.models import cone
+    from thesislib.models import rollwaves1d as rw1
+    from thesislib.numerics.ktradial import KTRadial
+    from thesislib.numerics.solver import KT1D
+
+    cls = KTRadial if model == "cone" else KT1D
+    orig = cls._stage_update
+    field, value, text = (1, math.nan, "hu = nan in cell (17,) (not finite)") if model == "cone" else \
+        (0, -2e-3, "h = -0.002 in cell (17,) (h < 0)")
+
+    def broken(self, U0, U, a0, a1, dt, qsrc, Uout):
+        orig(self, U0, U, a0, a1, dt, qsrc, Uout)
+        if a0 == 0.5 and self.t + dt > 0.1:
+            Uout[field][17 + 2] = value
+
+    monkeypatch.setattr(cls, "_stage_update", broken)
+    out = tmp_path / "r.nc"
+    if model == "cone":
+        p = cone.ConeParams(Q=30e-6, nr=400, t_end=0.3)
+        run = cone.run
+    else:
+        p = rw1.RollWaves1DParams(nx=200, Lx=0.5, perturbation="none", t_end=0.3)
+        run = rw1.run
+    with pytest.raises(StateError, match=re.escape(text)):
+        run(p, out=out, progress=False)
+    assert not out.exists()
