@@ -218,3 +218,13 @@ def test_state_check_in_the_1d_models(tmp_path, monkeypatch, model):
     with pytest.raises(StateError, match=re.escape(text)):
         run(p, out=out, progress=False)
     assert not out.exists()
+
+
+@pytest.mark.parametrize("flag, value", [("--checkpoint-every", "0"), ("--checkpoint-every-sim", "-1")])
+def test_checkpoint_intervals_are_validated(tmp_path, capsys, flag, value):
+    from thesislib.cli import main
+
+    cmd, _ = _cli(tmp_path, "--out", str(tmp_path / "r.nc"), flag, value)
+    assert main(cmd[3:]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"thesislib simulate: {flag} must be")
