@@ -7,6 +7,8 @@ The bound is the forward-Euler one, h >= 0 for every h_dry > 0 (exact arithmetic
 
 from __future__ import annotations
 
+import copy
+
 import numpy as np
 import pytest
 
@@ -46,3 +48,25 @@ def test_thesis_threshold_is_unchanged():
     s, _, hmin = _run(9.5, 1e-5, nx=40, ny=8, R=0.13, x0=0.3)
     assert hmin >= 0.0
     assert s.binding["positivity"] == 0
+
+
+def test_a_redone_step_is_the_step_of_the_shorter_dt():
+    """A step redone by the positivity check gives bit for bit the step taken directly with the
+    shorter dt (U^n, its primitives and the clock are restored before the retry)."""
+    p = Avalanche2DParams.from_dict(dict(material="sand", zeta_deg=32.0, Lx=2.5, Ly=0.3, h_dry=1e-7, t_end=9.5,
+                                         schedule_gs=[[0, 85]], nx=40, ny=8, R=0.13, x0=0.3))
+    s = make_solver(p)
+    q = p.qm_at(0.0) / p.material.rho
+    checked = 0
+    while s.t < 9.5 and checked < 3:
+        before = copy.deepcopy(s)
+        dt, reason = s.step(qsrc=q, dt_limit=9.5 - s.t)
+        if reason != "positivity":
+            continue
+        dt2, reason2 = before.step(qsrc=q, dt_limit=dt)
+        assert dt2 == dt and reason2 == "event"
+        for a, b in zip(s.get_state(), before.get_state()):
+            assert np.array_equal(a, b)
+        assert (s.t, s.inflow_volume, s.outflow_volume) == (before.t, before.inflow_volume, before.outflow_volume)
+        checked += 1
+    assert checked == 3

@@ -230,6 +230,7 @@ class Solver:
                 a[...] = b
             for k, v in kept.items():
                 setattr(self, k, v)
+            self._fill(U0, t)  # the primitives of U^n again (the work arrays hold those of U^(1))
             dt = min(0.5 * dt, self.cfl / a_dx1) if a_dx1 < math.inf else 0.5 * dt
             reason = "positivity"
         else:
