@@ -2,7 +2,7 @@
 
 Before the stage-2 check of :meth:`thesislib.numerics.driver.Solver.step`, avalanche2d with
 h_dry = 1e-7 m went negative: on the 250 x 75 grid min h = -0.59 mm at t = 0.26 s, on a 40 x 8
-grid min h = -0.028 m at t = 8.98 s and -1e2 m later, with a volume budget that still balanced.
+grid min h = -0.028 m at t = 8.98 s and -42 m at t = 18.0 s, with a volume budget that still balanced.
 The bound is the forward-Euler one, h >= 0 for every h_dry > 0 (exact arithmetic)."""
 
 from __future__ import annotations

@@ -69,7 +69,7 @@ combination of such steps.  The step chosen from U^n satisfies this for stage 1,
 necessarily for stage 2: a cell below h_dry (zero momentum) that stage 1 wets just above h_dry
 receives a momentum dt * (flux divergence) that is independent of its tiny thickness, so its
 velocity m/h in U^(1) can exceed the speeds of U^n by orders of magnitude (with h_dry = 1e-7 m
-on a coarse grid, dt a1 reached 30 and h went to -1e2 m).  Where dt a1 > 1/2 the stage-2 result
+on a 40 x 8 grid, dt a1 reached 30 and h fell to -42 m by t = 18 s).  Where dt a1 > 1/2 the stage-2 result
 is checked (h >= 0 in every cell) and the step redone with a shorter dt if it fails; the
 shortened steps converge to the bound, within which h >= 0 is proven.  A step whose stage 2
 keeps h >= 0 is taken unchanged, so every run that stayed non-negative before gives the same
