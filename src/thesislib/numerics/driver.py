@@ -39,8 +39,9 @@ What a model supplies (the hooks; ``U`` is the tuple of padded state arrays)
 
 What the driver does, in this order, in :meth:`Solver.step`
     1. ``_fill(U^n, t)``; 2. ``_speeds()`` and :meth:`_choose_dt` (below);
-    3. ``_begin_step(dt)``; 4. stage 1 into ``_fields1()``; 5. ``_fill(U^(1), t + dt)``;
-    6. stage 2 into ``_fields()``; 7. ``_end_step(dt, s0, s1)``; 8. the volume budget,
+    3. ``_begin_step(dt)``; 4. stage 1 into ``_fields1()``; 5. ``_fill(U^(1), t + dt)`` and
+    ``_speeds()``; 6. stage 2 into ``_fields()`` (with the positivity check, below: if it
+    fails, U^n is restored and back to 3 with a shorter dt); 7. ``_end_step(dt, s0, s1)``; 8. the volume budget,
     ``t += dt``, the step count and the record of the binding limit.
 
 Time step: the minimum of (``REASONS``, ties to the earlier)
@@ -55,7 +56,25 @@ Time step: the minimum of (``REASONS``, ties to the earlier)
               a source S_max filling a dry cell would reach the CFL limit (binds only
               on an empty domain);
     cap       an optional user maximum ``dt_max`` (the thesis's 1e-4 s), off by default;
-    event     ``dt_limit``: the next output time or change of the inflow schedule.
+    event     ``dt_limit``: the next output time or change of the inflow schedule;
+    positivity  the step is redone, shorter (dt <- min(dt/2, CFL/a1)), when the speeds of the
+              intermediate state U^(1) give dt a1 > 1/2, a1 = sum_d max(|u_d| + c)/dx_d of U^(1),
+              and stage 2 made h < 0 somewhere (U^n is kept for that case only).
+
+Positivity (h >= 0 for every h_dry > 0).  Each stage is a forward-Euler step of the KT scheme,
+which keeps h >= 0 when dt sum_d max(|u_d| + c)/dx_d <= 1/2 at the stage's own state (Kurganov &
+Tadmor 2000; the reconstructed face velocities lie between the cell velocities and the mass
+diffusion speed of :func:`.core.face_speeds` is at least their modulus); SSP-RK2 is a convex
+combination of such steps.  The step chosen from U^n satisfies this for stage 1, not
+necessarily for stage 2: a cell below h_dry (zero momentum) that stage 1 wets just above h_dry
+receives a momentum dt * (flux divergence) that is independent of its tiny thickness, so its
+velocity m/h in U^(1) can exceed the speeds of U^n by orders of magnitude (with h_dry = 1e-7 m
+on a 40 x 8 grid, dt a1 reached 30 and h fell to -42 m by t = 18 s).  Where dt a1 > 1/2 the stage-2 result
+is checked (h >= 0 in every cell) and the step redone with a shorter dt if it fails; the
+shortened steps converge to the bound, within which h >= 0 is proven.  A step whose stage 2
+keeps h >= 0 is taken unchanged, so every run that stayed non-negative before gives the same
+result bit for bit (the reference runs, the thesis's h_dry = 1e-5 m); only steps that produced
+h < 0 change.
 :attr:`Solver.binding` counts which one set each step, :attr:`Solver.last_reason` the last.
 
 The split follows the usual one of conservation-law frameworks: Basilisk's
@@ -83,13 +102,20 @@ from .core import LAWS, LAW_BASAL
 from .options import check_options, pack_friction
 from ..friction import P_BETA_STAR
 
-REASONS = ("cfl", "viscous", "inflow", "cap", "event")
+REASONS = ("cfl", "viscous", "inflow", "cap", "event", "positivity")
+POSITIVITY_BOUND = 0.5  # dt sum_d max(|u_d| + c)/dx_d at which a forward-Euler KT stage keeps h >= 0
+MAX_RETRIES = 60  # halvings of a step before giving up (module doc, positivity)
 
 
 class Solver:
     """SSP-RK2 template around the KT kernels: time step, stages, volume budget (module doc)."""
 
     # ------------------------------------------------------------- set-up
+    #: names of the fields of ``_fields()`` in messages (:meth:`invalid_cell`); the first is h
+    _field_names: tuple = ("h", "hu", "hv")
+    #: attributes that a stage changes besides the fields (counters); restored when a step is redone
+    _retry_attrs: tuple = ()
+
     def _init_common(self, g, zeta, nu, law, params, theta, cfl, h_dry, dt_max):
         """Validate and store the physical and numerical options; zero the clock and budget."""
         check_options(cfl=cfl, theta=theta, h_dry=h_dry, nu=nu, law=law, dt_max=dt_max)
@@ -186,10 +212,30 @@ class Solver:
         self._fill(U0, t)
         a_dx, hmax = self._speeds()
         dt, reason = self._choose_dt(a_dx, hmax, qsrc, dt_limit)
-        self._begin_step(dt)
-        s0 = self._stage(U0, U0, 0.0, 1.0, dt, qsrc, U1)
-        self._fill(U1, t + dt)
-        s1 = self._stage(U0, U1, 0.5, 0.5, dt, qsrc, U0)
+        kept = {k: getattr(self, k) for k in self._retry_attrs}
+        for _ in range(MAX_RETRIES + 1):
+            self._begin_step(dt)
+            s0 = self._stage(U0, U0, 0.0, 1.0, dt, qsrc, U1)
+            self._fill(U1, t + dt)
+            a_dx1 = self._speeds()[0]
+            # stage 2 is proven to keep h >= 0 only within the bound; beyond it, keep U^n to redo the step
+            # (a NaN speed is left to the caller's state check)
+            guarded = dt * a_dx1 > POSITIVITY_BOUND
+            saved = [a.copy() for a in U0] if guarded else None
+            s1 = self._stage(U0, U1, 0.5, 0.5, dt, qsrc, U0)
+            if not guarded or not (float(self._interior(U0[0]).min()) < 0.0):
+                break
+            # h < 0: back to U^n, redo the step with a shorter dt (it converges to the bound)
+            for a, b in zip(U0, saved):
+                a[...] = b
+            for k, v in kept.items():
+                setattr(self, k, v)
+            self._fill(U0, t)  # the primitives of U^n again (the work arrays hold those of U^(1))
+            dt = min(0.5 * dt, self.cfl / a_dx1) if a_dx1 < math.inf else 0.5 * dt
+            reason = "positivity"
+        else:
+            raise FloatingPointError(f"t = {t!r} s: no time step >= {dt:.3g} s keeps h >= 0 "
+                                     f"(stage-2 speeds {a_dx1!r} 1/s)")
         self._end_step(dt, s0, s1)
         # volume budget: boundary rates averaged with the stage weights, plus the source
         self.inflow_volume += self._budget_scale * 0.5 * dt * (s0[0] + s1[0]) + dt * qsrc * self._src_integral
@@ -223,6 +269,21 @@ class Solver:
         self.src = src
         self._src_max = float(src.max())
         self._src_integral = float(np.sum(src)) * self._cell
+
+    def invalid_cell(self):
+        """None when the state is admissible, else ``(variable, cell, value)`` of the first
+        offending interior cell: h < 0, or a value of any field that is not finite.  ``variable``
+        is one of :attr:`_field_names`, ``cell`` the interior index tuple.  (Two reductions per
+        field; the cell is located only when one fails.)"""
+        for k, (name, a) in enumerate(zip(self._field_names, self._fields())):
+            v = self._interior(a)
+            lo, hi = float(v.min()), float(v.max())  # a NaN propagates into both
+            if (lo >= 0.0 if k == 0 else lo > -math.inf) and hi < math.inf:
+                continue
+            bad = ~np.isfinite(v) | (v < 0.0) if k == 0 else ~np.isfinite(v)
+            idx = np.unravel_index(int(np.argmax(bad)), v.shape)
+            return name, tuple(int(i) for i in idx), float(v[idx])
+        return None
 
     def volume(self) -> float:
         """Total volume sum(h) dx [dy] [m^3 (2-D) or m^2 (1-D)]."""
