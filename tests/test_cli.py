@@ -37,7 +37,7 @@ def no_compute(monkeypatch):
     key = ("ch02", "derived_thresholds")
     monkeypatch.setitem(tables._TABLES, key, dataclasses.replace(tables._TABLES[key], func=boom))
     monkeypatch.setitem(registry._MODELS, "avalanche2d", dataclasses.replace(registry._MODELS["avalanche2d"],
-                                                                             simulate=boom))
+                                                                             run=boom))
 
 
 def test_missing_config_file(tmp_path, capsys, no_compute):

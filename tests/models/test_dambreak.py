@@ -102,7 +102,7 @@ def test_invalid_parameters_are_refused_with_one_line():
 
 def test_registered_under_ch02():
     spec = registry.get("dambreak")
-    assert spec.chapter == "ch02" and spec.params is db.DamBreakParams and spec.simulate is db.simulate_from_dict
+    assert spec.chapter == "ch02" and spec.params is db.DamBreakParams and spec.run is db.run
 
 
 def test_simulate_command_writes_netcdf(tmp_path):

@@ -13,9 +13,9 @@ def test_every_model_is_registered_with_its_chapter():
     assert {k: v.chapter for k, v in m.items()} == {"avalanche2d": "ch03", "cone": "ch04", "rollwaves1d": "ch05",
                                                         "dambreak": "ch02"}
     assert m["avalanche2d"].params is avalanche2d.Avalanche2DParams and m["avalanche2d"].multithreaded
-    assert m["cone"].simulate is cone.simulate_from_dict and not m["cone"].multithreaded
+    assert m["cone"].run is cone.run and not m["cone"].multithreaded
     assert callable(m["rollwaves1d"].warm) and callable(m["cone"].warm) and m["avalanche2d"].warm is None
-    assert rollwaves1d.simulate_from_dict is m["rollwaves1d"].simulate
+    assert rollwaves1d.run is m["rollwaves1d"].run
 
 
 def test_simulate_and_cli_read_the_registry():
@@ -30,11 +30,11 @@ def test_simulate_and_cli_read_the_registry():
 def test_registering_a_name_twice_from_another_module_is_refused():
     spec = registry.get("cone")
 
-    def simulate_other(d, out, **kw):
+    def run_other(p, out=None, **options):
         return None
 
     with pytest.raises(ValueError, match="already registered"):
-        registry.register_model("cone", chapter="ch04", params=spec.params, simulate=simulate_other)
+        registry.register_model("cone", chapter="ch04", params=spec.params, run=run_other)
 
 
 def test_warm_all_runs_every_registered_warm(monkeypatch):

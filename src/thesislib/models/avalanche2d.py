@@ -226,22 +226,14 @@ SCHEMA = {
 }
 
 
-def simulate_from_dict(d: dict, out, *, checkpoint=None, checkpoint_every: float = 600.0, restart=None,
-                       progress: bool = True, checkpoint_every_sim: float = 0.0) -> dict:
-    """The ``thesislib simulate avalanche2d`` entry point: a merged config dict of one run."""
-    return run(Avalanche2DParams.from_dict(d), out=out, checkpoint=checkpoint, checkpoint_every=checkpoint_every,
-               restart=restart, progress=progress, checkpoint_every_sim=checkpoint_every_sim)
 
 
-def run(p: Avalanche2DParams, out: str | os.PathLike | None = None, *, checkpoint: str | os.PathLike | None = None,
-        checkpoint_every: float = 600.0, restart: str | os.PathLike | None = None, progress: bool = True,
-        stop_after_steps: int | None = None, checkpoint_every_sim: float = 0.0) -> dict:
+def run(p: Avalanche2DParams, out: str | os.PathLike | None = None, **options) -> dict:
     """Run one simulation; returns the result dict (also written to ``out`` if given).
 
-    ``checkpoint``: file rewritten every ``checkpoint_every`` wall-clock seconds
-    (and when ``stop_after_steps`` interrupts the run); ``restart``: a
-    checkpoint of the same parameters to continue from.  A restarted run gives
-    bit-for-bit the result of an uninterrupted one (same thread count)."""
+    ``options`` are those of :meth:`thesislib.models.runner.Runner.run` (``checkpoint``,
+    ``checkpoint_every``, ``checkpoint_every_sim``, ``restart``, ``progress``, ``stop_after_steps``).
+    A restarted run gives bit-for-bit the result of an uninterrupted one (same thread count)."""
     solver = make_solver(p)
     out_dtype = np.dtype(p.output_dtype)
     pidx = _probe_index(p)
@@ -265,8 +257,7 @@ def run(p: Avalanche2DParams, out: str | os.PathLike | None = None, *, checkpoin
     probes = Series("probes", probe, (len(pidx), 3), t_key="probe_t", v_key="probe_v", enabled=bool(pidx))
     runner = Runner(solver, p, trackers=[probes, frames], events=_events(p), desc=p.name or "avalanche2d",
                     step=lambda r, dt_limit: solver.step(qsrc=p.qm_at(solver.t) / p.material.rho, dt_limit=dt_limit))
-    if not runner.run(checkpoint=checkpoint, checkpoint_every=checkpoint_every, restart=restart, progress=progress,
-                      stop_after_steps=stop_after_steps, checkpoint_every_sim=checkpoint_every_sim):
+    if not runner.run(**options):
         return runner.interruption()
     x, y = p.grid()
     info = runner.info(FORMAT)
@@ -288,6 +279,6 @@ def run(p: Avalanche2DParams, out: str | os.PathLike | None = None, *, checkpoin
 
 load = results.load  # read a result file (``info``: the parsed run record)
 
-register_model("avalanche2d", chapter="ch03", params=Avalanche2DParams, simulate=simulate_from_dict,
+register_model("avalanche2d", chapter="ch03", params=Avalanche2DParams, run=run,
                multithreaded=True)  # its kernels live in thesislib.numerics, warmed by numerics.warm()
 

@@ -225,11 +225,6 @@ def make_solver(p: ConeParams) -> KTRadial:
 
 
 
-def simulate_from_dict(d: dict, out, *, checkpoint=None, checkpoint_every: float = 600.0, restart=None,
-                       progress: bool = True, checkpoint_every_sim: float = 0.0) -> dict:
-    """The ``thesislib simulate cone`` entry point: a merged config dict of one run."""
-    return run(ConeParams.from_dict(d), out=out, checkpoint=checkpoint, checkpoint_every=checkpoint_every,
-               restart=restart, progress=progress, checkpoint_every_sim=checkpoint_every_sim)
 
 
 DIAG_FIELDS = ("t", "r_front", "Fr_min", "r_Fr_min", "n_wet", "n_static")
@@ -279,14 +274,12 @@ class FrontDiagnostics(Series):
             self._stop_after(run, run.solver.t)
 
 
-def run(p: ConeParams, out: str | os.PathLike | None = None, *, checkpoint: str | os.PathLike | None = None,
-        checkpoint_every: float = 600.0, restart: str | os.PathLike | None = None, progress: bool = True,
-        stop_after_steps: int | None = None, checkpoint_every_sim: float = 0.0) -> dict:
+def run(p: ConeParams, out: str | os.PathLike | None = None, **options) -> dict:
     """Run one simulation; returns the result dict (also written to ``out`` if given).
 
-    ``checkpoint``: file rewritten every ``checkpoint_every`` wall-clock seconds (and
-    when ``stop_after_steps`` interrupts the run); ``restart``: a checkpoint of the
-    same parameters to continue from (bit-for-bit the uninterrupted result)."""
+    ``options`` are those of :meth:`thesislib.models.runner.Runner.run` (``checkpoint``,
+    ``checkpoint_every``, ``checkpoint_every_sim``, ``restart``, ``progress``, ``stop_after_steps``).
+    A restarted run gives bit-for-bit the result of an uninterrupted one (same thread count)."""
     solver = make_solver(p)
     skip_cells = int(math.ceil(p.diag_skip / p.dr - 1e-9))
     out_dtype = np.dtype(p.output_dtype)
@@ -305,8 +298,7 @@ def run(p: ConeParams, out: str | os.PathLike | None = None, *, checkpoint: str 
     events = {float(p.t_end), *(float(t) for t in p.output_times if 0.0 < t < p.t_end)}
     runner = Runner(solver, p, trackers=[diag, frames], events=events, record={"t_crit": math.nan},
                     desc=p.name or "cone")
-    if not runner.run(checkpoint=checkpoint, checkpoint_every=checkpoint_every, restart=restart, progress=progress,
-                      stop_after_steps=stop_after_steps, checkpoint_every_sim=checkpoint_every_sim):
+    if not runner.run(**options):
         return runner.interruption()
     h_gate, u_gate = p.gate()
     info = runner.info(FORMAT)
@@ -338,7 +330,7 @@ def run(p: ConeParams, out: str | os.PathLike | None = None, *, checkpoint: str 
 
 load = results.load  # read a result file (``info``: the parsed run record)
 
-register_model("cone", chapter="ch04", params=ConeParams, simulate=simulate_from_dict, multithreaded=False,
+register_model("cone", chapter="ch04", params=ConeParams, run=run, multithreaded=False,
                warm=lambda: warm())  # warm(): below, with the numba-cache helpers
 
 

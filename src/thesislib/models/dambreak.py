@@ -126,16 +126,14 @@ SCHEMA = {
 }
 
 
-def simulate_from_dict(d: dict, out, *, checkpoint=None, checkpoint_every: float = 600.0, restart=None,
-                       progress: bool = True) -> dict:
-    """The ``thesislib simulate dambreak`` entry point: a merged config dict of one run."""
-    return run(DamBreakParams.from_dict(d), out=out, checkpoint=checkpoint, checkpoint_every=checkpoint_every,
-               restart=restart, progress=progress)
 
 
-def run(p: DamBreakParams, out: str | os.PathLike | None = None, *, checkpoint=None, checkpoint_every: float = 600.0,
-        restart=None, progress: bool = False, stop_after_steps: int | None = None) -> dict:
-    """Run one dam break; returns the result dict (also written to ``out`` if given)."""
+def run(p: DamBreakParams, out: str | os.PathLike | None = None, **options) -> dict:
+    """Run one dam break; returns the result dict (also written to ``out`` if given).
+
+    ``options`` are those of :meth:`thesislib.models.runner.Runner.run` (``checkpoint``,
+    ``checkpoint_every``, ``checkpoint_every_sim``, ``restart``, ``progress``, ``stop_after_steps``).
+    A restarted run gives bit-for-bit the result of an uninterrupted one (same thread count)."""
     solver = make_solver(p)
     dtype = np.dtype(p.output_dtype)
     v0 = solver.volume()
@@ -150,8 +148,7 @@ def run(p: DamBreakParams, out: str | os.PathLike | None = None, *, checkpoint=N
         "outflow_volume": ((), np.float64)})
     events = sorted({float(p.t_end), *(float(t) for t in p.output_times if 0.0 < t < p.t_end)})
     runner = Runner(solver, p, trackers=[frames], events=events, desc=p.name or "dambreak")
-    if not runner.run(checkpoint=checkpoint, checkpoint_every=checkpoint_every, restart=restart, progress=progress,
-                      stop_after_steps=stop_after_steps):
+    if not runner.run(**options):
         return runner.interruption()
     info = runner.info(FORMAT)
     info.update({"initial_volume": v0, "final_volume": solver.volume(), "outflow_volume": solver.outflow_volume})
@@ -163,4 +160,4 @@ def run(p: DamBreakParams, out: str | os.PathLike | None = None, *, checkpoint=N
     return res
 
 
-register_model("dambreak", chapter="ch02", params=DamBreakParams, simulate=simulate_from_dict)
+register_model("dambreak", chapter="ch02", params=DamBreakParams, run=run)

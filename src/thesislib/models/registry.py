@@ -2,8 +2,7 @@
 
 A model module registers itself with one line::
 
-    register_model("cone", chapter="ch04", params=ConeParams, simulate=simulate_from_dict,
-                   multithreaded=False, warm=warm)
+    register_model("cone", chapter="ch04", params=ConeParams, run=run, multithreaded=False, warm=warm)
 
 and ``thesislib simulate`` (the model names and their config sections), ``thesislib warm``
 (every model's numba kernels), the Snakefile (one result file per configured run, the
@@ -23,28 +22,32 @@ class ModelSpec:
 
     ``chapter``: the config section (``<chapter>: simulations:``) and the result folder;
     ``params``: its parameter class (``from_dict``, ``to_json``);
-    ``simulate``: ``simulate(d, out, *, checkpoint, checkpoint_every, restart, progress,
-    checkpoint_every_sim)``, ``d`` the merged run dict of :func:`thesislib.simulate.run_params`;
+    ``run``: ``run(p, out=None, **options)``, ``p`` an instance of ``params`` and ``options`` those of
+    :meth:`thesislib.models.runner.Runner.run`; :meth:`simulate` builds ``p`` from a config dict;
     ``multithreaded``: its kernels run in parallel (numba prange), so its Snakemake jobs get every core;
     ``warm``: compiles (or loads from the numba cache) its kernels on a tiny problem."""
 
     name: str
     chapter: str
     params: type
-    simulate: Callable
+    run: Callable
     multithreaded: bool = False
     warm: Callable[[], None] | None = None
     module: str = ""
+
+    def simulate(self, d: dict, out=None, **options) -> dict:
+        """One run from ``d``, the merged run dict of :func:`thesislib.simulate.run_params`."""
+        return self.run(self.params.from_dict(d), out=out, **options)
 
 
 _MODELS: dict[str, ModelSpec] = {}
 
 
-def register_model(name: str, *, chapter: str, params: type, simulate: Callable, multithreaded: bool = False,
+def register_model(name: str, *, chapter: str, params: type, run: Callable, multithreaded: bool = False,
                    warm: Callable[[], None] | None = None) -> ModelSpec:
     """Register a model under ``name`` (one name, one model)."""
     old = _MODELS.get(name)
-    spec = ModelSpec(name, chapter, params, simulate, bool(multithreaded), warm, getattr(simulate, "__module__", ""))
+    spec = ModelSpec(name, chapter, params, run, bool(multithreaded), warm, getattr(run, "__module__", ""))
     if old is not None and old.module != spec.module:
         raise ValueError(f"model name {name!r} is already registered by {old.module}")
     _MODELS[name] = spec

@@ -460,11 +460,6 @@ def _st_slice(p: RollWaves1DParams) -> slice:
 
 
 
-def simulate_from_dict(d: dict, out, *, checkpoint=None, checkpoint_every: float = 600.0, restart=None,
-                       progress: bool = True, checkpoint_every_sim: float = 0.0) -> dict:
-    """The ``thesislib simulate rollwaves1d`` entry point: a merged config dict of one run."""
-    return run(RollWaves1DParams.from_dict(d), out=out, checkpoint=checkpoint, checkpoint_every=checkpoint_every,
-               restart=restart, progress=progress, checkpoint_every_sim=checkpoint_every_sim)
 
 
 # result arrays: dimensions, CF units, long names (thesislib.results); volumes are per unit width
@@ -509,14 +504,12 @@ SCHEMA = {
 }
 
 
-def run(p: RollWaves1DParams, out: str | os.PathLike | None = None, *, checkpoint: str | os.PathLike | None = None,
-        checkpoint_every: float = 600.0, restart: str | os.PathLike | None = None, progress: bool = True,
-        stop_after_steps: int | None = None, checkpoint_every_sim: float = 0.0) -> dict:
+def run(p: RollWaves1DParams, out: str | os.PathLike | None = None, **options) -> dict:
     """Run one simulation; returns the result dict (also written to ``out`` if given).
 
-    ``checkpoint``: file rewritten every ``checkpoint_every`` wall-clock seconds (and when
-    ``stop_after_steps`` interrupts the run); ``restart``: a checkpoint of the same
-    parameters to continue from, giving bit-for-bit the uninterrupted result."""
+    ``options`` are those of :meth:`thesislib.models.runner.Runner.run` (``checkpoint``,
+    ``checkpoint_every``, ``checkpoint_every_sim``, ``restart``, ``progress``, ``stop_after_steps``).
+    A restarted run gives bit-for-bit the result of an uninterrupted one (same thread count)."""
     s = RollWaveSolver(p)
     odt = np.dtype(p.output_dtype)
     nxp = len(p.particles_x) + 2 if p.tracer_t is not None else 0
@@ -564,8 +557,7 @@ def run(p: RollWaves1DParams, out: str | os.PathLike | None = None, *, checkpoin
     ]
     runner = Runner(s, p, trackers=trackers, events=_events(p), state=(s.full_state, s.restore),
                     record={"v0": s.volumes(), "tracer_xy": [math.nan, math.nan]}, desc=p.name or "rollwaves1d")
-    if not runner.run(checkpoint=checkpoint, checkpoint_every=checkpoint_every, restart=restart, progress=progress,
-                      stop_after_steps=stop_after_steps, checkpoint_every_sim=checkpoint_every_sim):
+    if not runner.run(**options):
         return runner.interruption()
     x = p.grid()
     fin = s.full_state()
@@ -592,7 +584,7 @@ def run(p: RollWaves1DParams, out: str | os.PathLike | None = None, *, checkpoin
 
 load = results.load  # read a result file (``info``: the parsed run record)
 
-register_model("rollwaves1d", chapter="ch05", params=RollWaves1DParams, simulate=simulate_from_dict,
+register_model("rollwaves1d", chapter="ch05", params=RollWaves1DParams, run=run,
                multithreaded=False, warm=lambda: warm())  # warm(): below, with the measurements
 
 
