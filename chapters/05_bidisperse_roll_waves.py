@@ -175,15 +175,22 @@ show(ch05.fig5_6(config))
 # $q_{min}(h^*)$ to $q_{max}(h^*) = h^*\bar u^*$ (4.25) and with $h^*$, so for
 # $h^* > h_0$ there is exactly one trough with $q = q_0$.
 #
-# **A difference from the thesis.** The limit (4.26) is
-# $q_{min}(h^*) = h_{min}\bar u(h_{min})$: as $h^+ \to h_{min}$ the wave spends a
-# logarithmically growing length near $h_{min}$. For these mixtures
-# $q_{min}(h^*)$ stays below $q_0$ for every $h^*$ (it saturates), so the bound
-# $h^*_{max}$ of (4.27) is infinite: the family continues to ever longer and
-# larger waves. The thesis's finite $h^*_{max}$ must come from evaluating
-# $q_{min}$ at a finite $h^+ - h_{min}$, which it does not state. Here the
-# family is cut where its wavelength reaches the 3.3 m length of the
-# experimental chute (`max_wavelength_m`).
+# **The bound (4.27), and a difference from the thesis.** The limit (4.26) is
+# $q_{min}(h^*) = h_{min}\bar u(h_{min})$, the steady uniform flux (4.23) at the
+# wave's minimum thickness (as $h^+ \to h_{min}$ the wave spends a logarithmically
+# growing length near $h_{min}$). So $h^*_{max}$ is where $h_{min}(h^*_{max}) = h_0$.
+# With $h_c = L\gamma/\beta$, $h_{min}/h_c$ rises from 2/3 towards 1 as $h^*$ grows,
+# so a finite bound exists only when the inflow's Froude number in the flow rule,
+# $Fr_0 = \beta h_0/(L\gamma)$, lies in (2/3, 1); then
+# $h^*_{max} = h_0/t^2$ with $t = ((1 - Fr_0) + \sqrt{(1 - Fr_0)(1 + 3Fr_0)})/(2Fr_0)$
+# (`rw.h_star_max`, `math.inf` where there is none). At $h_0 = 2$ mm that holds
+# only for $\phi_0 < 0.278$ (e.g. $h^*_{max} = 10.42$ mm for the $\phi_0 = 0.2$ family
+# of fig. 8); for $\phi_0 = 0.5$ and the 40/60 and 80/20 mixtures there is no finite
+# bound: the family continues to ever longer and larger waves. The thesis states a
+# finite $h^*_{max}$ without its value; here every family ends at the smaller of
+# $h^*_{max}$ and the $h^*$ whose wavelength reaches the 3.3 m length of the
+# experimental chute (`rw.h_star_at_wavelength`, `max_wavelength_m`: a choice of
+# this repository).
 
 # %%
 q0 = rw.inflow_flux(m5, 2e-3)
@@ -363,7 +370,7 @@ speeds
 # | regimes of the fig. 10 wave, $A = 0.2, 0.6, 0.9$ | cases 1, 2, 3 | 1, 2, 3 | agrees |
 # | classes at $f = 2$ Hz, $A = 0.1$ / $0.5$ | continuous / full internal shock (figs 11, 12) | same | agrees |
 # | phase diagram ordering in $A$ | continuous < full shock < partial shock | same | agrees |
-# | $h^*_{max}$ (4.27) | finite, value not stated | infinite ($q_{min} < q_0$ for all $h^*$) | thesis's bound depends on an unstated finite $h^+ - h_{min}$; family cut at $\Lambda = 3.3$ m here |
+# | $h^*_{max}$ (4.27) | finite, value not stated | finite only for $Fr_0 = \beta h_0/(L\gamma) \in (2/3, 1)$ ($\phi_0 < 0.278$ at $h_0 = 2$ mm; 10.42 mm for $\phi_0 = 0.2$); none for $\phi_0 = 0.5$, 40/60, 80/20 | families end at the smaller of $h^*_{max}$ and the 3.3 m wavelength cut |
 # | minimum frequency of fig. 11 | exists, value not stated | $f_{min}$ set by the 3.3 m cut | follows from the row above |
 # | viscous vs inviscid wave, $\Lambda = 0.3$ m, $\phi_0 = 0.4$ | "almost identical" | see below (test config: shorter wave) | agrees |
 # | 80/20 wave speed | 0.42 ± 0.035 m/s (measured) | see section 6 | overpredicted with $h_0 = 2$ mm |
