@@ -71,14 +71,8 @@ def test_only_the_cli_imports_the_benchmarks():
     assert users == set()
 
 
-def test_no_import_cycle_between_subpackages():
-    graph: dict[str, set[str]] = {}
-    for p in SRC.rglob("*.py"):
-        rel = p.relative_to(SRC)
-        me = rel.parts[0].removesuffix(".py")
-        if me == "__init__":
-            continue
-        graph.setdefault(me, set()).update(t for t in map(_top, _imports(p)) if t and t != me)
+def _assert_acyclic(graph: dict[str, set[str]]) -> None:
+    """Depth-first search; an edge back to a node on the current path is a cycle."""
     state: dict[str, int] = {}
 
     def visit(n, stack):
@@ -93,6 +87,17 @@ def test_no_import_cycle_between_subpackages():
     for n in sorted(graph):
         if n not in state:
             visit(n, [])
+
+
+def test_no_import_cycle_between_subpackages():
+    graph: dict[str, set[str]] = {}
+    for p in SRC.rglob("*.py"):
+        rel = p.relative_to(SRC)
+        me = rel.parts[0].removesuffix(".py")
+        if me == "__init__":
+            continue
+        graph.setdefault(me, set()).update(t for t in map(_top, _imports(p)) if t and t != me)
+    _assert_acyclic(graph)
 
 
 def _module_imports(path: Path, modules: set[str]) -> set[str]:
@@ -122,18 +127,5 @@ def test_no_import_cycle_between_modules():
         name = ".".join(p.relative_to(SRC.parent).with_suffix("").parts)
         files[name.removesuffix(".__init__")] = p
     graph = {n: _module_imports(p, set(files)) - {n} for n, p in files.items()}
-    state: dict[str, int] = {}
-
-    def visit(n, stack):
-        state[n] = 1
-        for m in sorted(graph[n]):
-            if state.get(m) == 1:
-                raise AssertionError("import cycle: " + " -> ".join(stack + [n, m]))
-            if m not in state:
-                visit(m, stack + [n])
-        state[n] = 2
-
-    for n in sorted(graph):
-        if n not in state:
-            visit(n, [])
+    _assert_acyclic(graph)
     assert len(graph) > 40  # the whole package was read

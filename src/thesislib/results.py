@@ -184,6 +184,12 @@ def _load_npz(path) -> dict:
     return d
 
 
+def targets(chapter: str, model: str, runs) -> list[str]:
+    """The Snakemake targets (paths relative to the repository root) of these runs' result files:
+    what a figure's or table's ``inputs`` callable returns."""
+    return [str(result_path(chapter, model, r, relative=True)) for r in runs]
+
+
 def load(path) -> dict:
     """Read one result file: arrays by name and ``info`` (the parsed run record).
 

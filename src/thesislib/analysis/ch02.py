@@ -21,7 +21,7 @@ CHAPTER, MODEL, RUN = "ch02", "dambreak", "ritter"
 def inputs(config) -> list[str]:
     """Snakemake target of fig. ch02/fig2_ritter_dambreak (the run ``ritter`` when the config defines it)."""
     runs = ((config or {}).get(CHAPTER, {}) or {}).get("simulations", {}).get("runs", {}) or {}
-    return [str(results.result_path(CHAPTER, MODEL, RUN, relative=True))] if RUN in runs else []
+    return results.targets(CHAPTER, MODEL, [RUN]) if RUN in runs else []
 
 
 def load_ritter() -> dict:

@@ -118,7 +118,7 @@ def result_path(run: str):
 
 def inputs(*runs):
     """The ``inputs`` callable of a figure or table reading these runs: their Snakemake targets."""
-    return lambda config: [str(results.result_path(CHAPTER, MODEL, r, relative=True)) for r in runs]
+    return lambda config: results.targets(CHAPTER, MODEL, runs)
 
 
 def load_run(run: str) -> dict:

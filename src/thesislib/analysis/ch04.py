@@ -49,12 +49,12 @@ def sweep_runs(config) -> list[str]:
 
 def inputs_main(config) -> list[str]:
     """Snakemake targets of fig. 4.7 (the run ``q37`` when the config defines it)."""
-    return [str(results.result_path(CHAPTER, MODEL, MAIN_RUN, relative=True))] if MAIN_RUN in _runs(config) else []
+    return results.targets(CHAPTER, MODEL, [MAIN_RUN]) if MAIN_RUN in _runs(config) else []
 
 
 def inputs_sweep(config) -> list[str]:
     """Snakemake targets of the sweep runs (fig. 4.8, table ``ch04/rcrit_fingers``)."""
-    return [str(results.result_path(CHAPTER, MODEL, r, relative=True)) for r in sweep_runs(config)]
+    return results.targets(CHAPTER, MODEL, sweep_runs(config))
 
 
 def result_path(run: str):

@@ -27,7 +27,7 @@ PDE_RUNS = ("a01", "a05", "random_phi08", "random_phi04")
 # ------------------------------------------------------------------ result files
 def sim_inputs(*runs):
     """The ``inputs`` callable of a figure or table reading these runs: their Snakemake targets."""
-    return lambda config: [str(results.result_path(CHAPTER, MODEL, r, relative=True)) for r in runs]
+    return lambda config: results.targets(CHAPTER, MODEL, runs)
 
 
 def load_sim(run: str) -> dict:
