@@ -23,8 +23,11 @@ mu(I) rheology (1.2.2)
     mu(I) = mu1 + (mu2 - mu1)/(1 + I0/I)
 
 The scalar kernels (suffix ``_k``; ``mu_basal_p`` takes the packed parameter
-array of :func:`friction_params`) are ``numba.njit`` functions that solvers call
-from their own kernels; the public functions below validate their inputs, then
+array of :func:`friction_params`) are ``numba.njit(inline="always")`` functions that
+solvers call from their own kernels (inlined at numba-IR level: a callee loaded
+from the numba cache as object code cannot be inlined by LLVM, and calling it
+made the radial and 2-D update kernels 20-50 % slower whenever the channel theory
+had compiled and cached the friction kernels first); the public functions below validate their inputs, then
 call the same kernels over NumPy arrays.
 """
 
@@ -70,7 +73,7 @@ def friction_params(material: Material) -> np.ndarray:
 
 # ---------------------------------------------------------------------------
 # scalar kernels (no validation: callers guarantee h >= 0, Fr >= 0)
-@nb.njit(cache=True, fastmath=False)
+@nb.njit(cache=True, fastmath=False, inline="always")
 def mu_dynamic_k(h, Fr, mu1, mu2, beta, L, Gamma):
     """Dynamic friction mu_D(h, Fr) (ch. 3 eq. 2.10), written without 1/(Fr+Gamma)."""
     a = L * (Fr + Gamma)
@@ -80,13 +83,13 @@ def mu_dynamic_k(h, Fr, mu1, mu2, beta, L, Gamma):
     return mu2  # h = 0 and Fr + Gamma = 0: no material, limit h -> 0
 
 
-@nb.njit(cache=True, fastmath=False)
+@nb.njit(cache=True, fastmath=False, inline="always")
 def mu_start_k(h, mu1, mu2, mu3, L):
     """Maximum static friction mu_start(h) = mu3 + (mu2 - mu1)/(1 + h/L) (2.11)."""
     return mu3 + (mu2 - mu1) * L / (L + h)
 
 
-@nb.njit(cache=True, fastmath=False)
+@nb.njit(cache=True, fastmath=False, inline="always")
 def mu_intermediate_k(h, Fr, mu1, mu2, mu3, beta, L, Gamma, beta_star, kappa):
     """Intermediate friction mu_I(h, Fr) (ch. 3 eq. 2.12)."""
     ms = mu_start_k(h, mu1, mu2, mu3, L)
@@ -97,7 +100,7 @@ def mu_intermediate_k(h, Fr, mu1, mu2, mu3, beta, L, Gamma, beta_star, kappa):
     return r * (md - ms) + ms
 
 
-@nb.njit(cache=True, fastmath=False)
+@nb.njit(cache=True, fastmath=False, inline="always")
 def mu_basal_k(h, Fr, mu1, mu2, mu3, beta, L, Gamma, beta_star, kappa):
     """Three-regime friction (2.7): dynamic for Fr >= beta*, intermediate for
     0 < Fr < beta*, maximum static friction mu_start(h) at Fr = 0."""
@@ -108,19 +111,19 @@ def mu_basal_k(h, Fr, mu1, mu2, mu3, beta, L, Gamma, beta_star, kappa):
     return mu_start_k(h, mu1, mu2, mu3, L)
 
 
-@nb.njit(cache=True, fastmath=False)
+@nb.njit(cache=True, fastmath=False, inline="always")
 def mu_basal_p(h, Fr, p):
     """:func:`mu_basal_k` with the packed parameters of :func:`friction_params`."""
     return mu_basal_k(h, Fr, p[P_MU1], p[P_MU2], p[P_MU3], p[P_BETA], p[P_L], p[P_GAMMA], p[P_BETA_STAR], p[P_KAPPA])
 
 
-@nb.njit(cache=True, fastmath=False)
+@nb.njit(cache=True, fastmath=False, inline="always")
 def mu_start_p(h, p):
     """:func:`mu_start_k` with packed parameters."""
     return mu_start_k(h, p[P_MU1], p[P_MU2], p[P_MU3], p[P_L])
 
 
-@nb.njit(cache=True, fastmath=False)
+@nb.njit(cache=True, fastmath=False, inline="always")
 def nu_k(zeta, zeta1, zeta2, beta, L, g):
     """nu = 2 L sqrt(g) sin(zeta)/(9 beta sqrt(cos zeta)) gamma (2.1.61); unchecked."""
     t = math.tan(zeta)
@@ -128,13 +131,13 @@ def nu_k(zeta, zeta1, zeta2, beta, L, g):
     return 2.0 * L * math.sqrt(g) * math.sin(zeta) / (9.0 * beta * math.sqrt(math.cos(zeta))) * gam
 
 
-@nb.njit(cache=True, fastmath=False)
+@nb.njit(cache=True, fastmath=False, inline="always")
 def froude_flow_rule_k(h, beta, h_stop, Gamma):
     """Flow rule Fr = beta h/h_stop - Gamma (2.1.65 / 2.9); unchecked."""
     return beta * h / h_stop - Gamma
 
 
-@nb.njit(cache=True, fastmath=False)
+@nb.njit(cache=True, fastmath=False, inline="always")
 def u_steady_k(h, g, cos_zeta, beta, h_stop, Gamma):
     """Steady uniform velocity sqrt(g h cos zeta) (beta h/h_stop - Gamma) (ch. 3 eq. 3.9); unchecked."""
     return math.sqrt(g * h * cos_zeta) * froude_flow_rule_k(h, beta, h_stop, Gamma)
