@@ -96,6 +96,7 @@ from __future__ import annotations
 
 import math
 
+import numba as nb
 import numpy as np
 
 from .core import LAWS, LAW_BASAL
@@ -105,6 +106,21 @@ from ..friction import P_BETA_STAR
 REASONS = ("cfl", "viscous", "inflow", "cap", "event", "positivity")
 POSITIVITY_BOUND = 0.5  # dt sum_d max(|u_d| + c)/dx_d at which a forward-Euler KT stage keeps h >= 0
 MAX_RETRIES = 60  # halvings of a step before giving up (module doc, positivity)
+
+
+@nb.njit(cache=True)
+def _admissible(a, nonneg):
+    """True when every value of the (contiguous) array is finite and, with ``nonneg``, >= 0:
+    one pass with an early exit (the fast path of :meth:`Solver.invalid_cell`)."""
+    if nonneg:
+        for v in a:
+            if not (0.0 <= v < math.inf):  # NaN fails both comparisons
+                return False
+    else:
+        for v in a:
+            if not (abs(v) < math.inf):
+                return False
+    return True
 
 
 class Solver:
@@ -273,9 +289,11 @@ class Solver:
     def invalid_cell(self):
         """None when the state is admissible, else ``(variable, cell, value)`` of the first
         offending interior cell: h < 0, or a value of any field that is not finite.  ``variable``
-        is one of :attr:`_field_names`, ``cell`` the interior index tuple.  (Two reductions per
-        field; the cell is located only when one fails.)"""
+        is one of :attr:`_field_names`, ``cell`` the interior index tuple.  (One numba pass per
+        field over the padded array; the interior cell is located only when one fails.)"""
         for k, (name, a) in enumerate(zip(self._field_names, self._fields())):
+            if a.flags.c_contiguous and _admissible(a.ravel(), k == 0):
+                continue  # the padded array, ghost cells included, is admissible
             v = self._interior(a)
             lo, hi = float(v.min()), float(v.max())  # a NaN propagates into both
             if (lo >= 0.0 if k == 0 else lo > -math.inf) and hi < math.inf:
