@@ -8,6 +8,8 @@ import os
 import subprocess
 import sys
 
+from pathlib import Path
+
 import pytest
 
 from thesislib import cli, figures, tables
@@ -114,6 +116,21 @@ def test_unwritable_output_is_refused_before_computing(tmp_path, capsys, no_comp
     assert cli.main(["simulate", "avalanche2d", "--config", str(cfg), "--run", "tiny", "--out",
                      str(tmp_path / "tiny.nc"), "--checkpoint", str(blocker / "ck.nc")]) == 2
     assert "checkpoint file" in _error(capsys)
+
+
+@pytest.mark.skipif(not Path("/proc/self").is_dir(), reason="needs Linux /proc (a file system where mkdir fails)")
+def test_a_directory_that_cannot_be_created_is_refused_before_computing(tmp_path, capsys, no_compute):
+    """The permission bits say /proc is writable for root; the probe file finds out that it is not
+    (found trying the CLI as a user: the run was computed before its result failed to be written)."""
+    cfg = tmp_path / "c.yaml"
+    cfg.write_text(TINY_AV)
+    assert cli.main(["simulate", "avalanche2d", "--config", str(cfg), "--run", "tiny", "--out",
+                     "/proc/thesislib-nope/tiny.nc"]) == 2
+    assert "result file /proc/thesislib-nope/tiny.nc cannot be written" in _error(capsys)
+    good = tmp_path / "a.csv"
+    assert cli.main(["table", "ch02", "derived_thresholds", "--out", str(good), "/proc/thesislib-nope/b.tex"]) == 2
+    assert "cannot be written" in _error(capsys) and not good.exists()
+    assert not list(tmp_path.glob(".*probe*"))
 
 
 def test_read_only_directory_is_refused(tmp_path, monkeypatch):

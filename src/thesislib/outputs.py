@@ -9,6 +9,7 @@ one was written: when one output fails, none of them is left behind.
 from __future__ import annotations
 
 import os
+import tempfile
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -26,15 +27,35 @@ def check_writable(paths, what: str = "output file") -> list[Path]:
             raise OutputError(f"{what} {p} is a directory; give a file name")
         if p.exists() and not os.access(p, os.W_OK):
             raise OutputError(f"{what} {p} exists and is not writable")
-        parent = p.parent
+        parent, missing = p.parent, []
         while not parent.exists():  # the nearest existing ancestor must be a writable directory
+            missing.append(parent)
             parent = parent.parent
         if not parent.is_dir():
             raise OutputError(f"{what} {p}: {parent} is a file, not a directory")
         if not os.access(parent, os.W_OK | os.X_OK):
             raise OutputError(f"{what} {p}: directory {parent} is not writable")
+        _probe(p, missing, what)
         out.append(p)
     return out
+
+
+def _probe(p: Path, missing: list[Path], what: str) -> None:
+    """Create the missing directories and a probe file beside ``p`` (removed at once): the
+    permission bits alone do not tell (root, read-only or virtual file systems such as /proc).
+    On failure the directories created here are removed again."""
+    try:
+        p.parent.mkdir(parents=True, exist_ok=True)
+        fd, probe = tempfile.mkstemp(dir=p.parent, prefix=f".{p.name}.probe-")
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as exc:
+        for d in missing:  # deepest first
+            try:
+                d.rmdir()
+            except OSError:
+                pass
+        raise OutputError(f"{what} {p} cannot be written: {exc.strerror or exc}") from None
 
 
 def _temporary(p: Path) -> Path:
