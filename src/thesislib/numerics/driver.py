@@ -109,17 +109,20 @@ MAX_RETRIES = 60  # halvings of a step before giving up (module doc, positivity)
 
 
 @nb.njit(cache=True)
-def _admissible(a, nonneg):
-    """True when every value of the (contiguous) array is finite and, with ``nonneg``, >= 0:
-    one pass with an early exit (the fast path of :meth:`Solver.invalid_cell`)."""
-    if nonneg:
-        for v in a:
-            if not (0.0 <= v < math.inf):  # NaN fails both comparisons
-                return False
-    else:
-        for v in a:
-            if not (abs(v) < math.inf):
-                return False
+def _admissible(fields):
+    """True when every value of every field (a tuple of C-contiguous arrays of one type) is
+    finite and the first field (h) is >= 0: one pass with an early exit, the fast path of
+    :meth:`Solver.invalid_cell`."""
+    for k in range(len(fields)):
+        a = fields[k].ravel()
+        if k == 0:
+            for v in a:
+                if not (0.0 <= v < math.inf):  # NaN fails both comparisons
+                    return False
+        else:
+            for v in a:
+                if not (abs(v) < math.inf):
+                    return False
     return True
 
 
@@ -289,11 +292,12 @@ class Solver:
     def invalid_cell(self):
         """None when the state is admissible, else ``(variable, cell, value)`` of the first
         offending interior cell: h < 0, or a value of any field that is not finite.  ``variable``
-        is one of :attr:`_field_names`, ``cell`` the interior index tuple.  (One numba pass per
-        field over the padded array; the interior cell is located only when one fails.)"""
-        for k, (name, a) in enumerate(zip(self._field_names, self._fields())):
-            if a.flags.c_contiguous and _admissible(a.ravel(), k == 0):
-                continue  # the padded array, ghost cells included, is admissible
+        is one of :attr:`_field_names`, ``cell`` the interior index tuple.  (One numba pass over
+        the padded arrays; the interior cell is located only when it fails.)"""
+        U = tuple(self._fields())
+        if _admissible(U):  # the padded arrays, ghost cells included, are admissible
+            return None
+        for k, (name, a) in enumerate(zip(self._field_names, U)):
             v = self._interior(a)
             lo, hi = float(v.min()), float(v.max())  # a NaN propagates into both
             if (lo >= 0.0 if k == 0 else lo > -math.inf) and hi < math.inf:
