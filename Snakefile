@@ -11,6 +11,7 @@
 from pathlib import Path
 
 from thesislib import figures as thesis_figures
+from thesislib import reproduced as thesis_reproduced
 from thesislib import results as thesis_results
 from thesislib import tables as thesis_tables
 from thesislib.models import registry as thesis_models
@@ -39,6 +40,14 @@ SIMULATIONS = [
     for run in (config.get(spec.chapter, {}).get("simulations", {}).get("runs", {}) or {})
 ]
 RESULT_SUFFIX = thesis_results.SUFFIX
+# at the grid2x and paper resolutions the workflow also writes the small committed summaries
+# reproduced/<resolution>/<chapter>_comparison.csv (thesislib.reproduced; commit them after the run)
+RESOLUTION = thesis_reproduced.resolution_of(config)
+SUMMARIES = (
+    [str(thesis_reproduced.summary_path(RESOLUTION, c, relative=True)) for c in thesis_reproduced.COMPARISONS]
+    if RESOLUTION in thesis_reproduced.SUMMARISED
+    else []
+)
 
 
 wildcard_constraints:
@@ -66,6 +75,7 @@ rule all:
         expand("figures/{fig}.{ext}", fig=FIGURES, ext=["pdf", "png"]),
         expand("tables/{tab}.{ext}", tab=TABLES, ext=["csv", "tex"]),
         expand("build/chapters/{nb}.html", nb=NOTEBOOKS),
+        SUMMARIES,
 
 
 rule warm_numba:
@@ -79,27 +89,34 @@ rule warm_numba:
         "thesislib warm --stamp {output} > {log} 2>&1"
 
 
-rule simulate:
-    input:
-        warm="build/numba_warm.stamp",
-    output:
-        "results/{chapter}/{model}/{run}" + RESULT_SUFFIX,
-    params:
-        configs=CONFIG_ARGS,
-        checkpoint="results/{chapter}/{model}/{run}.ckpt.npz",
-        # a checkpoint every 2 wall-clock minutes and every 10 s of simulated time (the runs last
-        # 14-300 s simulated and minutes to hours of wall clock), and on SIGINT/SIGTERM
-        every="--checkpoint-every 120 --checkpoint-every-sim 10",
-    threads: lambda wildcards: workflow.cores if SIM_MODELS[wildcards.model].multithreaded else 1
-    resources:
-        runtime=720,
-    log:
-        "build/logs/simulations/{chapter}/{model}/{run}.log",
-    conda:
-        "envs/thesislib.yaml"
-    shell:
-        "thesislib simulate {wildcards.model} --config {params.configs} --run {wildcards.run} "
-        "--out {output} --checkpoint {params.checkpoint} {params.every} --restart --threads {threads} > {log} 2>&1"
+# one rule per registered model, simulate_<model> (e.g. simulate_avalanche2d), so that a cluster
+# profile sets each model's runtime, memory and threads (profiles/slurm); every run is its own job
+for _model, _spec in SIM_MODELS.items():
+
+    rule:
+        name:
+            f"simulate_{_model}"
+        input:
+            warm="build/numba_warm.stamp",
+        output:
+            f"results/{_spec.chapter}/{_model}/{{run}}" + RESULT_SUFFIX,
+        params:
+            model=_model,
+            configs=CONFIG_ARGS,
+            checkpoint=f"results/{_spec.chapter}/{_model}/{{run}}.ckpt.npz",
+            # a checkpoint every 2 wall-clock minutes and every 10 s of simulated time (the runs last
+            # 14-300 s simulated and minutes to hours of wall clock), and on SIGINT/SIGTERM
+            every="--checkpoint-every 120 --checkpoint-every-sim 10",
+        threads: workflow.cores if _spec.multithreaded else 1
+        resources:
+            runtime=720,
+        log:
+            f"build/logs/simulations/{_spec.chapter}/{_model}/{{run}}.log",
+        conda:
+            "envs/thesislib.yaml"
+        shell:
+            "thesislib simulate {params.model} --config {params.configs} --run {wildcards.run} "
+            "--out {output} --checkpoint {params.checkpoint} {params.every} --restart --threads {threads} > {log} 2>&1"
 
 
 rule figure:
@@ -171,3 +188,23 @@ rule notebook:
     shell:
         "thesislib render-notebook {input.source} --root . --config {params.configs} --timeout 1800 "
         "--ipynb {output.ipynb} --html {output.html} > {log} 2>&1"
+
+
+# the committed summary of a chapter's runs at the grid2x or paper resolution (never at the default
+# one: the wildcard admits only the config's own resolution, so a default run cannot overwrite them)
+rule summary:
+    input:
+        warm="build/numba_warm.stamp",
+        data=lambda wildcards: thesis_tables.comparison_inputs(wildcards.chapter, config),
+    output:
+        "reproduced/{resolution}/{chapter}_comparison.csv",
+    wildcard_constraints:
+        resolution=RESOLUTION,
+    params:
+        configs=CONFIG_ARGS,
+    log:
+        "build/logs/summaries/{resolution}/{chapter}.log",
+    conda:
+        "envs/thesislib.yaml"
+    shell:
+        "thesislib summarise {wildcards.chapter} --config {params.configs} --out {output} > {log} 2>&1"

@@ -98,7 +98,10 @@ def test_snakemake_dry_run_lists_every_target():
     cfg = load_config([str(ROOT / "config/config.yaml")])
     targets = [results.result_path(spec.chapter, m, r, relative=True)
                for m, spec in registry.models().items() for r in run_names(cfg, m)]
-    assert counts.get("simulate") == len(targets) > 0
+    # (one rule simulate_<model> per model, so that a cluster profile sizes each model's jobs)
+    for m in registry.models():
+        assert counts.get(f"simulate_{m}", 0) == len(run_names(cfg, m))
+    assert sum(counts.get(f"simulate_{m}", 0) for m in registry.models()) == len(targets) > 0
     assert all(str(t).endswith(".nc") for t in targets)
 
 

@@ -92,6 +92,27 @@ def _cmd_table(args) -> int:
     return 0
 
 
+def _cmd_summarise(args) -> int:
+    """``reproduced/<resolution>/<chapter>_comparison.csv``: the chapter's comparison rows from the
+    results of a grid2x or paper config, with what made them (thesislib.reproduced)."""
+    from . import reproduced, results, tables
+
+    cfg = load_config(args.config)
+    res = reproduced.resolution_of(cfg)
+    if res not in reproduced.SUMMARISED:
+        raise UsageError(f"--config must select a resolution of {', '.join(reproduced.SUMMARISED)} "
+                         f"(e.g. config/config.yaml config/paper.yaml); this one is {res!r}")
+    out = Path(args.out)
+    want = reproduced.summary_path(res, args.chapter, relative=True)
+    if out.as_posix() != want.as_posix() and not out.as_posix().endswith("/" + want.as_posix()):
+        raise UsageError(f"--out must be {want} for chapter {args.chapter} at resolution {res}, got {out}")
+    check_writable([out])
+    df = tables.comparison(args.chapter, cfg)
+    runs = {Path(t).stem: results.read_info(t) for t in tables.comparison_inputs(args.chapter, cfg)}
+    reproduced.write_summary(out, df, reproduced.summary_record(args.chapter, cfg, args.config, runs))
+    return 0
+
+
 def _cmd_bench(args) -> int:
     from . import bench
 
@@ -141,6 +162,12 @@ def build_parser() -> argparse.ArgumentParser:
         s.add_argument("--out", nargs="+", required=True, help="output files (format from the suffix)")
         s.add_argument("--config", nargs="*", default=[], help="workflow config files (YAML), merged in order")
         s.set_defaults(handler=handler)
+
+    s = sub.add_parser("summarise", help="the committed summary of a chapter's runs at grid2x or paper resolution")
+    s.add_argument("chapter", choices=["ch03", "ch04", "ch05"])
+    s.add_argument("--out", required=True, help="reproduced/<resolution>/<chapter>_comparison.csv")
+    s.add_argument("--config", nargs="*", default=[], help="workflow config files (YAML), merged in order")
+    s.set_defaults(handler=_cmd_summarise)
 
     s = sub.add_parser("bench", help="benchmarks, printed as JSON")
     s.add_argument("--quick", action="store_true", help="small problems, under a minute")

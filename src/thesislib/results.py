@@ -177,6 +177,14 @@ def open_dataset(path):
         return ds.load()
 
 
+def read_info(path) -> dict:
+    """The run record (``info``) of a result file, without reading its arrays."""
+    import xarray as xr
+
+    with xr.open_dataset(path, engine="h5netcdf") as ds:
+        return json.loads(ds.attrs["info"])
+
+
 def _load_npz(path) -> dict:
     with np.load(path, allow_pickle=False) as z:
         d = {k: z[k] for k in z.files}

@@ -20,6 +20,7 @@ from typing import Callable
 import pandas as pd
 
 from . import friction as fr
+from . import reproduced
 from .analysis import ch03 as an3
 from .analysis import ch04 as an4
 from .analysis import ch05 as an5
@@ -207,10 +208,10 @@ def table_derived(config=None) -> pd.DataFrame:
                 "Chapter 3 section 4: computed values of the 2-D runs (grid in the 'grid' column) against the steady "
                 "theory (thesislib.channel), the thesis's statements and the quoted data.")
 def table_simulation_comparison(config=None) -> pd.DataFrame:
-    return pd.DataFrame(an3.comparison_rows({r: an3.load_run(r) for r in an3.SIM_RUNS}))
+    return reproduced.thesis_grid_column("ch03", comparison("ch03", config), config)
 
 
-table_simulation_comparison.inputs = an3.inputs(*an3.SIM_RUNS)
+table_simulation_comparison.inputs = lambda config: comparison_inputs("ch03", config) + summary_inputs("ch03")
 
 
 @register_table("ch04", "cone_geometry",
@@ -224,17 +225,65 @@ def table_cone_geometry(config=None) -> pd.DataFrame:
                 "Chapter 4 section 4: critical radius and number of fully developed fingers of the axisymmetric model "
                 "for each flux of the sweep (grid in the 'nr' column).")
 def table_rcrit_fingers(config=None) -> pd.DataFrame:
-    return an4.rcrit_fingers_rows(an4.sweep(config))
+    return reproduced.thesis_grid_column("ch04", an4.rcrit_fingers_rows(an4.sweep(config)), config)
 
 
-table_rcrit_fingers.inputs = an4.inputs_sweep
+table_rcrit_fingers.inputs = lambda config: an4.inputs_sweep(config) + summary_inputs("ch04")
 
 
 @register_table("ch05", "pde_wave_comparison",
                 "Section 6 PDE runs against the inviscid travelling waves (same inflow flux and forcing "
                 "frequency or front spacing) and the measured wave speeds and amplitudes.")
 def table_pde_wave_comparison(config=None) -> pd.DataFrame:
-    return an5.pde_comparison({r: an5.load_sim(r) for r in an5.PDE_RUNS})
+    return reproduced.thesis_grid_column("ch05", comparison("ch05", config), config)
 
 
-table_pde_wave_comparison.inputs = an5.sim_inputs(*an5.PDE_RUNS)
+table_pde_wave_comparison.inputs = lambda config: comparison_inputs("ch05", config) + summary_inputs("ch05")
+
+
+# ------------------------------------------------------------------ resolutions and convergence
+def comparison(chapter: str, config=None) -> pd.DataFrame:
+    """The chapter's comparison rows at the config's own resolution, without the thesis-grid
+    column: what ``reproduced/<resolution>/<chapter>_comparison.csv`` holds
+    (:mod:`thesislib.reproduced`).  Chapter 4: the r_crit sweep and the two measured fluxes."""
+    if chapter == "ch03":
+        return pd.DataFrame(an3.comparison_rows({r: an3.load_run(r) for r in an3.SIM_RUNS}))
+    if chapter == "ch04":
+        runs = an4.sweep_runs(config) + an4.measured_flux_runs(config)
+        return an4.rcrit_fingers_rows(an4.sweep(config, runs=runs))
+    if chapter == "ch05":
+        return an5.pde_comparison({r: an5.load_sim(r) for r in an5.PDE_RUNS})
+    raise ValueError(f"chapter must be one of {', '.join(reproduced.COMPARISONS)}, got {chapter!r}")
+
+
+def comparison_inputs(chapter: str, config) -> list:
+    """Snakemake targets of the runs :func:`comparison` reads."""
+    if chapter == "ch03":
+        return an3.inputs(*an3.SIM_RUNS)(config)
+    if chapter == "ch04":
+        return an4.inputs_sweep(config) + an4.inputs_measured(config)
+    return an5.sim_inputs(*an5.PDE_RUNS)(config)
+
+
+def summary_inputs(chapter: str) -> list:
+    """The committed summaries of ``chapter`` that exist (inputs of the tables that read them)."""
+    paths = [reproduced.summary_path(r, chapter, relative=True) for r in reproduced.SUMMARISED]
+    return [str(p) for p in paths if (reproduced.repo_root() / p).exists()]
+
+
+def _register_convergence(chapter: str, what: str):
+    @register_table(chapter, "convergence",
+                    f"{what} on the default grid, twice the default grid and the thesis grid (committed summaries "
+                    "reproduced/<resolution>/ for the grids the workflow did not run itself), the relative change "
+                    "from each grid to the next and the observed order of convergence where three grids give one.")
+    def table(config=None) -> pd.DataFrame:
+        return reproduced.convergence_rows(chapter, comparison(chapter, config), config,
+                                           grid_cells=lambda res, row: reproduced.grid_cells(chapter, res, row))
+
+    table.inputs = lambda config: comparison_inputs(chapter, config) + summary_inputs(chapter)
+    return table
+
+
+table_ch03_convergence = _register_convergence("ch03", "Chapter 3 section 4: every compared quantity of the 2-D runs")
+table_ch04_convergence = _register_convergence("ch04", "Chapter 4 section 4: r_crit, t_crit and the finger number")
+table_ch05_convergence = _register_convergence("ch05", "Chapter 5 section 6: wave speed, wavelength and amplitude")

@@ -23,6 +23,7 @@ from ..simulate import run_params
 from . import CM3, MM
 
 CHAPTER, MODEL = "ch04", "cone"
+MEASURED_PREFIX = "meas_q"  # the runs at the two fluxes of fig. 4.5
 SWEEP_PREFIX = "rcrit_q"
 MAIN_RUN = "q37"
 
@@ -55,6 +56,11 @@ def inputs_main(config) -> list[str]:
 def inputs_sweep(config) -> list[str]:
     """Snakemake targets of the sweep runs (fig. 4.8, table ``ch04/rcrit_fingers``)."""
     return results.targets(CHAPTER, MODEL, sweep_runs(config))
+
+
+def inputs_measured(config) -> list[str]:
+    """Snakemake targets of the runs at the two measured fluxes (:func:`measured_flux_runs`)."""
+    return results.targets(CHAPTER, MODEL, measured_flux_runs(config))
 
 
 def result_path(run: str):
@@ -96,11 +102,17 @@ def froude_profile(h, hu, material: Material, h_dry: float = H_DRY) -> np.ndarra
     return out
 
 
-def sweep(config, compute_missing: bool = False) -> pd.DataFrame:
-    """r_crit and the finger number of every sweep run (SI columns); missing results as :func:`get_run`."""
+def measured_flux_runs(config) -> list[str]:
+    """The runs at the two fluxes whose critical radius the text quotes (names ``meas_q*``)."""
+    return [r for r in _runs(config) if r.startswith(MEASURED_PREFIX)]
+
+
+def sweep(config, compute_missing: bool = False, runs=None) -> pd.DataFrame:
+    """r_crit and the finger number of every sweep run, or of ``runs`` (SI columns); missing
+    results as :func:`get_run`."""
     config = config_or_active(config)
     rows = []
-    for r in sweep_runs(config):
+    for r in (sweep_runs(config) if runs is None else runs):
         d = get_run(config, r, compute_missing)
         c = fg.critical_radius(d)
         p = params_of(d)

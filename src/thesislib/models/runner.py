@@ -311,11 +311,13 @@ class Runner:
         self._signal = None
         self._bar = None
         self.wall0 = time.monotonic()
+        self.wall_before = 0.0  # wall-clock seconds of the sittings before a restart (from the checkpoint)
 
     # ------------------------------------------------------------ checkpoints
     def write_checkpoint(self, path) -> None:
         arrays = {"params": np.array(self.pj), "solver": np.array(json.dumps(self.solver.state_dict())),
-                  "record": np.array(json.dumps(self.record)), "dt_range": np.array([self.dt_min, self.dt_max])}
+                  "record": np.array(json.dumps(self.record)), "dt_range": np.array([self.dt_min, self.dt_max]),
+                  "wall_s": np.array(self.wall_before + self.wall_s())}
         arrays.update({f"state__{k}": v for k, v in self._get_state().items()})
         for tr in self.trackers:
             arrays.update({f"{tr.name}__{k}": v for k, v in tr.state().items()})
@@ -336,6 +338,7 @@ class Runner:
             self.solver.load_state_dict(json.loads(str(ck["solver"])))
             self.record = json.loads(str(ck["record"]))
             self.dt_min, self.dt_max = float(ck["dt_range"][0]), float(ck["dt_range"][1])
+            self.wall_before = float(ck["wall_s"]) if "wall_s" in ck else 0.0  # (older checkpoints: unknown)
             for tr in self.trackers:
                 pre = f"{tr.name}__"
                 tr.load({k[len(pre):]: v for k, v in ck.items() if k.startswith(pre)})
@@ -465,4 +468,5 @@ class Runner:
             "dt_max": self.dt_max,
             "threads": numba.get_num_threads(),
             "wall_s_this_session": self.wall_s(),
+            "wall_s_total": self.wall_before + self.wall_s(),  # every sitting, across checkpoint restarts
         }

@@ -1,0 +1,290 @@
+"""Committed summaries of the runs at other resolutions, and the convergence tables built on them.
+
+A full thesis-resolution run (``config/paper.yaml``) takes hours and its fields are hundreds of
+megabytes, so the repository commits only what the comparisons need:
+``reproduced/<resolution>/<chapter>_comparison.csv``, the chapter's comparison table computed by
+the same function as ``tables/<chapter>/<table>.csv`` (same columns), from the results of that
+resolution.  Every summary begins with ``#`` comment lines recording what made it: the git
+revision, the config files, the resolution, the grids, the wall time of every run it reads and
+a hash of the numerics sources (:func:`numerics_hash`).  ``tests/test_reproduced.py`` fails when
+the numerics sources change after a summary was made: rerun it then (the command is in the
+summary's header and in :data:`REMAKE`).
+
+Resolutions (config files):
+
+* ``default`` - ``config/config.yaml`` (the laptop grids; never summarised, always recomputed);
+* ``grid2x`` - ``config/grid2x.yaml``: twice the default resolution in every direction;
+* ``paper`` - ``config/paper.yaml``: the thesis's own grids.
+
+The chapter comparison tables gain a thesis-grid column from ``reproduced/paper`` when the
+workflow runs at another resolution (:func:`thesis_grid_column`), and the registered
+``convergence`` tables put the value of every comparison row on the three grids side by side
+with the observed order of convergence (:func:`observed_order`).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from . import outputs
+from .paths import repo_root
+
+RESOLUTIONS = ("default", "grid2x", "paper")
+SUMMARISED = ("grid2x", "paper")  # resolutions whose summaries are committed
+CONFIG_FILE = {"default": "config/config.yaml", "grid2x": "config/grid2x.yaml", "paper": "config/paper.yaml"}
+# the sources whose change can change a simulation result (the numerics and the models on them)
+NUMERICS_SOURCES = ("src/thesislib/numerics", "src/thesislib/models", "src/thesislib/friction.py",
+                    "src/thesislib/materials.py")
+REMAKE = "snakemake --cores all --configfile {config} {target}"
+
+
+@dataclass(frozen=True)
+class Comparison:
+    """How a chapter's comparison table is summarised and compared across grids: the registered
+    table, the columns that identify a row, the columns of computed values, and the column (or
+    config key) that names the grid of a row."""
+
+    table: str
+    keys: tuple
+    values: tuple
+    grid: str
+
+
+COMPARISONS = {
+    "ch03": Comparison("simulation_comparison", ("quantity", "run"), ("computed",), "grid"),
+    "ch04": Comparison("rcrit_fingers", ("Q [cm3/s]",), ("r_crit [mm]", "t_crit [s]", "n fingers"), "nr"),
+    "ch05": Comparison("pde_wave_comparison", ("run", "quantity"), ("PDE",), "note"),
+}
+
+
+def resolution_of(config) -> str:
+    """The ``resolution`` key of a merged config (``default`` when absent)."""
+    res = str((config or {}).get("resolution", "default"))
+    if res not in RESOLUTIONS:
+        raise ValueError(f"resolution must be one of {', '.join(RESOLUTIONS)}, got {res!r}")
+    return res
+
+
+def summary_path(resolution: str, chapter: str, *, relative: bool = False) -> Path:
+    """``reproduced/<resolution>/<chapter>_comparison.csv`` (absolute unless ``relative``)."""
+    if resolution not in SUMMARISED:
+        raise ValueError(f"resolution must be one of {', '.join(SUMMARISED)} (summarised), got {resolution!r}")
+    if chapter not in COMPARISONS:
+        raise ValueError(f"chapter must be one of {', '.join(COMPARISONS)}, got {chapter!r}")
+    rel = Path("reproduced") / resolution / f"{chapter}_comparison.csv"
+    return rel if relative else repo_root() / rel
+
+
+def numerics_hash(root: Path | None = None) -> str:
+    """SHA-256 over the numerics sources (:data:`NUMERICS_SOURCES`: every ``*.py`` under them, by
+    relative path and content, in sorted order)."""
+    root = Path(root) if root is not None else repo_root()
+    files = []
+    for src in NUMERICS_SOURCES:
+        p = root / src
+        files.extend(sorted(p.rglob("*.py")) if p.is_dir() else [p])
+    h = hashlib.sha256()
+    for f in sorted(files, key=lambda q: q.relative_to(root).as_posix()):
+        h.update(f.relative_to(root).as_posix().encode() + b"\0" + f.read_bytes() + b"\0")
+    return h.hexdigest()
+
+
+# ------------------------------------------------------------------------------ file format
+def write_summary(path, df: pd.DataFrame, meta: dict) -> None:
+    """Write ``df`` as CSV after one ``# key: <json>`` line per entry of ``meta``; all or nothing."""
+    header = "".join(f"# {k}: {json.dumps(v, sort_keys=True)}\n" for k, v in meta.items())
+    with outputs.staged([path]) as (tmp,):
+        Path(tmp).write_text(header + df.to_csv(index=False))
+
+
+def read_summary(path) -> tuple[pd.DataFrame, dict]:
+    """The table and the header record of a summary written by :func:`write_summary`."""
+    meta = {}
+    with open(path) as f:
+        for line in f:
+            if not line.startswith("#"):
+                break
+            key, _, val = line[1:].strip().partition(": ")
+            meta[key] = json.loads(val)
+    return pd.read_csv(path, comment="#"), meta
+
+
+def load_summary(resolution: str, chapter: str):
+    """``(table, record)`` of a committed summary, or None where it has not been made."""
+    p = summary_path(resolution, chapter)
+    return read_summary(p) if p.exists() else None
+
+
+def is_stale(meta: dict, root: Path | None = None) -> bool:
+    """True when the numerics sources changed since the summary was made."""
+    return meta.get("numerics_hash") != numerics_hash(root)
+
+
+def summary_record(chapter: str, config: dict, configs, runs: dict) -> dict:
+    """The header of a chapter summary: what made it (``runs``: run name -> result ``info``)."""
+    from .results import git_revision
+
+    res = resolution_of(config)
+    walls = {r: _wall_s(info) for r, info in runs.items()}
+    return {
+        "chapter": chapter,
+        "resolution": res,
+        "git_revision": git_revision(),
+        "numerics_hash": numerics_hash(),
+        "configs": [str(c) for c in configs],
+        "grids": {r: _grid(info) for r, info in runs.items()},
+        "wall_s": walls,
+        "wall_s_total": float(sum(w for w in walls.values() if w is not None)),
+        "remake": REMAKE.format(config=CONFIG_FILE[res], target=summary_path(res, chapter, relative=True)),
+    }
+
+
+def _wall_s(info: dict):
+    w = info.get("wall_s_total", info.get("wall_s_this_session"))
+    return None if w is None else float(w)
+
+
+def _grid(info: dict) -> str:
+    p = info.get("params", {})
+    if "ny" in p:
+        return f"{p['nx']} x {p['ny']}"
+    for k in ("nx", "nr"):
+        if k in p:
+            return f"{k} = {p[k]}"
+    return ""
+
+
+# ------------------------------------------------------------------------------ the tables
+MODEL_OF = {"ch03": "avalanche2d", "ch04": "cone", "ch05": "rollwaves1d"}
+GRID_KEY = {"ch03": "nx", "ch04": "nr", "ch05": "nx"}  # cells along the flow (the refinement is uniform)
+
+
+def resolution_config(resolution: str) -> dict:
+    """The merged config of a resolution: config/config.yaml, then its own file."""
+    from .config import load_config
+
+    root = repo_root()
+    files = [root / CONFIG_FILE["default"]]
+    if resolution != "default":
+        files.append(root / CONFIG_FILE[resolution])
+    return load_config([str(f) for f in files])
+
+
+def grid_cells(chapter: str, resolution: str, row) -> int | None:
+    """Cells along the flow of the run of a comparison row at ``resolution`` (from the config
+    files; chapter 4: the sweep's common ``nr``); None where the run is not defined."""
+    from .simulate import run_params
+
+    cfg = resolution_config(resolution)
+    runs = ((cfg.get(chapter, {}) or {}).get("simulations", {}) or {}).get("runs", {}) or {}
+    run = str(row["run"]) if "run" in getattr(row, "index", ()) else next(iter(sorted(runs)), None)
+    if run not in runs:
+        return None
+    n = run_params(cfg, MODEL_OF[chapter], run).get(GRID_KEY[chapter])
+    return None if n is None else int(n)
+
+
+def _key_frame(df: pd.DataFrame, cmp: Comparison) -> pd.DataFrame:
+    keyed = df.copy()
+    for k in cmp.keys:
+        keyed[k] = keyed[k].astype(str)
+    return keyed.set_index(list(cmp.keys))
+
+
+def thesis_grid_column(chapter: str, df: pd.DataFrame, config) -> pd.DataFrame:
+    """``df`` (the chapter's comparison table) with the thesis-resolution value of every row beside
+    its own: column ``<value> (thesis grid)`` from ``reproduced/paper`` (empty where the row or the
+    summary is absent), unless the config is itself the thesis resolution."""
+    if resolution_of(config) == "paper":
+        return df
+    cmp = COMPARISONS[chapter]
+    got = load_summary("paper", chapter)
+    out = df.copy()
+    for v in cmp.values:
+        col = f"{v} (thesis grid)"
+        if got is None:
+            out[col] = np.nan
+            continue
+        ref = _key_frame(got[0], cmp)[v]
+        ref = ref[~ref.index.duplicated()]
+        keys = pd.MultiIndex.from_frame(df[list(cmp.keys)].astype(str)) if len(cmp.keys) > 1 else \
+            df[cmp.keys[0]].astype(str)
+        out[col] = ref.reindex(keys).to_numpy()
+    return out
+
+
+def observed_order(f, n) -> float:
+    """Observed order of convergence p from values ``f`` on three grids of ``n`` cells per
+    direction (coarse to fine): the root of (f1 - f2)/(f2 - f3) = (n1^-p - n2^-p)/(n2^-p - n3^-p)
+    (Richardson's model f(n) = f* + C n^-p; for the refinement ratio r = n2/n1 = n3/n2 it is
+    log(|f1 - f2|/|f2 - f3|)/log r).  NaN where the differences change sign, one is zero or no
+    root lies in 0.05 < p < 20."""
+    from scipy.optimize import brentq
+
+    f1, f2, f3 = (float(x) for x in f)
+    n1, n2, n3 = (float(x) for x in n)
+    if not all(math.isfinite(x) for x in (f1, f2, f3)) or not (0 < n1 < n2 < n3):
+        return math.nan
+    d12, d23 = f1 - f2, f2 - f3
+    if d12 == 0.0 or d23 == 0.0 or (d12 > 0) != (d23 > 0):
+        return math.nan
+    ratio = d12 / d23
+
+    def g(p):
+        return (n1 ** -p - n2 ** -p) / (n2 ** -p - n3 ** -p) - ratio
+
+    lo, hi = 0.05, 20.0
+    if g(lo) * g(hi) > 0:
+        return math.nan
+    return float(brentq(g, lo, hi, xtol=1e-12))
+
+
+def convergence_rows(chapter: str, live: pd.DataFrame, config, *, grid_cells) -> pd.DataFrame:
+    """The value of every comparison row on the default, twice-default and thesis grids.
+
+    ``live``: the chapter's comparison table of the workflow's own resolution; the other columns
+    come from the committed summaries (empty where not made).  ``grid_cells(resolution, row)``
+    gives the number of cells per direction of a row's grid (for the observed order).  Columns:
+    the keys, ``<value> [<res>]`` per resolution, the relative change from each grid to the next
+    finer one and the observed order where three values exist."""
+    cmp = COMPARISONS[chapter]
+    own = resolution_of(config)
+    tables = {own: live}
+    for res in SUMMARISED:
+        if res != own:
+            got = load_summary(res, chapter)
+            if got is not None:
+                tables[res] = got[0]
+    base = live[list(cmp.keys)].copy()
+    keys = [tuple(str(x) for x in row) for row in base.itertuples(index=False)]
+    out = base.copy()
+    for v in cmp.values:
+        cols = {}
+        for res in RESOLUTIONS:
+            col = f"{v} [{res}]"
+            if res in tables:
+                ref = _key_frame(tables[res], cmp)[v]
+                ref = ref[~ref.index.duplicated()]
+                idx = keys if len(cmp.keys) > 1 else [k[0] for k in keys]
+                vals = ref.reindex(pd.MultiIndex.from_tuples(idx) if len(cmp.keys) > 1 else idx).to_numpy()
+                out[col] = pd.to_numeric(pd.Series(vals), errors="coerce").to_numpy()
+            else:
+                out[col] = np.nan
+            cols[res] = col
+        for a, b in (("default", "grid2x"), ("grid2x", "paper")):
+            out[f"{v}: rel. change {a} -> {b}"] = (out[cols[b]] - out[cols[a]]) / out[cols[a]].abs()
+        orders = []
+        for i, row in out.iterrows():
+            f = [row[cols[r]] for r in RESOLUTIONS]
+            n = [grid_cells(r, live.iloc[i]) for r in RESOLUTIONS]
+            ok = all(x is not None for x in n) and all(np.isfinite(f))
+            orders.append(observed_order(f, n) if ok else math.nan)
+        out[f"{v}: observed order"] = orders
+    return out

@@ -1,0 +1,132 @@
+"""The committed summaries of other resolutions (thesislib.reproduced) and the convergence tables."""
+
+import math
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from thesislib import cli, reproduced
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_committed_summaries_are_not_stale():
+    """Every summary under reproduced/ was made by the numerics sources of this commit; when this
+    fails, remake the summary with the command in its header (``remake``) and commit it."""
+    found = sorted((ROOT / "reproduced").glob("*/*_comparison.csv"))
+    assert found, "no committed summary under reproduced/"
+    current = reproduced.numerics_hash(ROOT)
+    for p in found:
+        _, meta = reproduced.read_summary(p)
+        assert meta["numerics_hash"] == current, (
+            f"{p.relative_to(ROOT)} is stale (the numerics changed since it was made): {meta['remake']}")
+        assert meta["resolution"] == p.parent.name and meta["chapter"] == p.name.split("_")[0]
+        for key in ("git_revision", "configs", "grids", "wall_s", "wall_s_total"):
+            assert key in meta, (p, key)
+
+
+def test_numerics_hash_changes_with_a_numerics_source(tmp_path):
+    for src in reproduced.NUMERICS_SOURCES:
+        (tmp_path / src).parent.mkdir(parents=True, exist_ok=True)
+        if (ROOT / src).is_dir():
+            shutil.copytree(ROOT / src, tmp_path / src, ignore=shutil.ignore_patterns("__pycache__"))
+        else:
+            shutil.copy(ROOT / src, tmp_path / src)
+    h0 = reproduced.numerics_hash(tmp_path)
+    assert h0 == reproduced.numerics_hash(ROOT)
+    meta = {"numerics_hash": h0}
+    assert not reproduced.is_stale(meta, tmp_path)
+    f = tmp_path / "src/thesislib/numerics/core.py"
+    f.write_text(f.read_text() + "\n# a change\n")
+    assert reproduced.is_stale(meta, tmp_path)
+
+
+def test_summary_round_trip(tmp_path):
+    df = pd.DataFrame({"quantity": ["H [mm]", "W [cm]"], "run": ["qm85", "qm85"], "computed": [7.9, 11.6]})
+    meta = {"chapter": "ch03", "grids": {"qm85": "1000 x 300"}, "wall_s_total": 12.5}
+    p = tmp_path / "ch03_comparison.csv"
+    reproduced.write_summary(p, df, meta)
+    got, m = reproduced.read_summary(p)
+    pd.testing.assert_frame_equal(got, df)
+    assert m == meta
+    assert p.read_text().startswith("# chapter: ")
+
+
+@pytest.mark.parametrize("n, p", [((250, 500, 1000), 2.0), ((5000, 10000, 50000), 1.5), ((100, 300, 400), 0.7)])
+def test_observed_order_recovers_the_order_of_a_richardson_sequence(n, p):
+    f = [3.0 + 40.0 * k ** -p for k in n]
+    assert reproduced.observed_order(f, n) == pytest.approx(p, rel=1e-9)
+
+
+def test_observed_order_is_undefined_for_oscillating_or_unordered_grids():
+    assert math.isnan(reproduced.observed_order([1.0, 2.0, 1.5], [1, 2, 4]))  # the differences change sign
+    assert math.isnan(reproduced.observed_order([1.0, 1.0, 1.0], [1, 2, 4]))
+    assert math.isnan(reproduced.observed_order([1.0, 0.5, 0.25], [4, 2, 8]))
+
+
+def _fake_summaries(tmp_path, monkeypatch, tables):
+    monkeypatch.setattr(reproduced, "repo_root", lambda: tmp_path)
+    for res, df in tables.items():
+        reproduced.write_summary(reproduced.summary_path(res, "ch03"), df, {"resolution": res})
+
+
+def _table(values):
+    return pd.DataFrame({"quantity": ["H", "W", "T"], "run": ["qm85", "qm85", "qm16"], "computed": values})
+
+
+def test_thesis_grid_column_matches_rows_by_key(tmp_path, monkeypatch):
+    paper = _table([7.91, 12.0, 4.1]).iloc[[2, 0]]  # another order, and one row missing
+    _fake_summaries(tmp_path, monkeypatch, {"paper": paper})
+    out = reproduced.thesis_grid_column("ch03", _table([7.9, 11.6, 4.7]), {"resolution": "default"})
+    np.testing.assert_array_equal(out["computed (thesis grid)"].to_numpy(), [7.91, np.nan, 4.1])
+    # at the thesis resolution itself the table is left as it is
+    same = reproduced.thesis_grid_column("ch03", _table([1, 2, 3]), {"resolution": "paper"})
+    assert list(same.columns) == ["quantity", "run", "computed"]
+
+
+def test_convergence_rows_give_the_observed_order(tmp_path, monkeypatch):
+    n = {"default": 250, "grid2x": 500, "paper": 1000}
+
+    def vals(k):
+        return [5.0 + 30.0 * k ** -1.0, 10.0 - 400.0 * k ** -2.0, 4.0]
+
+    _fake_summaries(tmp_path, monkeypatch, {r: _table(vals(n[r])) for r in ("grid2x", "paper")})
+    out = reproduced.convergence_rows("ch03", _table(vals(250)), {"resolution": "default"},
+                                      grid_cells=lambda res, row: n[res])
+    np.testing.assert_allclose(out["computed: observed order"].to_numpy()[:2], [1.0, 2.0], rtol=1e-9)
+    assert math.isnan(out["computed: observed order"].to_numpy()[2])  # no change at all: no order
+    np.testing.assert_allclose(out["computed [paper]"], vals(1000))
+    rel = out["computed: rel. change grid2x -> paper"].to_numpy()
+    np.testing.assert_allclose(rel[:2], [(vals(1000)[i] - vals(500)[i]) / abs(vals(500)[i]) for i in range(2)])
+
+
+def test_convergence_rows_without_summaries_leave_the_other_grids_empty(tmp_path, monkeypatch):
+    _fake_summaries(tmp_path, monkeypatch, {})
+    out = reproduced.convergence_rows("ch03", _table([1.0, 2.0, 3.0]), {"resolution": "default"},
+                                      grid_cells=lambda res, row: 1)
+    assert out["computed [grid2x]"].isna().all() and out["computed [paper]"].isna().all()
+    np.testing.assert_array_equal(out["computed [default]"], [1.0, 2.0, 3.0])
+
+
+def test_grid_cells_read_the_resolution_configs():
+    row = pd.Series({"run": "qm85"})
+    assert [reproduced.grid_cells("ch03", r, row) for r in reproduced.RESOLUTIONS] == [250, 500, 1000]
+    assert [reproduced.grid_cells("ch05", r, pd.Series({"run": "a01"})) for r in reproduced.RESOLUTIONS] == \
+        [5000, 10000, 50000]
+    assert reproduced.grid_cells("ch03", "paper", pd.Series({"run": "no_such_run"})) is None
+
+
+def test_summarise_refuses_the_default_resolution(tmp_path, capsys):
+    rc = cli.main(["summarise", "ch03", "--config", str(ROOT / "config/config.yaml"),
+                   "--out", str(tmp_path / "reproduced/paper/ch03_comparison.csv")])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert rc == 2 and len(err) == 1 and "resolution" in err[0] and "default" in err[0]
+    assert not (tmp_path / "reproduced").exists()
+
+
+def test_a_bad_resolution_is_one_clear_error():
+    with pytest.raises(ValueError, match="resolution must be one of default, grid2x, paper"):
+        reproduced.resolution_of({"resolution": "thesis"})
