@@ -37,7 +37,9 @@ ch02:
 # Chapter 3 time-dependent simulations (figs 3.14-3.19, section 4.5): one
 # Snakemake job each, results/ch03/avalanche2d/<run>.nc.  Any field of
 # thesislib.models.avalanche2d.Avalanche2DParams may be set; `dt_max: 1.0e-4`
-# restores the thesis's time-step cap.  Default grid: 250 x 75 (dx = 1 cm,
+# restores the thesis's time-step cap; `held_face: false` / `slow_face: false` switch off the face
+# rules of thesislib.numerics.core.face_speeds (both on by default; both off = standard KT speeds,
+# the thesis's scheme; see the scheme study below).  Default grid: 250 x 75 (dx = 1 cm,
 # dy = 4 mm); the thesis used 1000 x 300 (config/paper.yaml).
 ch03:
   simulations:

@@ -569,22 +569,56 @@ def test_face_diffusion_speeds():
     from thesislib.numerics.core import ST_DRY, ST_HELD, ST_MOVING, face_speeds
 
     a, c, bs = 0.3, 0.2, 0.1
-    assert face_speeds(a, ST_HELD, ST_HELD, 0.0, 0.0, 0.0, 0.0, c, c, bs) == (a, 0.0)
-    assert face_speeds(a, ST_HELD, ST_DRY, 0.0, 0.0, 0.0, 0.0, c, 0.0, bs) == (a, 0.0)
-    assert face_speeds(a, ST_MOVING, ST_HELD, -2e-3, 0.0, 5e-6, 0.0, c, c, bs) == (a, 2e-3)
-    assert face_speeds(a, ST_MOVING, ST_DRY, 1e-3, 0.0, 1e-6, 0.0, c, 0.0, bs) == (a, a)  # fronts: standard KT
+    on = (1.0, bs)  # the packed rules (held-face on, slow-face threshold bs)
+    assert face_speeds(a, ST_HELD, ST_HELD, 0.0, 0.0, 0.0, 0.0, c, c, on) == (a, 0.0)
+    assert face_speeds(a, ST_HELD, ST_DRY, 0.0, 0.0, 0.0, 0.0, c, 0.0, on) == (a, 0.0)
+    assert face_speeds(a, ST_MOVING, ST_HELD, -2e-3, 0.0, 5e-6, 0.0, c, c, on) == (a, 2e-3)
+    assert face_speeds(a, ST_MOVING, ST_DRY, 1e-3, 0.0, 1e-6, 0.0, c, 0.0, on) == (a, a)  # fronts: standard KT
     for fr_ in (0.05, 0.5):  # slow and fast pairs; u = Fr c, the other cell at half that Froude number
         u = fr_ * c
-        am, ah = face_speeds(a, ST_MOVING, ST_MOVING, u, u / 2, u * u, u * u / 4, c, c, bs)
+        am, ah = face_speeds(a, ST_MOVING, ST_MOVING, u, u / 2, u * u, u * u / 4, c, c, on)
         assert am == a and ah == pytest.approx(a * min(1.0, fr_ / bs), rel=1e-14)
-    just_below = face_speeds(a, ST_MOVING, ST_MOVING, 0.0, 0.0, (bs * c * (1 - 1e-12)) ** 2, 0.0, c, c, bs)[1]
+    just_below = face_speeds(a, ST_MOVING, ST_MOVING, 0.0, 0.0, (bs * c * (1 - 1e-12)) ** 2, 0.0, c, c, on)[1]
     assert just_below == pytest.approx(a, rel=1e-11)  # continuous at Fr = fr_slow
-    assert face_speeds(a, ST_MOVING, ST_MOVING, 0.0, 0.0, 1e-8, 1e-8, c, c, 0.0) == (a, a)  # rule off
+    assert face_speeds(a, ST_MOVING, ST_MOVING, 0.0, 0.0, 1e-8, 1e-8, c, c, (1.0, 0.0)) == (a, a)  # rule off
     s = KT2D(4, 4, 0.01, 0.01, zeta=SAND_TAKAGI2011.zeta, g=SAND_TAKAGI2011.g, nu=0.0, law="basal",
              params=fr.friction_params(SAND_TAKAGI2011))
     # the velocity-weakening range 0 < Fr < beta*
     assert s.fr_slow == pytest.approx(SAND_TAKAGI2011.beta_star, rel=1e-15)
     assert KT2D(4, 4, 0.01, 0.01, zeta=0.5, g=9.81, nu=0.0, law="none").fr_slow == 0.0
+
+
+def test_face_rule_switches():
+    """The switches of numerics.core.face_speeds (packed by core.face_rules, set by
+    Solver.set_face_rules): the held-face rule off gives the KT speed a on faces with no moving
+    cell or a held one, the slow-face rule off gives a on slow faces, both off give the standard
+    KT local speeds (a, a) on every kind of face; a non-boolean switch is refused in one line."""
+    from thesislib.numerics.core import ST_DRY, ST_HELD, ST_MOVING, face_rules, face_speeds
+
+    a, c, bs = 0.3, 0.2, 0.1
+    u = 0.05 * c  # a slow moving cell (Fr = 0.05 < bs)
+    faces = [(ST_HELD, ST_HELD, 0.0, 0.0, 0.0, 0.0, c, c), (ST_HELD, ST_DRY, 0.0, 0.0, 0.0, 0.0, c, 0.0),
+             (ST_DRY, ST_DRY, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0), (ST_MOVING, ST_HELD, -2e-3, 0.0, 4e-6, 0.0, c, c),
+             (ST_MOVING, ST_DRY, 1e-3, 0.0, 1e-6, 0.0, c, 0.0), (ST_MOVING, ST_MOVING, u, u, u * u, u * u, c, c)]
+    both = [face_speeds(a, *f, (1.0, bs)) for f in faces]
+    assert [ah for _, ah in both] == [0.0, 0.0, 0.0, 2e-3, a, pytest.approx(a * 0.05 / bs, rel=1e-14)]
+    held_off = [face_speeds(a, *f, (0.0, bs)) for f in faces]
+    assert [ah for _, ah in held_off] == [a, a, a, a, a, pytest.approx(a * 0.05 / bs, rel=1e-14)]
+    slow_off = [face_speeds(a, *f, (1.0, 0.0)) for f in faces]
+    assert slow_off[:5] == both[:5] and slow_off[5] == (a, a)
+    assert [face_speeds(a, *f, (0.0, 0.0)) for f in faces] == [(a, a)] * len(faces)  # standard KT
+    assert all(am == a for am, _ in both + held_off + slow_off)  # momentum diffusion: always a
+    assert face_rules() == (1.0, 0.0) and face_rules(True, True, bs) == (1.0, bs)
+    assert face_rules(False, False, bs) == (0.0, 0.0) and face_rules(True, False, bs) == (1.0, 0.0)
+    s = KT2D(4, 4, 0.01, 0.01, zeta=SAND_TAKAGI2011.zeta, g=SAND_TAKAGI2011.g, nu=0.0, law="basal",
+             params=fr.friction_params(SAND_TAKAGI2011))
+    assert s.face_rules == (1.0, s.fr_slow) and s.held_face and s.slow_face  # the defaults
+    s.set_face_rules(held_face=False, slow_face=True)
+    assert s.face_rules == (0.0, s.fr_slow) and not s.held_face
+    with pytest.raises(ValueError, match="held_face .* must be true or false"):
+        s.set_face_rules(held_face="no")
+    with pytest.raises(ValueError, match="slow_face .* must be true or false"):
+        face_rules(True, 1)
 
 
 # ---------------------------------------------------------------------------

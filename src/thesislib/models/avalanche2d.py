@@ -59,7 +59,7 @@ from .. import friction as fr
 from .. import results
 from ..materials import SAND_TAKAGI2011, Material
 from ..numerics import CFL_THESIS, H_DRY, KT2D, THETA_THESIS
-from .base import ModelParams
+from .base import FaceRules, ModelParams
 from .registry import register_model
 from .runner import Frames, Runner, Series
 
@@ -83,7 +83,7 @@ def inflow_shape(x: np.ndarray, y: np.ndarray, x0: float, R: float) -> np.ndarra
 
 
 @dataclass(frozen=True)
-class Avalanche2DParams(ModelParams):
+class Avalanche2DParams(ModelParams, FaceRules):
     """Parameters of one chapter-3 run (SI units; QM in kg/s)."""
 
     MODEL = "avalanche2d"
@@ -184,9 +184,11 @@ def make_solver(p: Avalanche2DParams) -> KT2D:
     p.validate()
     x, y = p.grid()
     m = p.material
-    return KT2D(p.nx, p.ny, p.dx, p.dy, g=m.g, zeta=m.zeta, nu=p.nu(), law="basal",
-                params=fr.friction_params(m), theta=p.theta, cfl=p.cfl, h_dry=p.h_dry,
-                dt_max=p.dt_max, src=inflow_shape(x, y, p.x0, p.R))
+    s = KT2D(p.nx, p.ny, p.dx, p.dy, g=m.g, zeta=m.zeta, nu=p.nu(), law="basal",
+             params=fr.friction_params(m), theta=p.theta, cfl=p.cfl, h_dry=p.h_dry,
+             dt_max=p.dt_max, src=inflow_shape(x, y, p.x0, p.R))
+    p.apply_face_rules(s)
+    return s
 
 
 def _events(p: Avalanche2DParams) -> np.ndarray:

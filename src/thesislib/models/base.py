@@ -19,6 +19,10 @@ Every model's parameter dataclass (``Avalanche2DParams``, ``ConeParams``,
   ``output_times`` and ``output_dtype``, validated in one place;
 * :meth:`ModelParams.to_json` - the JSON parameter record stored in result files and
   checked on restart (material as a dict with angles in degrees, tuples as lists).
+
+:class:`FaceRules` is the one definition of the two face-rule switches (``held_face``,
+``slow_face``) shared by the models whose solver uses :func:`thesislib.numerics.core.face_speeds`
+(avalanche2d, cone, rollwaves1d).
 """
 
 from __future__ import annotations
@@ -203,3 +207,27 @@ class ModelParams:
             raise ValueError(f"name (the run's name) must be a string, got {self.name!r}")
         if not isinstance(getattr(self, "viscous", True), bool):
             raise ValueError(f"viscous must be true or false, got {self.viscous!r}")
+
+
+@dataclasses.dataclass(frozen=True)
+class FaceRules:
+    """The face rules of the central scheme as run parameters (a mixin of the models' parameter
+    dataclasses; :func:`thesislib.numerics.core.face_speeds`, docs/architecture.md, face rules).
+
+    ``held_face`` (default true): on a face with no moving cell (two cells at rest or dry) there
+    is no mass diffusion, and between a moving cell and a wet cell held at rest the mass diffuses
+    at the moving cell's own normal speed instead of the KT local speed |u| + c; this keeps
+    levees exactly static.  ``slow_face`` (default true; acts with the basal law only, whose
+    threshold is beta*): between two moving cells both below Fr = beta* the mass diffusion is
+    scaled by max(Fr)/beta*.  Both false: the standard KT local speeds on every face (the
+    thesis's scheme, ch. 3 section 4.1).  The defaults are the scheme of the committed results;
+    in the stick-slip erosion-deposition regime (Q_M = 16 g/s) the choice changes the period
+    that a grid reaches (chapter-3 scheme study).  Validated by :meth:`ModelParams.check_types`
+    (a non-boolean value is refused in one line naming the parameter)."""
+
+    held_face: bool = True
+    slow_face: bool = True
+
+    def apply_face_rules(self, solver) -> None:
+        """Set the switches on a :class:`thesislib.numerics.driver.Solver`."""
+        solver.set_face_rules(held_face=self.held_face, slow_face=self.slow_face)

@@ -77,7 +77,7 @@ from .. import results
 from ..materials import GLASS_CONE, Material, rad
 from ..numerics import CFL_THESIS, H_DRY, THETA_THESIS
 from ..numerics.ktradial import KTRadial, developed_cone_angle  # noqa: F401  (the radial solver; re-exported)
-from .base import ModelParams
+from .base import FaceRules, ModelParams
 from .registry import register_model
 from .runner import Frames, Runner, Series
 
@@ -118,7 +118,7 @@ def cone_slope_from_geometry(base_radius: float, height: float) -> tuple[float, 
 # ---------------------------------------------------------------------------
 # parameters
 @dataclass(frozen=True)
-class ConeParams(ModelParams):
+class ConeParams(ModelParams, FaceRules):
     """Parameters of one chapter-4 run (SI units; Q the volume flux in m^3/s)."""
 
     MODEL = "cone"
@@ -218,9 +218,11 @@ class ConeParams(ModelParams):
 def make_solver(p: ConeParams) -> KTRadial:
     p.validate()
     m = p.material
-    return KTRadial(p.n_cells, p.dr, p.R_gate, g=m.g, zeta=m.zeta, nu=p.nu(), law="basal",
-                    params=fr.friction_params(m), theta=p.theta, cfl=p.cfl, h_dry=p.h_dry, dt_max=p.dt_max,
-                    gate=p.gate())
+    s = KTRadial(p.n_cells, p.dr, p.R_gate, g=m.g, zeta=m.zeta, nu=p.nu(), law="basal",
+                 params=fr.friction_params(m), theta=p.theta, cfl=p.cfl, h_dry=p.h_dry, dt_max=p.dt_max,
+                 gate=p.gate())
+    p.apply_face_rules(s)
+    return s
 
 
 

@@ -69,7 +69,7 @@ from ..materials import bidisperse_mixture
 from ..numerics import CFL_THESIS, H_DRY, KT1D, THETA_THESIS
 from ..numerics import kt1d as _kt1d
 from ..numerics import kt1d_scalars as ks
-from .base import ModelParams
+from .base import FaceRules, ModelParams
 from .registry import register_model
 from .runner import Callback, Frames, Runner, Series
 
@@ -80,7 +80,7 @@ PERTURBATIONS = ("sine", "random", "none")
 
 
 @dataclass(frozen=True)
-class RollWaves1DParams(ModelParams):
+class RollWaves1DParams(ModelParams, FaceRules):
     """Parameters of one chapter-5 run (SI units)."""
 
     MODEL = "rollwaves1d"
@@ -252,6 +252,7 @@ class RollWaveSolver(KT1D):
         m = p.material
         super().__init__(p.nx, p.dx, g=m.g, zeta=m.zeta, nu=p.nu_value(), law="dynamic",
                          params=fr.friction_params(m), theta=p.theta, cfl=p.cfl, h_dry=p.h_dry, dt_max=p.dt_max)
+        p.apply_face_rules(self)  # (the dynamic law has no slow-face threshold: slow_face has no effect)
         self.run_params = p  # (self.p is KT1D's packed friction parameters)
         self.h_in0 = float(p.h0)
         self.u_in = p.u0()

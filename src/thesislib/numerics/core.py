@@ -62,6 +62,17 @@ Slow faces
     spurious equilibrium between their downslope advection and a mass diffusion
     at speed c (about 0.2 mm/s after the drainage on a 500 x 150 grid).  The
     momentum diffusion keeps the speed a everywhere (stability).
+Switches (run parameters ``held_face``, ``slow_face`` of the models; :func:`face_rules`)
+    The held-face rule (the static and the moving/held faces above: on a face
+    with no moving cell, or with a held one, the mass diffusion is at the
+    larger normal speed of the two cells, which is 0 when both are at rest)
+    and the slow-face rule can each be switched off; both are on by default.
+    With both off every face uses the standard KT local speed a for mass and
+    momentum (Kurganov & Tadmor 2000, the scheme of the thesis).  Both rules
+    are conservative, positivity-preserving and vanish as dx -> 0 in smooth
+    flow, but in the stick-slip erosion-deposition regime (Q_M = 16 g/s) they
+    change the wave period that a grid reaches: docs/architecture.md, face
+    rules, and the chapter-3 scheme study.
 Friction (ch. 3 eqs 2.5-2.6; :func:`project_cell`, the end of every cell update)
     After the explicit part of a stage, q* = (m*, n*),
         q <- max(0, 1 - tau mu g cos(zeta) h / |q*|) q*,
@@ -78,6 +89,7 @@ from __future__ import annotations
 import math
 
 import numba as nb
+import numpy as np
 
 from ..friction import P_BETA, P_GAMMA, P_L, P_MU1, P_MU2, P_TAN_DELTA, mu_basal_p, mu_dynamic_k, mu_start_p
 
@@ -154,22 +166,26 @@ def rest_flag(h, at_rest, h_dry):
 
 
 @nb.njit(inline="always", cache=True)
-def face_speeds(a, st0, st1, un0, un1, q0, q1, c0, c1, fr_slow):
+def face_speeds(a, st0, st1, un0, un1, q0, q1, c0, c1, rules):
     """Numerical-diffusion speeds (momentum, mass) of a face (module doc, static faces).
 
     ``a``: the KT local speed; ``st0, st1``: rest flags of the two cells;
     ``un0, un1``: their velocities normal to the face; ``q0, q1``: their squared
-    speeds |u|^2 and ``c0, c1`` their wave speeds; ``fr_slow``: the Froude number
-    below which a flow is slow (beta* of the basal law; 0 switches the slow-face
-    rule off)."""
-    if st0 != ST_MOVING and st1 != ST_MOVING:
-        return a, 0.0  # two cells at rest (or dry): no mass diffusion
-    if st0 == ST_HELD or st1 == ST_HELD:
-        # a moving cell next to a wet cell at rest: mass diffusion at the moving cell's own speed
-        u0 = abs(un0)
-        u1 = abs(un1)
-        return a, (u0 if u0 > u1 else u1)
-    if st0 == ST_MOVING and st1 == ST_MOVING and fr_slow > 0.0:
+    speeds |u|^2 and ``c0, c1`` their wave speeds; ``rules = (held, fr_slow)``
+    (packed by :func:`face_rules`): ``held`` != 0 switches the held-face rule on
+    (faces with no moving cell or with a held one), ``fr_slow`` > 0 the slow-face rule (the
+    Froude number below which a flow is slow, beta* of the basal law).  With ``rules = (0, 0)``
+    both speeds are the standard KT local speed ``a`` on every face."""
+    held, fr_slow = rules
+    if held != 0.0:
+        if st0 != ST_MOVING and st1 != ST_MOVING:
+            return a, 0.0  # two cells at rest (or dry): no mass diffusion
+        if st0 == ST_HELD or st1 == ST_HELD:
+            # a moving cell next to a wet cell at rest: mass diffusion at the moving cell's own speed
+            u0 = abs(un0)
+            u1 = abs(un1)
+            return a, (u0 if u0 > u1 else u1)
+    if fr_slow > 0.0 and st0 == ST_MOVING and st1 == ST_MOVING:
         b0 = fr_slow * c0
         b1 = fr_slow * c1
         if q0 < b0 * b0 and q1 < b1 * b1:
@@ -178,6 +194,19 @@ def face_speeds(a, st0, st1, un0, un1, q0, q1, c0, c1, fr_slow):
             f1 = math.sqrt(q1) / c1
             return a, a * ((f0 if f0 > f1 else f1) / fr_slow)
     return a, a
+
+
+def face_rules(held_face: bool = True, slow_face: bool = True, fr_slow: float = 0.0) -> tuple:
+    """The packed ``rules`` argument of :func:`face_speeds` (and of the face-flux kernels):
+    ``(1.0 or 0.0, fr_slow or 0.0)``.  ``fr_slow``: the slow-face threshold of the friction law
+    (beta* for the basal law, 0 for a law without one: the slow-face rule then does nothing).
+    Raises ValueError unless both switches are true or false."""
+    for name, v in (("held_face", held_face), ("slow_face", slow_face)):
+        if not isinstance(v, (bool, np.bool_)):
+            raise ValueError(f"{name} (face rule of numerics.core.face_speeds) must be true or false, got {v!r}")
+    if not (fr_slow >= 0.0 and math.isfinite(fr_slow)):
+        raise ValueError(f"fr_slow (slow-face Froude threshold) must be a finite number >= 0, got {fr_slow!r}")
+    return (1.0 if held_face else 0.0, float(fr_slow) if slow_face else 0.0)
 
 
 @nb.njit(inline="always", cache=True)

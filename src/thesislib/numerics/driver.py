@@ -99,7 +99,7 @@ import math
 import numba as nb
 import numpy as np
 
-from .core import LAWS, LAW_BASAL
+from .core import LAWS, LAW_BASAL, face_rules
 from .options import check_options, pack_friction
 from ..friction import P_BETA_STAR
 
@@ -150,6 +150,7 @@ class Solver:
         self.p = pack_friction(law, params)
         # slow-face rule of numerics.core.face_speeds: beta* of the basal law (off for the others)
         self.fr_slow = float(self.p[P_BETA_STAR]) if self.law == LAW_BASAL else 0.0
+        self.set_face_rules()
         self.theta = float(theta)
         self.cfl = float(cfl)
         self.h_dry = float(h_dry)
@@ -161,6 +162,13 @@ class Solver:
         self.binding = {r: 0 for r in REASONS}
         self.last_reason = None
         self._budget_scale = 1.0
+
+    def set_face_rules(self, held_face: bool = True, slow_face: bool = True) -> None:
+        """Switch the held-face and slow-face rules of :func:`.core.face_speeds` (both on by
+        default; both off: the standard KT local speeds on every face).  Sets
+        :attr:`face_rules`, the packed argument of the face-flux kernels."""
+        self.face_rules = face_rules(held_face, slow_face, self.fr_slow)
+        self.held_face, self.slow_face = bool(held_face), bool(slow_face)
 
     def _init_grid(self, spacings, cell):
         """Grid constants of the time step: cell spacings (dx[, dy]) [m] and the cell measure

@@ -63,7 +63,7 @@ def primitives(h, m, h_dry, sqrt_gc, u, c, h15, st, rowmax):
 
 
 @nb.njit(**_opts)
-def face_fluxes(h, u, c, h15, st, fr_slow, theta, half_gc, nu, dx, Fh, Fm):
+def face_fluxes(h, u, c, h15, st, rules, theta, half_gc, nu, dx, Fh, Fm):
     """Fluxes F*[i - 1] through the face between padded cells i and i + 1, i = 1 .. nx + 1."""
     NX = h.shape[0]
     nx = NX - 2 * G
@@ -81,7 +81,7 @@ def face_fluxes(h, u, c, h15, st, fr_slow, theta, half_gc, nu, dx, Fh, Fm):
         aL = abs(u0) + c[i]
         aR = abs(u1) + c[i + 1]
         a = aL if aL > aR else aR
-        am, ah = face_speeds(a, st[i], st[i + 1], u0, u1, u0 * u0, u1 * u1, c[i], c[i + 1], fr_slow)
+        am, ah = face_speeds(a, st[i], st[i + 1], u0, u1, u0 * u0, u1 * u1, c[i], c[i + 1], rules)
         fh, fm, _fn = kt_flux(hL, uL, 0.0, hR, uR, 0.0, am, ah, half_gc)
         if visc:
             cf = nu * face_coef(h15[i], h15[i + 1])

@@ -93,7 +93,7 @@ def _prims_row(i, h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, rowmax):
 
 
 @nb.njit(**_opts)
-def _flux_row(i, h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn):
+def _flux_row(i, h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn):
     NX, NY = h.shape
     nx = NX - 2 * G
     ny = NY - 2 * G
@@ -120,7 +120,7 @@ def _flux_row(i, h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx, dy, FXh, 
         aR = abs(u1) + c[i + 1, j]
         a = aL if aL > aR else aR
         am, ah = face_speeds(a, st[i, j], st[i + 1, j], u0, u1, u0 * u0 + v0 * v0, u1 * u1 + v1 * v1, c[i, j],
-                             c[i + 1, j], fr_slow)
+                             c[i + 1, j], rules)
         fh, fm, fn = kt_flux(hL, uL, vL, hR, uR, vR, am, ah, half_gc)
         if visc:
             cf = nu * face_coef(h15[i, j], h15[i + 1, j])
@@ -151,7 +151,7 @@ def _flux_row(i, h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx, dy, FXh, 
             aR = abs(v1) + c[i, j + 1]
             a = aL if aL > aR else aR
             am, ah = face_speeds(a, st[i, j], st[i, j + 1], v0, v1, u0 * u0 + v0 * v0, u1 * u1 + v1 * v1, c[i, j],
-                                 c[i, j + 1], fr_slow)
+                                 c[i, j + 1], rules)
             # normal velocity v, tangential u
             fh, fn, fm = kt_flux(hL, vL, uL, hR, vR, uR, am, ah, half_gc)
             if visc:
@@ -213,20 +213,20 @@ def primitives_serial(h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, rowmax):
 
 
 @nb.njit(parallel=True, **_opts)
-def face_fluxes(h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn):
+def face_fluxes(h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn):
     """Total (convective minus viscous) fluxes on every face.
 
     FX*[i - 1, j - G] is the flux through the face between padded cells (i, j)
     and (i + 1, j), i = 1 .. nx + 1; FY*[i - G, j - 1] the flux between (i, j)
     and (i, j + 1), j = 1 .. ny + 1."""
     for i in nb.prange(1, h.shape[0] - 2):
-        _flux_row(i, h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn)
+        _flux_row(i, h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn)
 
 
 @nb.njit(**_opts)
-def face_fluxes_serial(h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn):
+def face_fluxes_serial(h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn):
     for i in range(1, h.shape[0] - 2):
-        _flux_row(i, h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn)
+        _flux_row(i, h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn)
 
 
 @nb.njit(parallel=True, **_opts)

@@ -73,13 +73,13 @@ def fill_ghosts(h, m, h_gate, m_gate):
 
 
 @nb.njit(**_opts)
-def face_fluxes(h, u, c, h15, st, fr_slow, theta, half_gc, nu, dr, gate_fh, gate_fm, Fh, Fm):
+def face_fluxes(h, u, c, h15, st, rules, theta, half_gc, nu, dr, gate_fh, gate_fm, Fh, Fm):
     """Fluxes through the nr + 1 faces; face k lies between padded cells k + 1 and k + 2.
 
     The KT fluxes of :func:`.kt1d.face_fluxes` (the radial factors enter in
     :func:`update`), except at face 0 (the gate), which carries the physical flux
     of the gate state (``gate_fh``, ``gate_fm``) plus the viscous flux."""
-    kt1d.face_fluxes(h, u, c, h15, st, fr_slow, theta, half_gc, nu, dr, Fh, Fm)
+    kt1d.face_fluxes(h, u, c, h15, st, rules, theta, half_gc, nu, dr, Fh, Fm)
     fm = gate_fm
     if nu > 0.0:
         cf = nu * face_coef(h15[1], h15[2])
@@ -253,8 +253,8 @@ class KTRadial(Solver):
     def _face_fluxes(self, U):
         """Face fluxes of the stage state; returns (gate inflow, rim outflow) rates / (2 pi cos zeta) [m^2/s]."""
         w = self.w
-        face_fluxes(U[0], w["u"], w["c"], w["h15"], w["st"], self.fr_slow, self.theta, self.half_gc, self.nu, self.dr,
-                    self.gate_fh, self.gate_fm, w["Fh"], w["Fm"])
+        face_fluxes(U[0], w["u"], w["c"], w["h15"], w["st"], self.face_rules, self.theta, self.half_gc, self.nu,
+                    self.dr, self.gate_fh, self.gate_fm, w["Fh"], w["Fm"])
         return self.rf[0] * float(w["Fh"][0]), self.rf[-1] * float(w["Fh"][-1])
 
     def _stage_update(self, U0, U, a0, a1, dt, qsrc, Uout):

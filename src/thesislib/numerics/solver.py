@@ -102,7 +102,7 @@ class KT2D(Solver):
         """Fluxes on every face; returns (0, net outflow rate through the four sides [m^3/s])."""
         w = self.w
         (kt2d.face_fluxes if self._par() else kt2d.face_fluxes_serial)(
-            U[0], w["u"], w["v"], w["c"], w["h15"], w["st"], self.fr_slow, self.theta, self.half_gc, self.nu,
+            U[0], w["u"], w["v"], w["c"], w["h15"], w["st"], self.face_rules, self.theta, self.half_gc, self.nu,
             self.dx, self.dy, w["FXh"], w["FXm"], w["FXn"], w["FYh"], w["FYm"], w["FYn"])
         FXh, FYh = w["FXh"], w["FYh"]
         return 0.0, ((float(np.sum(FXh[-1])) - float(np.sum(FXh[0]))) * self.dy +
@@ -178,7 +178,7 @@ class KT1D(Solver):
     def _face_fluxes(self, U):
         """Fluxes on the nx + 1 faces; returns (0, net outflow rate through both ends [m^2/s])."""
         w = self.w
-        kt1d.face_fluxes(U[0], w["u"], w["c"], w["h15"], w["st"], self.fr_slow, self.theta, self.half_gc, self.nu,
+        kt1d.face_fluxes(U[0], w["u"], w["c"], w["h15"], w["st"], self.face_rules, self.theta, self.half_gc, self.nu,
                          self.dx, w["Fh"], w["Fm"])
         return 0.0, float(w["Fh"][-1]) - float(w["Fh"][0])
 
