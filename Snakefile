@@ -66,6 +66,7 @@ rule all:
         expand("figures/{fig}.{ext}", fig=FIGURES, ext=["pdf", "png"]),
         expand("tables/{tab}.{ext}", tab=TABLES, ext=["csv", "tex"]),
         expand("build/chapters/{nb}.html", nb=NOTEBOOKS),
+        "build/paper/reproduction.pdf",
 
 
 rule warm_numba:
@@ -171,3 +172,27 @@ rule notebook:
     shell:
         "thesislib render-notebook {input.source} --root . --config {params.configs} --timeout 1800 "
         "--ipynb {output.ipynb} --html {output.html} > {log} 2>&1"
+
+
+# the manuscript (paper/main.typ, Typst) compiled with the repository root as the Typst root
+# (thesislib.paper): it depends on its sources and on every figure and table they read.  An
+# input that no registered figure or table makes is left to `thesislib paper`, which refuses it
+# with one line naming it.
+from thesislib import paper as thesis_paper
+
+PAPER_SOURCES = [str(p) for p in thesis_paper.sources(workflow.basedir)]
+PAPER_INPUTS = [p for p in thesis_paper.inputs(workflow.basedir) if thesis_paper.target_of(p)]
+
+
+rule paper:
+    input:
+        sources=PAPER_SOURCES,
+        data=PAPER_INPUTS,
+    output:
+        "build/paper/reproduction.pdf",
+    log:
+        "build/logs/paper.log",
+    conda:
+        "envs/thesislib.yaml"
+    shell:
+        "thesislib paper --root . --out {output} > {log} 2>&1"

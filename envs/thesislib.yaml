@@ -27,4 +27,5 @@ dependencies:
   - pip
   - pip:
       - jupyter-server-mathjax>=0.2.6  # MathJax for the rendered chapters (PyPI)
+      - typst>=0.13  # compiles the manuscript paper/main.typ (PyPI)
       - -e ..

@@ -38,6 +38,7 @@ from .outputs import OutputError, check_writable, staged
 SUBCOMMANDS: dict[str, str] = {
     "simulate": "thesislib.simulate",
     "render-notebook": "thesislib.render",  # also adds ``mathjax``
+    "paper": "thesislib.paper",  # the manuscript paper/main.typ -> build/paper/reproduction.pdf
 }
 
 

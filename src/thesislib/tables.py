@@ -238,3 +238,11 @@ def table_pde_wave_comparison(config=None) -> pd.DataFrame:
 
 
 table_pde_wave_comparison.inputs = an5.sim_inputs(*an5.PDE_RUNS)
+
+
+@register_table("ch03", "inviscid_glass",
+                "Section 3.2, fig. 3.7: the widest (H = h*) and narrowest (H = h_start) inviscid channels of glass "
+                "beads at 25 deg and 12 g/s, with the parameters of ch. 3 table 1 and with beta = 0.136 of ch. 4 "
+                "table 1.")
+def table_inviscid_glass(config=None) -> pd.DataFrame:
+    return an3.inviscid_glass_rows()

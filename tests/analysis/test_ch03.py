@@ -42,3 +42,19 @@ def test_moving_width_counts_the_contiguous_moving_run():
     u = hu.copy()
     assert cs.moving_width({"y": y, "hu": hu, "u": u}) == pytest.approx(7 * 4e-3)
     assert cs.moving_width({"y": y, "hu": np.zeros_like(y), "u": np.zeros_like(y)}) == 0.0
+
+
+def test_inviscid_glass_rows_follow_from_3_9_and_3_11():
+    # u_steady (3.9) is proportional to beta at fixed H, h* = Lambda gamma L and h_start do not depend
+    # on beta, and W = Q_M / (rho H u_steady) (3.11): every entry of the beta = 0.136 row follows from
+    # the table-1 row by these relations
+    df = cs.inviscid_glass_rows(0.012)
+    t1, b = df.iloc[0], df.iloc[1]
+    assert t1["beta [-]"] == 0.143 and b["beta [-]"] == 0.136  # ch. 3 table 1, ch. 4 table 1
+    assert b["h* [mm]"] == t1["h* [mm]"] and b["h_start [mm]"] == t1["h_start [mm]"]
+    for H in ("h*", "h_start"):
+        assert b[f"u_steady({H}) [cm/s]"] / t1[f"u_steady({H}) [cm/s]"] == pytest.approx(0.136 / 0.143, rel=1e-12)
+        for row in (t1, b):  # rho H u W = Q_M with rho = 1500 kg/m^3 (ch. 3 table 1), in SI
+            assert (1500.0 * row[f"{H} [mm]"] * 1e-3 * row[f"u_steady({H}) [cm/s]"] * 1e-2
+                    * row[f"W({H}) [cm]"] * 1e-2) == pytest.approx(0.012, rel=1e-12)
+    assert b["W(h*)/W(h_start) [-]"] == pytest.approx(t1["W(h*)/W(h_start) [-]"], rel=1e-12)

@@ -436,3 +436,31 @@ def creep_check(d: dict, duration: float = 0.5, caps=(None, 2.5e-4)) -> pd.DataF
                      "max |h change| [mm]": float(np.abs(h - h0).max()) * MM,
                      "sum |h change| dx dy [cm^3]": float(np.abs(h - h0).sum()) * p.dx * p.dy * 1e6})
     return pd.DataFrame(rows)
+
+
+# ------------------------------------------- the inviscid glass channels of fig. 3.7 (section 3.2)
+def inviscid_glass_rows(QM: float = 0.012) -> pd.DataFrame:
+    """The end members H = h* and H = h_start of the inviscid family (3.9)-(3.11) for glass beads at
+    25 deg and Q_M = 12 g/s (fig. 3.7), with the parameters of ch. 3 table 1 and, for comparison, with
+    beta = 0.136, the value of ch. 4 table 1 for the glass beads on the cone (every other parameter of
+    ch. 3 table 1 kept): u_steady is proportional to beta at fixed H, and h*, h_start do not depend on
+    beta.  One row per parameter set; widths in cm, velocities in cm/s (the thesis's units)."""
+    from ..materials import GLASS_CONE
+
+    rows = []
+    for label, mat in (("ch. 3 table 1", GLASS), (f"beta = {GLASS_CONE.beta:g} (ch. 4 table 1)",
+                                                  GLASS.replace(beta=GLASS_CONE.beta))):
+        lo = ch.inviscid_channel(mat, QM, fr.h_star(mat))
+        hi = ch.inviscid_channel(mat, QM, fr.h_start(mat))
+        rows.append({
+            "parameters": label,
+            "beta [-]": mat.beta,
+            "h* [mm]": lo.H * MM,
+            "W(h*) [cm]": lo.W * CM,
+            "u_steady(h*) [cm/s]": lo.u * CM,
+            "h_start [mm]": hi.H * MM,
+            "W(h_start) [cm]": hi.W * CM,
+            "u_steady(h_start) [cm/s]": hi.u * CM,
+            "W(h*)/W(h_start) [-]": lo.W / hi.W,
+        })
+    return pd.DataFrame(rows)
