@@ -50,14 +50,16 @@
     })
   }
   let n = idx.len()
+  // header names such as u_steady(H_min) [m/s] may break after _ ( / and before [
+  let breakable(t) = t.replace("_", "_\u{200B}").replace("(", "(\u{200B}").replace("/", "/\u{200B}").replace(" [", "\u{200B} [")
   set text(size: size)
   set par(justify: false)
   table(
-    columns: if widths == none { (1fr,) * n } else { widths },
+    columns: if widths == none { (1.6fr,) + (1fr,) * (n - 1) } else { widths },
     inset: (x: 3pt, y: 2.5pt),
     stroke: (x, y) => if y == 0 { (bottom: 0.6pt) } else { (bottom: 0.2pt + luma(200)) },
     align: left,
-    table.header(..idx.map(i => strong(head.at(i)))),
+    table.header(..idx.map(i => strong(breakable(head.at(i))))),
     ..body.map(r => idx.map(i => [#sig(r.at(i, default: ""), digits: digits)])).flatten(),
   )
 }

@@ -55,7 +55,12 @@
   copy are computed here and never copied.
 ]
 
-#outline(depth: 2, indent: auto)
+#v(0.6em)
+#{
+  set text(size: 8.5pt)
+  set par(leading: 0.45em)
+  outline(depth: 2, indent: auto)
+}
 #pagebreak()
 
 #include "/paper/sections/ch02.typ"

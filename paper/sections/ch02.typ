@@ -1,6 +1,6 @@
 #import "/paper/lib.typ": *
 
-= Chapter 2: the model and the numerics <sec-ch02>
+= The model and the numerics (thesis chapter 2) <sec-ch02>
 
 == What the thesis states
 Chapter 2 ("Stepping into the maths") derives the depth-averaged mass and momentum balances
@@ -15,7 +15,7 @@ depth-averaged $mu(I)$ viscosity $nu h^(3/2)$ of Gray & Edwards (2014) with the 
 $nu$ of (2.1.61) and the strain-rate tensor $bold(D)$. The basal friction $mu_b(h, F r)$,
 $F r = |bold(u)|\/sqrt(g h cos zeta)$, is the three-regime hysteretic law of ch. 3
 eqs 2.7–2.12: dynamic ($F r >= beta_*$), intermediate ($0 < F r < beta_*$, linear in $F r$
-for $kappa = 1$) and static up to $mu_"start"(h)$ at rest (2.6), with the thresholds
+for $kappa = 1$) and static up to $mu_"start" (h)$ at rest (2.6), with the thresholds
 $h_"stop" = gamma L$ (2.1.62), $h_* = Lambda h_"stop"$ and $h_"start"$ (2.1.63).
 @tab-thresholds gives these derived values for the materials of chapter 3
 (`tables/ch02/derived_thresholds.csv`), and @fig-friction the law itself.
@@ -45,9 +45,9 @@ Three rules are this repository's own, and they decide whether static levees sta
 / Exact static friction: After the explicit part of each stage the momentum $bold(q)^*$ of a
   cell is projected, $bold(q) <- max(0, 1 - tau mu g cos zeta h \/ |bold(q)^*|) bold(q)^*$
   (`numerics.core.project_cell`). For a cell at rest at the start of the stage $mu$ is the
-  maximum static friction $mu_"start"(h)$, so the cell keeps exactly zero momentum while the
+  maximum static friction $mu_"start" (h)$, so the cell keeps exactly zero momentum while the
   full discrete driving force (flux divergence, gravity, viscous terms) is at most
-  $mu_"start"(h) g cos zeta h$, and otherwise starts to move in the direction of that force
+  $mu_"start" (h) g cos zeta h$, and otherwise starts to move in the direction of that force
   (ch. 3 eq. 2.6). For a moving cell $mu = mu_b(h, F r)$; a steady state balances exactly,
   whatever the step. The thesis capped its step at $10^(-4)$ s because its levees crept at a
   rate that scaled with the step; here the CFL condition alone sets it.

@@ -4,7 +4,7 @@
 #let sand = "sand (Takagi et al. 2011)"
 #let glass = "glass beads (Felix & Thomas 2004)"
 
-= Chapter 3: self-channelisation and levee formation <sec-ch03>
+= Self-channelisation and levee formation (thesis chapter 3) <sec-ch03>
 
 == What the thesis claims
 Chapter 3 (Rocha, Johnson & Gray 2019) explains why a steady granular flow on a rough slope
@@ -12,7 +12,7 @@ confines itself to a channel between static levees of its own deposit, and what 
 channel's thickness $H$ and width $W$ for a given mass flux $Q_M$. Its claims:
 
 - *The inviscid problem is degenerate* (section 3.2, fig. 3.7): with $nu = 0$ the channel is a
-  plug flow at $overline(u)_"steady"(H)$ (3.9)–(3.10), the flux fixes only $W = Q_M \/ (rho H
+  plug flow at $overline(u)_"steady" (H)$ (3.9)–(3.10), the flux fixes only $W = Q_M \/ (rho H
   overline(u)_"steady")$ (3.11), and every $H in [h_*, h_"start"]$ is a solution; for glass beads
   at 12 g/s the widest channel is 1.64 times wider than the narrowest.
 - *Viscosity selects one solution* (section 3.3): with the depth-averaged viscous term the
@@ -64,7 +64,7 @@ $H in [#cell(steady, glass, "H_min [mm]", digits: 4), #cell(steady, glass, "H_ma
 == Reproduced figures: the steady theory
 #genfig("/figures/ch03/fig3_7_inviscid.png", [Fig. 3.7 reproduced: inviscid channels of glass
   beads at 25°, $Q_M$ = 12 g/s, for $H = h_*$, $(h_* + h_"start")\/2$ and $h_"start"$ with
-  minimal levees, and the widths $W(H)$, $W_"total"(H)$ (`figures/ch03/fig3_7_inviscid`).],
+  minimal levees, and the widths $W(H)$, $W_"total" (H)$ (`figures/ch03/fig3_7_inviscid`).],
   width: 62%)
 
 #genfig("/figures/ch03/fig3_8_phase_plane.png", [Fig. 3.8 reproduced: closed orbits of
@@ -121,7 +121,7 @@ thesis's statements and the quoted experiments; the grid of each value is in the
 #show figure: set block(breakable: true)
 #figure(
   gentable(gencsv("/tables/ch03/simulation_comparison.csv"), size: 6pt, digits: 4,
-    widths: (2.1fr, 0.8fr, 0.6fr, 1.9fr, 0.7fr, 0.7fr, 0.7fr, 2.6fr)),
+    widths: (2.1fr, 1fr, 0.6fr, 1.9fr, 0.7fr, 0.7fr, 0.7fr, 2.5fr)),
   caption: [Chapter 3 section 4: the 2-D runs against the steady theory, the thesis and the
   data (`tables/ch03/simulation_comparison.csv`; `rel. diff` = computed / reference − 1).],
 ) <tab-ch3-sim>

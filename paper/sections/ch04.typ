@@ -1,6 +1,6 @@
 #import "/paper/lib.typ": *
 
-= Chapter 4: granular fingering on a cone <sec-ch04>
+= Granular fingering on a cone (thesis chapter 4) <sec-ch04>
 
 == What the thesis claims
 A monodisperse flow of 200–250 µm glass beads fed at a constant volume flux $Q$ onto a rough
@@ -10,7 +10,7 @@ self-channelised leveed flow (section 2, figs 4.1–4.5). The thesis explains th
 frictional hysteresis of chapter 3: in an axisymmetric depth-averaged model (section 3,
 eqs 3.3–3.4, gate condition 4.1–4.3) the minimum Froude number behind the front decreases
 until it reaches $beta_*$, where the friction becomes velocity-weakening (fig. 4.7); this
-defines $r_"crit"(Q)$, which grows linearly with $Q$ with a gradient "slightly" higher than the
+defines $r_"crit" (Q)$, which grows linearly with $Q$ with a gradient "slightly" higher than the
 experiments' (fig. 4.8a). Combining $r_"crit"$ with the chapter-3 leveed channel gives the
 number of fully developed fingers, $Q = n Q_"finger"$ and $2 pi r_"crit" cos zeta = n W_"total"$
 (4.4)–(4.6) (fig. 4.8b, c).
@@ -46,9 +46,9 @@ channel and minimal levees on a plane at $zeta = 28.6°$ (`thesislib.fingering`)
   times; $r_"crit"$ is the front when the minimum of $F r$ behind it reaches $beta_*$ = 0.2
   (`figures/ch04/fig4_7_axisymmetric_q37`).])
 
-#genfig("/figures/ch04/fig4_8_rcrit_fingers.png", [Fig. 4.8 reproduced: (a) $r_"crit"(Q)$ of
+#genfig("/figures/ch04/fig4_8_rcrit_fingers.png", [Fig. 4.8 reproduced: (a) $r_"crit" (Q)$ of
   the model against the two critical radii quoted in the text, (b) the number of fully
-  developed fingers (4.4)–(4.6), (c) their width $W_"total"(Q_"finger")$ against the measured
+  developed fingers (4.4)–(4.6), (c) their width $W_"total" (Q_"finger")$ against the measured
   mean (`figures/ch04/fig4_8_rcrit_fingers`).])
 
 == Comparison

@@ -1,6 +1,6 @@
 #import "/paper/lib.typ": *
 
-= Chapter 5: bidisperse roll waves <sec-ch05>
+= Bidisperse roll waves (thesis chapter 5) <sec-ch05>
 
 == What the thesis claims
 Chapter 5 (Viroulet, Baker, Rocha, Johnson, Kokelaar & Gray 2018) studies roll waves in a

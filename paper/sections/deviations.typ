@@ -53,8 +53,13 @@ glass beads on the cone, instead of the 0.143 of ch. 3 table 1 (second row), the
 #cell(inv, "beta = 0.136 (ch. 4 table 1)", "u_steady(h*) [cm/s]") and
 #cell(inv, "beta = 0.136 (ch. 4 table 1)", "u_steady(h_start) [cm/s]") cm/s and the widths
 #cell(inv, "beta = 0.136 (ch. 4 table 1)", "W(h*) [cm]") and
-#cell(inv, "beta = 0.136 (ch. 4 table 1)", "W(h_start) [cm]") cm, all within 0.6 % of the
-quotes. The fig. 3.7 numbers are therefore consistent with $beta$ = 0.136; the thesis does not
+#cell(inv, "beta = 0.136 (ch. 4 table 1)", "W(h_start) [cm]") cm, all within
+#{
+  let b = "beta = 0.136 (ch. 4 table 1)"
+  let pairs = (("u_steady(h*) [cm/s]", 2.93), ("u_steady(h_start) [cm/s]", 3.94), ("W(h*) [cm]", 9.42),
+    ("W(h_start) [cm]", 5.73))
+  sig(str(calc.max(..pairs.map(((c, q)) => 100 * calc.abs(float(cell(inv, b, c, digits: 6)) / q - 1)))), digits: 1)
+} % of the quotes. The fig. 3.7 numbers are therefore consistent with $beta$ = 0.136; the thesis does not
 say so, and the repository keeps table 1 (the shape of the inviscid family does not depend on
 $beta$).
 
@@ -65,13 +70,14 @@ $beta$).
 == The same-flux family's bound (chapter 5, eq. 4.27)
 The thesis states that the roll waves with the flux of a steady uniform inflow $h_0$ form a
 family bounded by a finite $h^*_"max"$ (4.27), without its value. The limit (4.26) is
-$q_"min"(h^*) = h_"min" overline(u)(h_"min")$, the steady uniform flux at the wave's minimum
-thickness, so $h^*_"max"$ is where $h_"min"(h^*_"max") = h_0$; with $h_c = L gamma \/ beta$,
+$q_"min" (h^*) = h_"min" overline(u)(h_"min")$, the steady uniform flux at the wave's minimum
+thickness, so $h^*_"max"$ is where $h_"min" (h^*_"max") = h_0$; with $h_c = L gamma \/ beta$,
 $h_"min" \/ h_c$ rises from 2/3 towards 1 as $h^*$ grows, so a finite bound exists only when
 the inflow's Froude number in the flow rule, $F r_0 = beta h_0 \/ (L gamma)$, lies in
-$(2\/3, 1)$ (`thesislib.rollwaves.h_star_max`). At $h_0$ = 2 mm this holds only for small-particle
-concentrations below about 0.28; for $phi_0 = 0.5$ and for both experimental mixtures there is
-no finite bound: the family continues to ever longer and larger waves. The figures therefore
+$(2\/3, 1)$ (`thesislib.rollwaves.h_star_max`). At $h_0$ = 2 mm this holds only for the
+mixtures poorest in small particles (the chapter-5 notebook, section 3, computes the limiting
+concentration); for $phi_0 = 0.5$ and for both experimental mixtures there is no finite bound:
+the family continues to ever longer and larger waves. The figures therefore
 end every family at the smaller of $h^*_"max"$ and the $h^*$ whose wavelength reaches the 3.3 m
 of the experimental chute, a choice of this repository (`max_wavelength_m` in the config); the
 minimum frequency of fig. 5.11 follows from that cut. The chapter-5 notebook (section 3)
@@ -80,13 +86,14 @@ computes the bound for each family.
 == The chapter-5 wave speeds against the experiments
 The model needs the thickness $h_0$ of the steady uniform flow from which the waves grow, which
 was not measured; the thesis's own simulations (section 6) use $h_0$ = 2 mm for both mixtures,
-and so does the reproduction. The travelling-wave theory (chapter-5 notebook, section 6) and the
-PDE runs (@tab-speeds) then reproduce the ordering (the small-rich 80/20 mixture is faster) and
-the 40/60 speed within its uncertainty, but overpredict the 80/20 speed: even the slowest,
-infinitesimal wave of that inflow is faster than the measurement. With the gate height
-$h_0$ = 3 mm both speeds are far too high. The simulated amplitudes exceed the measured ones,
-as the thesis also finds for its simulations (the experimental waves were still growing at the
-end of the chute).
+and so does the reproduction. The travelling-wave theory (chapter-5 notebook, section 6)
+then reproduces the ordering (the small-rich 80/20 mixture is faster) and the 40/60 speed within
+its uncertainty, but overpredicts the 80/20 speed: even the slowest, infinitesimal wave of that
+inflow is faster than the measurement; with the gate height $h_0$ = 3 mm both speeds are far
+too high. The PDE runs with a random inflow perturbation (@tab-speeds) give the same picture:
+their 80/20 waves are faster than measured and their 40/60 waves slightly slower. Their
+amplitudes exceed the measured ones, as the thesis also finds for its simulations (the
+experimental waves were still growing at the end of the chute).
 
 #figure(gentable(gencsv("/tables/ch05/pde_wave_comparison.csv"), size: 6.5pt,
     where: r => r.at("run", default: "").starts-with("random"),
@@ -97,16 +104,16 @@ end of the chute).
 == The erosion–deposition period (chapter 3, section 4.4, fig. 3.19)
 At 16 g/s the thesis's simulation gives erosion–deposition waves whose period it calls
 "significantly" shorter than the 11.5 s that Takagi et al. (2011) measured (section 4.4); its own
-value reads `[withheld]` in the copy used here, so it is computed, not copied. On the default
-grid the period is less than half the measured one (@tab-period), in line with the thesis's
-statement, which attributes the difference to the depth-averaged model's description of the
+value reads `[withheld]` in the copy used here, so it is computed, not copied. The computed
+period (@tab-period, with its grid) is much shorter than the measured one, in line with the
+thesis's statement, which attributes the difference to the depth-averaged model's description of the
 failure of the pile at the source. The front arrival time at $x$ = 1.25 m is given twice by the
 thesis (78 s in the caption of fig. 3.19, "approximately 90 s" in the text), and the deposit
 between waves lies between $h_"stop"$ and $h_*$.
 
 #figure(gentable(gencsv("/tables/ch03/simulation_comparison.csv"), size: 6pt,
     where: r => r.at("run", default: "") == "qm16",
-    widths: (2.1fr, 0.6fr, 0.7fr, 1.9fr, 0.7fr, 0.7fr, 0.7fr, 2.6fr)),
+    widths: (2.1fr, 1fr, 0.6fr, 1.9fr, 0.7fr, 0.7fr, 0.7fr, 2.5fr)),
   caption: [The 16 g/s run (rows of `tables/ch03/simulation_comparison.csv`).]) <tab-period>
 
 #include "/paper/sections/face_rules.typ"
@@ -114,14 +121,14 @@ between waves lies between $h_"stop"$ and $h_*$.
 == Other differences
 / Static levees (ch. 3 section 4): the thesis's levees crept at less than 1 % of the channel
   velocity, at a rate that scaled with the step, and it capped the step at $10^(-4)$ s. Here cells
-  held by friction keep exactly zero momentum at the CFL step (about six times larger), and on
+  held by friction keep exactly zero momentum at the CFL step (several times the thesis's cap: @tab-ch3-sim, @tab-perf), and on
   the default grid the levee-flank cells that slump after the inflow stops come to rest
   (@tab-ch3-sim). Open defect: on a finer 500 × 150 grid (run by hand) some outer-flank cells keep
   a frozen, non-zero momentum after the drainage instead of exactly zero.
 / Channel width (ch. 3 section 4): cells at the channel edge where the steady velocity is below
   about 1 % of the centre value are held static, so the moving width is a cell or so narrower
   than the steady width; the interpolated width where $overline(u) >= 0.1 overline(u)_"max"$
-  agrees to 1–2 % (@tab-ch3-sim).
+  agrees much more closely (@tab-ch3-sim).
 / Central deposit after drainage (fig. 3.15): "just above $h_"stop"$" in the thesis; the run
   leaves a deposit between $h_"stop"$ and $h_*$ (@tab-ch3-sim).
 / Glass thickness at 17.5 g/s (fig. 3.12a): the model's $H$ decreases slightly with $Q_M$ towards
