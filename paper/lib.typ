@@ -15,9 +15,9 @@
 #let _num = regex("^\s*[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?\s*$")
 
 // a number given as text, to `digits` significant digits (integers of up to 6 digits unchanged);
-// anything that is not a plain number is returned as it is
+// anything that is not a plain number (or any text when `digits` is none) is returned as it is
 #let sig(s, digits: 4) = {
-  if type(s) != str or s.match(_num) == none { return s }
+  if digits == none or type(s) != str or s.match(_num) == none { return s }
   let x = float(s.trim())
   if x == 0 or calc.abs(x) >= 1e6 or calc.abs(x) < 1e-4 {
     if x == 0 { return "0" }
@@ -32,15 +32,20 @@
 
 // One generated table, typeset from its CSV as it is: a header row and every data row.
 //  data:    gencsv("/tables/<chapter>/<name>.csv") (read by the caller, so that the path is literal)
-//  keep:    optional list of column names to show (all if none); a name the CSV lacks is an error
+//  keep:    optional list of column names to show (all if none); a name the CSV lacks is an error,
+//           unless `lenient` (then the names present are shown, or every column if none is)
 //  where:   optional function (row as a dictionary column -> text) -> bool selecting rows
 //  widths:  column widths (default: equal fractions)
-#let gentable(data, keep: none, where: none, widths: none, size: 7pt, digits: 4) = {
+#let gentable(data, keep: none, where: none, widths: none, size: 7pt, digits: 4, lenient: false) = {
   let all = rows(data)
   let head = all.at(0)
   let body = all.slice(1)
   if where != none {
     body = body.filter(r => where(head.zip(r).to-dict()))
+  }
+  if keep != none and lenient {
+    keep = keep.filter(k => head.contains(k))
+    if keep.len() == 0 { keep = none }
   }
   let idx = if keep == none { range(head.len()) } else {
     keep.map(k => {

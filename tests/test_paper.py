@@ -55,7 +55,9 @@ def paper_root(tmp_path_factory):
         if rel.startswith("figures/"):
             _png(dest)
         elif _needs_results(rel):
-            dest.write_text("# stand-in made by tests/test_paper.py\nquantity,run,value,note\nx,y,1.5,stand-in\n")
+            # the columns that the paper's row filters read (chapter, run), so that filtered tables have a row
+            dest.write_text("# stand-in made by tests/test_paper.py\nchapter,run,quantity,value,note\n"
+                            "ch03,qm16,x,1.5,stand-in\nch05,random_phi08,y,2.5e-3,stand-in\n")
         else:
             chapter, name = paper.target_of(rel).split("/")
             assert main(["table", chapter, name, "--config", *CONFIGS,
