@@ -76,6 +76,7 @@ rule all:
         expand("tables/{tab}.{ext}", tab=TABLES, ext=["csv", "tex"]),
         expand("build/chapters/{nb}.html", nb=NOTEBOOKS),
         SUMMARIES,
+        "build/paper/reproduction.pdf",
 
 
 rule warm_numba:
@@ -208,3 +209,26 @@ rule summary:
         "envs/thesislib.yaml"
     shell:
         "thesislib summarise {wildcards.chapter} --config {params.configs} --out {output} > {log} 2>&1"
+
+# the manuscript (paper/main.typ, Typst) compiled with the repository root as the Typst root
+# (thesislib.paper): it depends on its sources and on every figure and table they read.  An
+# input that no registered figure or table makes is left to `thesislib paper`, which refuses it
+# with one line naming it.
+from thesislib import paper as thesis_paper
+
+PAPER_SOURCES = [str(p) for p in thesis_paper.sources(workflow.basedir)]
+PAPER_INPUTS = [p for p in thesis_paper.inputs(workflow.basedir) if thesis_paper.target_of(p)]
+
+
+rule paper:
+    input:
+        sources=PAPER_SOURCES,
+        data=PAPER_INPUTS,
+    output:
+        "build/paper/reproduction.pdf",
+    log:
+        "build/logs/paper.log",
+    conda:
+        "envs/thesislib.yaml"
+    shell:
+        "thesislib paper --root . --out {output} > {log} 2>&1"

@@ -287,3 +287,11 @@ def _register_convergence(chapter: str, what: str):
 table_ch03_convergence = _register_convergence("ch03", "Chapter 3 section 4: every compared quantity of the 2-D runs")
 table_ch04_convergence = _register_convergence("ch04", "Chapter 4 section 4: r_crit, t_crit and the finger number")
 table_ch05_convergence = _register_convergence("ch05", "Chapter 5 section 6: wave speed, wavelength and amplitude")
+
+
+@register_table("ch03", "inviscid_glass",
+                "Section 3.2, fig. 3.7: the widest (H = h*) and narrowest (H = h_start) inviscid channels of glass "
+                "beads at 25 deg and 12 g/s, with the parameters of ch. 3 table 1 and with beta = 0.136 of ch. 4 "
+                "table 1.")
+def table_inviscid_glass(config=None) -> pd.DataFrame:
+    return an3.inviscid_glass_rows()
