@@ -42,7 +42,7 @@ CONFIG_FILE = {"default": "config/config.yaml", "grid2x": "config/grid2x.yaml", 
 # the sources whose change can change a simulation result (the numerics and the models on them)
 NUMERICS_SOURCES = ("src/thesislib/numerics", "src/thesislib/models", "src/thesislib/friction.py",
                     "src/thesislib/materials.py")
-REMAKE = "snakemake --cores all --configfile {config} {target}"
+REMAKE = "snakemake {target} --cores all --configfile {config}"  # (the target first: --configfile takes several files)
 
 
 @dataclass(frozen=True)
@@ -138,12 +138,21 @@ def summary_record(chapter: str, config: dict, configs, runs: dict) -> dict:
         "resolution": res,
         "git_revision": git_revision(),
         "numerics_hash": numerics_hash(),
-        "configs": [str(c) for c in configs],
+        "configs": [_relative(c) for c in configs],
         "grids": {r: _grid(info) for r, info in runs.items()},
         "wall_s": walls,
         "wall_s_total": float(sum(w for w in walls.values() if w is not None)),
         "remake": REMAKE.format(config=CONFIG_FILE[res], target=summary_path(res, chapter, relative=True)),
     }
+
+
+def _relative(path) -> str:
+    """A config path relative to the repository root where it lies inside it."""
+    p = Path(path)
+    try:
+        return p.resolve().relative_to(repo_root().resolve()).as_posix()
+    except ValueError:
+        return str(path)
 
 
 def _wall_s(info: dict):
