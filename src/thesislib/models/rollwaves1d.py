@@ -61,6 +61,7 @@ import math
 import os
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
 from .. import friction as fr
@@ -69,6 +70,7 @@ from ..materials import bidisperse_mixture
 from ..numerics import CFL_THESIS, H_DRY, KT1D, THETA_THESIS
 from ..numerics import kt1d as _kt1d
 from ..numerics import kt1d_scalars as ks
+from ..numerics.solver import PARALLEL_MIN_CELLS
 from .base import ModelParams
 from .registry import register_model
 from .runner import Callback, Frames, Runner, Series
@@ -267,6 +269,7 @@ class RollWaveSolver(KT1D):
         self._phi1 = np.zeros(P)
         self._phiR1 = np.ones(P)
         self.ws = ks.alloc(self.nx)
+        self.parallel = None  # None: parallel kernels when nx >= PARALLEL_MIN_CELLS (see _par)
         self.tracer_on = False
         self.clipped = 0  # cell updates of phi or phi_R clipped to [0, 1] (a safeguard; expected 0)
         self.xp = np.zeros(0)
@@ -314,7 +317,7 @@ class RollWaveSolver(KT1D):
         return self._h1, self._m1, self._phi1, self._phiR1
 
     def _fill(self, U, t):
-        """Inflow (6.2) at time t upstream, outflow downstream, then the bulk primitives."""
+        """Inflow (6.2) at time t upstream, outflow downstream, then the maxima of the bulk primitives."""
         h, m, phi, phiR = U
         _kt1d.fill_ghosts(h, m)
         hi = self.inflow_h(t)
@@ -323,15 +326,23 @@ class RollWaveSolver(KT1D):
         ks.fill_scalar_ghosts(phi, self.phi_in)
         if self.tracer_on:
             ks.fill_scalar_ghosts(phiR, 1.0)
-        w = self.w
-        _kt1d.primitives(h, m, self.h_dry, self.sqrt_gc, w["u"], w["c"], w["h15"], w["st"], w["rowmax"])
+        # the maxima of the primitives only: the stage kernel computes the primitives block by block
+        if self._par():
+            _kt1d.maxima_parallel(h, m, self.h_dry, self.sqrt_gc, self.w["rowmax"], numba.get_num_threads())
+        else:
+            _kt1d.maxima(h, m, self.h_dry, self.sqrt_gc, self.w["rowmax"])
 
     def _speeds(self):
         """The CFL speed also bounds the concentration waves, at most the surface velocity ratio * |u|."""
-        ax = float(self.w["rowmax"][0])
-        hmax = float(self.w["rowmax"][2])
-        umax = ks.max_abs_interior(self.w["u"])
-        return max(ax, self.ratio * umax) / self.dx, hmax
+        ax, umax, hmax = self.w["rowmax"]  # max |u| + c, max |u|, max h (kt1d.primitives)
+        return max(float(ax), self.ratio * float(umax)) / self.dx, float(hmax)
+
+    def _par(self) -> bool:
+        """Parallel kernels (same results, any thread count) when :attr:`parallel` says so or, by
+        default (None), when nx >= :data:`thesislib.numerics.solver.PARALLEL_MIN_CELLS`."""
+        if self.parallel is None:
+            return self.nx >= PARALLEL_MIN_CELLS
+        return bool(self.parallel)
 
     def _begin_step(self, dt):
         if self.xp.size:
@@ -341,21 +352,19 @@ class RollWaveSolver(KT1D):
         """Fluxes of the stage state (h, m, phi, phiR), then the scalar and bulk updates (no mass source).
 
         Returns (0, net outflow rate of h, the six boundary rates of :attr:`budget`)."""
-        h0, m0, phi0, phiR0 = U0
-        h, m, phi, phiR = U
-        ho, mo, pho, phRo = Uout
-        w, ws = self.w, self.ws
-        self._face_fluxes(U)
-        Fh = w["Fh"]
-        ks.scalar_fluxes(phi, Fh, self.theta, self.kind, self.A, ws["Fp"])
-        self.clipped += ks.scalar_update(h0, phi0, h, phi, Fh, ws["Fp"], a0, a1, dt, self.dx, self.h_dry, pho)
-        b = (float(Fh[0]), float(Fh[-1]), float(ws["Fp"][0]), float(ws["Fp"][-1]), 0.0, 0.0)
-        if self.tracer_on:
-            ks.scalar_fluxes(phiR, Fh, self.theta, self.kind, self.A, ws["FpR"])
-            self.clipped += ks.scalar_update(h0, phiR0, h, phiR, Fh, ws["FpR"], a0, a1, dt, self.dx, self.h_dry, phRo)
-            # red (large tracer) particles: mass flux minus the flux of h phi_R
-            b = b[:4] + (float(Fh[0]) - float(ws["FpR"][0]), float(Fh[-1]) - float(ws["FpR"][-1]))
-        self._stage_update((h0, m0), (h, m), a0, a1, dt, 0.0, (ho, mo))
+        bnd = self.ws["bnd"]
+        # one pass in blocks: bulk primitives and face fluxes, the concentration fluxes and updates
+        # of phi (and phi_R), then the bulk update (kt1d_scalars.stage_block)
+        args = (*U0, *U, self.fr_slow, self.theta, self.half_gc, self.nu, self.sqrt_gc, a0, a1, dt, self.dx,
+                self.g_sin, self.gc, self.h_dry, self.law, self.p, self.kind, self.A, self.tracer_on, *Uout, bnd)
+        if self._par():
+            self.clipped += ks.stage_parallel(*args, numba.get_num_threads())
+        else:
+            self.clipped += ks.stage(*args)
+        fh0, fh1 = float(bnd[4]), float(bnd[5])
+        b = (fh0, fh1, float(bnd[0]), float(bnd[1]), 0.0, 0.0)
+        if self.tracer_on:  # red (large tracer) particles: mass flux minus the flux of h phi_R
+            b = b[:4] + (fh0 - float(bnd[2]), fh1 - float(bnd[3]))
         return 0.0, b[1] - b[0], b
 
     def _end_step(self, dt, s0, s1):
@@ -666,6 +675,8 @@ def wave_speed_from_frames(x, t, h_frames, x_window):
 def warm() -> None:
     """Compile (or load from the numba cache) the kernels of this model on a tiny grid, both fluxes."""
     for flux in ks.FLUXES:
-        s = RollWaveSolver(RollWaves1DParams(nx=16, Lx=0.2, perturbation="none", flux=flux))
-        s.start_tracer(0.05, 0.1)
-        s.step()
+        for par in (False, True):  # the serial and the parallel kernels (nx >= PARALLEL_MIN_CELLS)
+            s = RollWaveSolver(RollWaves1DParams(nx=16, Lx=0.2, perturbation="none", flux=flux))
+            s.parallel = par
+            s.start_tracer(0.05, 0.1)
+            s.step()

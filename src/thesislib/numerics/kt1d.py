@@ -31,45 +31,113 @@ def fill_ghosts(h, m):
         m[NX - 1 - g] = m[NX - 1 - G]
 
 
+@nb.njit(inline="always", cache=True)
+def cell_primitives(hh, mm, h_dry, sqrt_gc):
+    """(u, c, h^{3/2}, rest flag) of one cell: u = m/h (zero at or below h_dry), c = sqrt(g cos(zeta) h)."""
+    wet = hh > h_dry
+    inv = 1.0 / (hh if wet else 1.0)
+    if not wet:
+        inv = 0.0
+    uu = mm * inv
+    sq = math.sqrt(hh if hh > 0.0 else 0.0)
+    return uu, sqrt_gc * sq, hh * sq, rest_flag(hh, mm == 0.0, h_dry)
+
+
+@nb.njit(inline="always", cache=True)
+def fold_maxima(ax, um, hm, hh, uu, cc):
+    """(max |u| + c, max |u|, max h) updated with one cell (plain comparisons: exact, order-free)."""
+    au = abs(uu)
+    sx = au + cc
+    if sx > ax:
+        ax = sx
+    if au > um:
+        um = au
+    if hh > hm:
+        hm = hh
+    return ax, um, hm
+
+
 @nb.njit(**_opts)
-def primitives(h, m, h_dry, sqrt_gc, u, c, h15, st, rowmax):
-    """u (zero below h_dry), c, h^{3/2}, at-rest flags; rowmax = (max |u| + c, 0, max h)."""
+def primitives_range(i0, i1, h, m, h_dry, sqrt_gc, u, c, h15, st, out):
+    """:func:`cell_primitives` of the padded cells i0 <= i < i1 into u, c, h15, st;
+    out = (max |u| + c, max |u|, max h) over those of them that are interior cells of h."""
     NX = h.shape[0]
     ax = 0.0
+    um = 0.0
     hm = 0.0
-    for i in range(NX):
+    for i in range(i0, i1):
         hh = h[i]
-        wet = hh > h_dry
-        inv = 1.0 / (hh if wet else 1.0)
-        if not wet:
-            inv = 0.0
-        mm = m[i]
-        uu = mm * inv
-        sq = math.sqrt(hh if hh > 0.0 else 0.0)
-        cc = sqrt_gc * sq
+        uu, cc, hq, sf = cell_primitives(hh, m[i], h_dry, sqrt_gc)
         u[i] = uu
         c[i] = cc
-        h15[i] = hh * sq
-        st[i] = rest_flag(hh, mm == 0.0, h_dry)
+        h15[i] = hq
+        st[i] = sf
         if i >= G and i < NX - G:
-            sx = abs(uu) + cc
-            if sx > ax:
-                ax = sx
-            if hh > hm:
-                hm = hh
-    rowmax[0] = ax
-    rowmax[1] = 0.0
-    rowmax[2] = hm
+            ax, um, hm = fold_maxima(ax, um, hm, hh, uu, cc)
+    out[0] = ax
+    out[1] = um
+    out[2] = hm
 
 
 @nb.njit(**_opts)
-def face_fluxes(h, u, c, h15, st, fr_slow, theta, half_gc, nu, dx, Fh, Fm):
-    """Fluxes F*[i - 1] through the face between padded cells i and i + 1, i = 1 .. nx + 1."""
+def primitives(h, m, h_dry, sqrt_gc, u, c, h15, st, rowmax):
+    """u (zero below h_dry), c, h^{3/2}, at-rest flags; rowmax = (max |u| + c, max |u|, max h)
+    over the interior."""
+    primitives_range(0, h.shape[0], h, m, h_dry, sqrt_gc, u, c, h15, st, rowmax)
+
+
+@nb.njit(**_opts)
+def maxima_range(i0, i1, h, m, h_dry, sqrt_gc, out):
+    """out = (max |u| + c, max |u|, max h) over the padded cells i0 <= i < i1 (the maxima of
+    :func:`primitives` without storing the primitives)."""
+    ax = 0.0
+    um = 0.0
+    hm = 0.0
+    for i in range(i0, i1):
+        hh = h[i]
+        uu, cc, _hq, _sf = cell_primitives(hh, m[i], h_dry, sqrt_gc)
+        ax, um, hm = fold_maxima(ax, um, hm, hh, uu, cc)
+    out[0] = ax
+    out[1] = um
+    out[2] = hm
+
+
+@nb.njit(**_opts)
+def maxima(h, m, h_dry, sqrt_gc, out):
+    """:func:`maxima_range` over the interior cells."""
+    maxima_range(G, h.shape[0] - G, h, m, h_dry, sqrt_gc, out)
+
+
+@nb.njit(parallel=True, **_opts)
+def maxima_parallel(h, m, h_dry, sqrt_gc, out, nch):
+    """:func:`maxima` with the interior split into ``nch`` chunks (one per thread; max is exact and
+    order-free, so the result does not depend on the split)."""
     NX = h.shape[0]
-    nx = NX - 2 * G
+    n = NX - 2 * G
+    part = np.zeros((nch, 3))
+    for k in nb.prange(nch):
+        maxima_range(G + (n * k) // nch, G + (n * (k + 1)) // nch, h, m, h_dry, sqrt_gc, part[k])
+    ax = 0.0
+    um = 0.0
+    hm = 0.0
+    for k in range(nch):
+        if part[k, 0] > ax:
+            ax = part[k, 0]
+        if part[k, 1] > um:
+            um = part[k, 1]
+        if part[k, 2] > hm:
+            hm = part[k, 2]
+    out[0] = ax
+    out[1] = um
+    out[2] = hm
+
+
+@nb.njit(**_opts)
+def face_fluxes_range(i0, i1, h, u, c, h15, st, fr_slow, theta, half_gc, nu, dx, Fh, Fm):
+    """Fluxes F*[i - 1] through the face between padded cells i and i + 1, i0 <= i < i1."""
     visc = nu > 0.0
     idx = 1.0 / dx
-    for i in range(1, nx + 2):
+    for i in range(i0, i1):
         h0 = h[i]
         h1 = h[i + 1]
         u0 = u[i]
@@ -91,22 +159,37 @@ def face_fluxes(h, u, c, h15, st, fr_slow, theta, half_gc, nu, dx, Fh, Fm):
 
 
 @nb.njit(**_opts)
+def face_fluxes(h, u, c, h15, st, fr_slow, theta, half_gc, nu, dx, Fh, Fm):
+    """Fluxes F*[i - 1] through the face between padded cells i and i + 1, i = 1 .. nx + 1."""
+    face_fluxes_range(1, h.shape[0] - 2 * G + 2, h, u, c, h15, st, fr_slow, theta, half_gc, nu, dx, Fh, Fm)
+
+
+@nb.njit(inline="always", cache=True)
+def update_cell(h0i, m0i, hi, mi, ui, ci, FhL, FhR, FmL, FmR, sq, a0, a1, dt, idx, g_sin, tau_gc, h_dry, law, p):
+    """One cell of an SSP-RK2 stage: (h, m) out from the start-of-step values (h0i, m0i), the stage
+    values (hi, mi, ui, ci), the fluxes through its left and right faces and the mass source
+    ``sq`` = qsrc * src (see :func:`update`)."""
+    rh = -(FhR - FhL) * idx + sq
+    rm = -(FmR - FmL) * idx + g_sin * hi
+    hn = ssp_combine(a0, h0i, a1, hi, dt, rh)
+    mq = ssp_combine(a0, m0i, a1, mi, dt, rm)
+    mq, _nq = project_cell(law, p, tau_gc, h_dry, hn, mq, 0.0, math.sqrt(mq * mq), math.sqrt(ui * ui), ci,
+                           mi == 0.0)
+    return hn, mq
+
+
+@nb.njit(**_opts)
 def update(h0, m0, h, m, u, c, Fh, Fm, src, qsrc, a0, a1, dt, dx, g_sin, gc, h_dry, law, p, ho, mo):
     """One SSP-RK2 stage (see :func:`thesislib.numerics.kt2d.update`): :func:`.core.ssp_combine` of the
-    flux divergence plus gravity and the source, then :func:`.core.project_cell`."""
+    flux divergence plus gravity and the source, then :func:`.core.project_cell` (:func:`update_cell`)."""
     NX = h.shape[0]
     nx = NX - 2 * G
     idx = 1.0 / dx
     tau_gc = a1 * dt * gc
     for i in range(G, nx + G):
         k = i - G  # interior index
-        rh = -(Fh[i - 1] - Fh[i - 2]) * idx + qsrc * src[k]
-        rm = -(Fm[i - 1] - Fm[i - 2]) * idx + g_sin * h[i]
-        hn = ssp_combine(a0, h0[i], a1, h[i], dt, rh)
-        mq = ssp_combine(a0, m0[i], a1, m[i], dt, rm)
-        uu = u[i]
-        mq, _nq = project_cell(law, p, tau_gc, h_dry, hn, mq, 0.0, math.sqrt(mq * mq), math.sqrt(uu * uu), c[i],
-                               m[i] == 0.0)
+        hn, mq = update_cell(h0[i], m0[i], h[i], m[i], u[i], c[i], Fh[i - 2], Fh[i - 1], Fm[i - 2], Fm[i - 1],
+                             qsrc * src[k], a0, a1, dt, idx, g_sin, tau_gc, h_dry, law, p)
         ho[i] = hn
         mo[i] = mq
 

@@ -47,6 +47,7 @@ import numpy as np
 
 from ..profiles import G_bagnold_k, G_quadratic_k
 from .core import limited_slope
+from .kt1d import face_fluxes_range, primitives_range, update_cell
 
 G = 2  # ghost cells per side, as in .kt1d
 FLUX_QUADRATIC = 0
@@ -72,20 +73,45 @@ def fill_scalar_ghosts(phi, phi_in):
         phi[NX - 1 - g] = phi[NX - 1 - G]
 
 
+@nb.njit(inline="always", cache=True)
+def scalar_face_flux(phi, i, f, theta, kind, A):
+    """f g(phi^up) through the face between padded cells i and i + 1 whose mass flux is f."""
+    p0 = phi[i]
+    p1 = phi[i + 1]
+    if f >= 0.0:
+        pu = p0 + 0.5 * limited_slope(phi[i - 1], p0, p1, theta)
+    else:
+        pu = p1 - 0.5 * limited_slope(p0, p1, phi[i + 2], theta)
+    return f * g_transport(pu, kind, A)
+
+
+@nb.njit(inline="always", cache=True)
+def scalar_cell(h0i, phi0i, hi, r, FhL, FhR, FpL, FpR, a0, a1, lam, h_dry):
+    """One cell of :func:`scalar_update` (increment form, module doc; r = the stage's own phi,
+    lam = dt/dx, F*L and F*R the fluxes through its left and right faces); returns
+    (phi_new clipped to [0, 1], 1 if it was clipped else 0)."""
+    dR = FpR - FhR * r
+    dL = FpL - FhL * r
+    hn = a0 * h0i + a1 * (hi - lam * (FhR - FhL))
+    num = a0 * h0i * (phi0i - r) - a1 * lam * (dR - dL)
+    if hn > h_dry:
+        v = r + num / hn
+    else:
+        v = r
+    if v < 0.0:
+        return 0.0, 1
+    if v > 1.0:
+        return 1.0, 1
+    return v, 0
+
+
 @nb.njit(**_opts)
 def scalar_fluxes(phi, Fh, theta, kind, A, Fp):
     """Fp[i - 1] = Fh[i - 1] g(phi^up) through the face between padded cells i and i + 1."""
     NX = phi.shape[0]
     nx = NX - 2 * G
     for i in range(1, nx + 2):
-        p0 = phi[i]
-        p1 = phi[i + 1]
-        f = Fh[i - 1]
-        if f >= 0.0:
-            pu = p0 + 0.5 * limited_slope(phi[i - 1], p0, p1, theta)
-        else:
-            pu = p1 - 0.5 * limited_slope(p0, p1, phi[i + 2], theta)
-        Fp[i - 1] = f * g_transport(pu, kind, A)
+        Fp[i - 1] = scalar_face_flux(phi, i, Fh[i - 1], theta, kind, A)
 
 
 @nb.njit(**_opts)
@@ -97,35 +123,118 @@ def scalar_update(h0, phi0, h, phi, Fh, Fp, a0, a1, dt, dx, h_dry, phin):
     lam = dt / dx
     nclip = 0
     for i in range(G, nx + G):
-        r = phi[i]
-        dR = Fp[i - 1] - Fh[i - 1] * r
-        dL = Fp[i - 2] - Fh[i - 2] * r
-        hn = a0 * h0[i] + a1 * (h[i] - lam * (Fh[i - 1] - Fh[i - 2]))
-        num = a0 * h0[i] * (phi0[i] - r) - a1 * lam * (dR - dL)
-        if hn > h_dry:
-            v = r + num / hn
-        else:
-            v = r
-        if v < 0.0:
-            v = 0.0
-            nclip += 1
-        elif v > 1.0:
-            v = 1.0
-            nclip += 1
+        v, cl = scalar_cell(h0[i], phi0[i], h[i], phi[i], Fh[i - 2], Fh[i - 1], Fp[i - 2], Fp[i - 1], a0, a1, lam,
+                            h_dry)
+        nclip += cl
         phin[i] = v
     return nclip
 
 
+BLOCK = 512  # cells per block of :func:`stage` (its scratch arrays, ~25 kB, stay in the L1 cache)
+
+
 @nb.njit(**_opts)
-def max_abs_interior(u):
-    """max |u| over the interior cells."""
-    NX = u.shape[0]
-    m = 0.0
-    for i in range(G, NX - G):
-        a = abs(u[i])
-        if a > m:
-            m = a
-    return m
+def stage_block(i0, i1, h0, m0, phi0, phiR0, h, m, phi, phiR, fr_slow, theta, half_gc, nu, sqrt_gc, a0, a1, dt, dx,
+                g_sin, gc, h_dry, law, p, kind, A, tracer, ho, mo, pho, phRo, bnd, scratch):
+    """The whole SSP-RK2 stage of the padded cells i0 <= i < i1 of the roll-wave model in one pass:
+    the bulk primitives (:func:`.kt1d.primitives_range`) and face fluxes
+    (:func:`.kt1d.face_fluxes_range`) of the block and its stencil halo into ``scratch``
+    (6 rows of at least i1 - i0 + 4), the concentration face fluxes (:func:`scalar_face_flux`),
+    :func:`scalar_cell` for phi (and phi_R if ``tracer``), then the bulk cell
+    :func:`.kt1d.update_cell` (no mass source): cell by cell the operations of
+    :func:`.kt1d.primitives`, :func:`.kt1d.face_fluxes`, :func:`scalar_fluxes`, :func:`scalar_update`
+    and :func:`.kt1d.update`, so the result is theirs bit for bit.  Each cell reads only its own
+    cell of (h0, m0, phi0, phiR0), so the outputs may be those arrays (stage 2).  The fluxes
+    through the boundary faces go to ``bnd`` (phi left, right; phi_R left, right; h left, right)
+    when the block holds the first or last interior cell.  Returns the number of clipped values."""
+    NX = h.shape[0]
+    j0 = i0 - G
+    j1 = i1 + G
+    n = j1 - j0
+    su = scratch[0, :n]
+    sc = scratch[1, :n]
+    sh = scratch[2, :n]
+    ss = scratch[3, :n]
+    sFh = scratch[4, : n - 3]
+    sFm = scratch[5, : n - 3]
+    hb = h[j0:j1]
+    primitives_range(0, n, hb, m[j0:j1], h_dry, sqrt_gc, su, sc, sh, ss, scratch[4, :3])
+    face_fluxes_range(1, n - 2, hb, su, sc, sh, ss, fr_slow, theta, half_gc, nu, dx, sFh, sFm)
+    lam = dt / dx
+    idx = 1.0 / dx
+    tau_gc = a1 * dt * gc
+    nclip = 0
+    fl = sFh[0]
+    pl = scalar_face_flux(phi, i0 - 1, fl, theta, kind, A)
+    ql = scalar_face_flux(phiR, i0 - 1, fl, theta, kind, A) if tracer else 0.0
+    if i0 == G:
+        bnd[0] = pl
+        bnd[2] = ql
+        bnd[4] = fl
+    for i in range(i0, i1):
+        k = i - i0  # left face of cell i in sFh, sFm
+        fr = sFh[k + 1]
+        pr = scalar_face_flux(phi, i, fr, theta, kind, A)
+        h0i = h0[i]
+        hi = h[i]
+        v, cl = scalar_cell(h0i, phi0[i], hi, phi[i], fl, fr, pl, pr, a0, a1, lam, h_dry)
+        nclip += cl
+        pho[i] = v
+        pl = pr
+        if tracer:
+            qr = scalar_face_flux(phiR, i, fr, theta, kind, A)
+            v, cl = scalar_cell(h0i, phiR0[i], hi, phiR[i], fl, fr, ql, qr, a0, a1, lam, h_dry)
+            nclip += cl
+            phRo[i] = v
+            ql = qr
+        hn, mq = update_cell(h0i, m0[i], hi, m[i], su[k + G], sc[k + G], fl, fr, sFm[k], sFm[k + 1], 0.0, a0, a1, dt,
+                             idx, g_sin, tau_gc, h_dry, law, p)
+        ho[i] = hn
+        mo[i] = mq
+        fl = fr
+    if i1 == NX - G:
+        bnd[1] = pl
+        bnd[3] = ql
+        bnd[5] = fl
+    return nclip
+
+
+@nb.njit(**_opts)
+def stage_chunk(i0, i1, h0, m0, phi0, phiR0, h, m, phi, phiR, fr_slow, theta, half_gc, nu, sqrt_gc, a0, a1, dt, dx,
+                g_sin, gc, h_dry, law, p, kind, A, tracer, ho, mo, pho, phRo, bnd):
+    """:func:`stage_block` over the cells i0 <= i < i1, block after block (one scratch, reused)."""
+    scratch = np.empty((6, BLOCK + 2 * G))
+    nclip = 0
+    for b0 in range(i0, i1, BLOCK):
+        b1 = min(b0 + BLOCK, i1)
+        nclip += stage_block(b0, b1, h0, m0, phi0, phiR0, h, m, phi, phiR, fr_slow, theta, half_gc, nu, sqrt_gc,
+                             a0, a1, dt, dx, g_sin, gc, h_dry, law, p, kind, A, tracer, ho, mo, pho, phRo, bnd,
+                             scratch)
+    return nclip
+
+
+@nb.njit(**_opts)
+def stage(h0, m0, phi0, phiR0, h, m, phi, phiR, fr_slow, theta, half_gc, nu, sqrt_gc, a0, a1, dt, dx, g_sin, gc,
+          h_dry, law, p, kind, A, tracer, ho, mo, pho, phRo, bnd):
+    """One stage of the roll-wave model over every interior cell (:func:`stage_block`); returns
+    the number of clipped values."""
+    return stage_chunk(G, h.shape[0] - G, h0, m0, phi0, phiR0, h, m, phi, phiR, fr_slow, theta, half_gc, nu,
+                       sqrt_gc, a0, a1, dt, dx, g_sin, gc, h_dry, law, p, kind, A, tracer, ho, mo, pho, phRo, bnd)
+
+
+@nb.njit(parallel=True, **_opts)
+def stage_parallel(h0, m0, phi0, phiR0, h, m, phi, phiR, fr_slow, theta, half_gc, nu, sqrt_gc, a0, a1, dt, dx, g_sin,
+                   gc, h_dry, law, p, kind, A, tracer, ho, mo, pho, phRo, bnd, nch):
+    """:func:`stage` with the interior split into ``nch`` chunks (one per thread): every cell
+    executes the same operations whatever the split (the clipped count is an integer sum), so
+    the result does not depend on the thread count."""
+    n = h.shape[0] - 2 * G
+    nclip = 0
+    for k in nb.prange(nch):
+        nclip += stage_chunk(G + (n * k) // nch, G + (n * (k + 1)) // nch, h0, m0, phi0, phiR0, h, m, phi, phiR,
+                             fr_slow, theta, half_gc, nu, sqrt_gc, a0, a1, dt, dx, g_sin, gc, h_dry, law, p, kind, A,
+                             tracer, ho, mo, pho, phRo, bnd)
+    return nclip
 
 
 @nb.njit(**_opts)
@@ -148,4 +257,5 @@ def surface_velocity(xp, h, m, dx, h_dry, ratio, out):
 
 
 def alloc(nx: int) -> dict:
-    return {"Fp": np.zeros(nx + 1), "FpR": np.zeros(nx + 1)}
+    """Work arrays of the roll-wave stage: ``bnd``, the boundary fluxes of :func:`stage_block`."""
+    return {"bnd": np.zeros(6)}
