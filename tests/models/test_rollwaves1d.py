@@ -231,3 +231,74 @@ def test_random_perturbation_bounded_and_reproducible():
     tab = p.random_modes_table()
     assert np.all((tab[:, 0] >= p.random_fmin) & (tab[:, 0] <= p.random_fmax))
     assert math.isclose(tab[:, 1].sum(), 1.0)
+
+
+def _developing_train(nx, parallel, chunks=None, threads=None, steps=120):
+    """A perturbed roll-wave train with the tracer on from step 40 (strong shear A = 1, so phi moves)."""
+    import numba
+
+    old = numba.get_num_threads()
+    if threads is not None:
+        numba.set_num_threads(threads)
+    try:
+        s = rw1.RollWaveSolver(rw1.RollWaves1DParams(nx=nx, Lx=1.5, A=1.0, delta_rel=0.1, frequency=3.0, t_end=1.0))
+        s.parallel, s.chunks = parallel, chunks
+        for k in range(steps):
+            if k == 40:
+                s.start_tracer(0.3, 0.5)
+            s.step()
+    finally:
+        numba.set_num_threads(old)
+    return s
+
+
+def test_blocked_stage_equals_the_separate_kernels():
+    """kt1d_scalars.stage (blocks of BLOCK cells, several blocks and a partial one here) gives, bit for
+    bit, what the separate kernels give: kt1d.primitives, kt1d.face_fluxes, scalar_fluxes,
+    scalar_update and kt1d.update, in that order (the model before the blocked pass)."""
+    from thesislib.numerics import kt1d
+    from thesislib.numerics import kt1d_scalars as ks
+
+    nx = 2 * ks.BLOCK + 277
+    s = _developing_train(nx, parallel=False, steps=60)
+    assert s.tracer_on and np.ptp(s.phiR[2:-2]) > 0.1 and np.ptp(s.m[2:-2]) > 0
+    U = s._fields()
+    s._fill(U, s.t)
+    dt = 0.5 * s.cfl / s._speeds()[0]
+    for a0, a1 in ((0.0, 1.0), (0.5, 0.5)):
+        got = [np.full_like(a, np.nan) for a in U]
+        s._stage(U, U, a0, a1, dt, 0.0, got)
+        w = kt1d.alloc(nx)
+        kt1d.primitives(U[0], U[1], s.h_dry, s.sqrt_gc, w["u"], w["c"], w["h15"], w["st"], w["rowmax"])
+        kt1d.face_fluxes(U[0], w["u"], w["c"], w["h15"], w["st"], s.fr_slow, s.theta, s.half_gc, s.nu, s.dx,
+                         w["Fh"], w["Fm"])
+        want = [np.full_like(a, np.nan) for a in U]
+        Fp, FpR = np.zeros(nx + 1), np.zeros(nx + 1)
+        ks.scalar_fluxes(U[2], w["Fh"], s.theta, s.kind, s.A, Fp)
+        ks.scalar_fluxes(U[3], w["Fh"], s.theta, s.kind, s.A, FpR)
+        ks.scalar_update(U[0], U[2], U[0], U[2], w["Fh"], Fp, a0, a1, dt, s.dx, s.h_dry, want[2])
+        ks.scalar_update(U[0], U[3], U[0], U[3], w["Fh"], FpR, a0, a1, dt, s.dx, s.h_dry, want[3])
+        kt1d.update(U[0], U[1], U[0], U[1], w["u"], w["c"], w["Fh"], w["Fm"], s.src, 0.0, a0, a1, dt, s.dx,
+                    s.g_sin, s.gc, s.h_dry, s.law, s.p, want[0], want[1])
+        for g, wv in zip(got, want):
+            assert np.array_equal(g[2:-2], wv[2:-2])
+        assert tuple(s.ws["bnd"]) == (Fp[0], Fp[-1], FpR[0], FpR[-1], w["Fh"][0], w["Fh"][-1])
+
+
+def test_parallel_kernels_do_not_depend_on_the_thread_count():
+    """The parallel kernels (thesis grid: nx >= PARALLEL_MIN_CELLS) give the serial result bit for bit,
+    for any split of the grid into chunks and with 1 or 2 numba threads."""
+    import numba
+
+    nx = 3 * 512 + 101
+    ref = _developing_train(nx, parallel=False)
+    # the split into chunks is the kernels' argument, so it is tested on one thread too (cheap on a loaded machine)
+    runs = [_developing_train(nx, parallel=True, chunks=k, threads=1) for k in (1, 2, 3, 5)]
+    if numba.config.NUMBA_NUM_THREADS >= 2:
+        runs.append(_developing_train(nx, parallel=True, threads=2))
+    a = ref.full_state()
+    assert a["xp"].size == 2 and np.ptp(a["phiR"]) > 0.1
+    for s in runs:
+        b = s.full_state()
+        assert all(np.array_equal(a[k], b[k]) for k in a)
+        assert s.budget == ref.budget and s.clipped == ref.clipped and s.t == ref.t and s.binding == ref.binding

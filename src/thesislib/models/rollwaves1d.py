@@ -270,6 +270,7 @@ class RollWaveSolver(KT1D):
         self._phiR1 = np.ones(P)
         self.ws = ks.alloc(self.nx)
         self.parallel = None  # None: parallel kernels when nx >= PARALLEL_MIN_CELLS (see _par)
+        self.chunks = None  # chunks of the parallel kernels; None: numba's thread count (results do not depend on it)
         self.tracer_on = False
         self.clipped = 0  # cell updates of phi or phi_R clipped to [0, 1] (a safeguard; expected 0)
         self.xp = np.zeros(0)
@@ -328,7 +329,7 @@ class RollWaveSolver(KT1D):
             ks.fill_scalar_ghosts(phiR, 1.0)
         # the maxima of the primitives only: the stage kernel computes the primitives block by block
         if self._par():
-            _kt1d.maxima_parallel(h, m, self.h_dry, self.sqrt_gc, self.w["rowmax"], numba.get_num_threads())
+            _kt1d.maxima_parallel(h, m, self.h_dry, self.sqrt_gc, self.w["rowmax"], self._chunks())
         else:
             _kt1d.maxima(h, m, self.h_dry, self.sqrt_gc, self.w["rowmax"])
 
@@ -344,6 +345,9 @@ class RollWaveSolver(KT1D):
             return self.nx >= PARALLEL_MIN_CELLS
         return bool(self.parallel)
 
+    def _chunks(self) -> int:
+        return int(self.chunks) if self.chunks else numba.get_num_threads()
+
     def _begin_step(self, dt):
         if self.xp.size:
             ks.surface_velocity(self.xp, self.h, self.m, self.dx, self.h_dry, self.ratio, self._vp)
@@ -358,7 +362,7 @@ class RollWaveSolver(KT1D):
         args = (*U0, *U, self.fr_slow, self.theta, self.half_gc, self.nu, self.sqrt_gc, a0, a1, dt, self.dx,
                 self.g_sin, self.gc, self.h_dry, self.law, self.p, self.kind, self.A, self.tracer_on, *Uout, bnd)
         if self._par():
-            self.clipped += ks.stage_parallel(*args, numba.get_num_threads())
+            self.clipped += ks.stage_parallel(*args, self._chunks())
         else:
             self.clipped += ks.stage(*args)
         fh0, fh1 = float(bnd[4]), float(bnd[5])
