@@ -270,7 +270,7 @@ def test_blocked_stage_equals_the_separate_kernels():
         s._stage(U, U, a0, a1, dt, 0.0, got)
         w = kt1d.alloc(nx)
         kt1d.primitives(U[0], U[1], s.h_dry, s.sqrt_gc, w["u"], w["c"], w["h15"], w["st"], w["rowmax"])
-        kt1d.face_fluxes(U[0], w["u"], w["c"], w["h15"], w["st"], s.fr_slow, s.theta, s.half_gc, s.nu, s.dx,
+        kt1d.face_fluxes(U[0], w["u"], w["c"], w["h15"], w["st"], s.face_rules, s.theta, s.half_gc, s.nu, s.dx,
                          w["Fh"], w["Fm"])
         want = [np.full_like(a, np.nan) for a in U]
         Fp, FpR = np.zeros(nx + 1), np.zeros(nx + 1)

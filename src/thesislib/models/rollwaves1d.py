@@ -71,7 +71,7 @@ from ..numerics import CFL_THESIS, H_DRY, KT1D, THETA_THESIS
 from ..numerics import kt1d as _kt1d
 from ..numerics import kt1d_scalars as ks
 from ..numerics.solver import PARALLEL_MIN_CELLS
-from .base import ModelParams
+from .base import FaceRules, ModelParams
 from .registry import register_model
 from .runner import Callback, Frames, Runner, Series
 
@@ -82,7 +82,7 @@ PERTURBATIONS = ("sine", "random", "none")
 
 
 @dataclass(frozen=True)
-class RollWaves1DParams(ModelParams):
+class RollWaves1DParams(ModelParams, FaceRules):
     """Parameters of one chapter-5 run (SI units)."""
 
     MODEL = "rollwaves1d"
@@ -254,6 +254,7 @@ class RollWaveSolver(KT1D):
         m = p.material
         super().__init__(p.nx, p.dx, g=m.g, zeta=m.zeta, nu=p.nu_value(), law="dynamic",
                          params=fr.friction_params(m), theta=p.theta, cfl=p.cfl, h_dry=p.h_dry, dt_max=p.dt_max)
+        p.apply_face_rules(self)  # (the dynamic law has no slow-face threshold: slow_face has no effect)
         self.run_params = p  # (self.p is KT1D's packed friction parameters)
         self.h_in0 = float(p.h0)
         self.u_in = p.u0()
@@ -359,7 +360,7 @@ class RollWaveSolver(KT1D):
         bnd = self.ws["bnd"]
         # one pass in blocks: bulk primitives and face fluxes, the concentration fluxes and updates
         # of phi (and phi_R), then the bulk update (kt1d_scalars.stage_block)
-        args = (*U0, *U, self.fr_slow, self.theta, self.half_gc, self.nu, self.sqrt_gc, a0, a1, dt, self.dx,
+        args = (*U0, *U, self.face_rules, self.theta, self.half_gc, self.nu, self.sqrt_gc, a0, a1, dt, self.dx,
                 self.g_sin, self.gc, self.h_dry, self.law, self.p, self.kind, self.A, self.tracer_on, *Uout, bnd)
         if self._par():
             self.clipped += ks.stage_parallel(*args, self._chunks())

@@ -133,7 +133,7 @@ def maxima_parallel(h, m, h_dry, sqrt_gc, out, nch):
 
 
 @nb.njit(**_opts)
-def face_fluxes_range(i0, i1, h, u, c, h15, st, fr_slow, theta, half_gc, nu, dx, Fh, Fm):
+def face_fluxes_range(i0, i1, h, u, c, h15, st, rules, theta, half_gc, nu, dx, Fh, Fm):
     """Fluxes F*[i - 1] through the face between padded cells i and i + 1, i0 <= i < i1."""
     visc = nu > 0.0
     idx = 1.0 / dx
@@ -149,7 +149,7 @@ def face_fluxes_range(i0, i1, h, u, c, h15, st, fr_slow, theta, half_gc, nu, dx,
         aL = abs(u0) + c[i]
         aR = abs(u1) + c[i + 1]
         a = aL if aL > aR else aR
-        am, ah = face_speeds(a, st[i], st[i + 1], u0, u1, u0 * u0, u1 * u1, c[i], c[i + 1], fr_slow)
+        am, ah = face_speeds(a, st[i], st[i + 1], u0, u1, u0 * u0, u1 * u1, c[i], c[i + 1], rules)
         fh, fm, _fn = kt_flux(hL, uL, 0.0, hR, uR, 0.0, am, ah, half_gc)
         if visc:
             cf = nu * face_coef(h15[i], h15[i + 1])
@@ -159,9 +159,9 @@ def face_fluxes_range(i0, i1, h, u, c, h15, st, fr_slow, theta, half_gc, nu, dx,
 
 
 @nb.njit(**_opts)
-def face_fluxes(h, u, c, h15, st, fr_slow, theta, half_gc, nu, dx, Fh, Fm):
+def face_fluxes(h, u, c, h15, st, rules, theta, half_gc, nu, dx, Fh, Fm):
     """Fluxes F*[i - 1] through the face between padded cells i and i + 1, i = 1 .. nx + 1."""
-    face_fluxes_range(1, h.shape[0] - 2 * G + 2, h, u, c, h15, st, fr_slow, theta, half_gc, nu, dx, Fh, Fm)
+    face_fluxes_range(1, h.shape[0] - 2 * G + 2, h, u, c, h15, st, rules, theta, half_gc, nu, dx, Fh, Fm)
 
 
 @nb.njit(inline="always", cache=True)

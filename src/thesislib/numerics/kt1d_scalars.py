@@ -134,7 +134,7 @@ BLOCK = 512  # cells per block of :func:`stage` (its scratch arrays, ~25 kB, sta
 
 
 @nb.njit(**_opts)
-def stage_block(i0, i1, h0, m0, phi0, phiR0, h, m, phi, phiR, fr_slow, theta, half_gc, nu, sqrt_gc, a0, a1, dt, dx,
+def stage_block(i0, i1, h0, m0, phi0, phiR0, h, m, phi, phiR, rules, theta, half_gc, nu, sqrt_gc, a0, a1, dt, dx,
                 g_sin, gc, h_dry, law, p, kind, A, tracer, ho, mo, pho, phRo, bnd, scratch):
     """The whole SSP-RK2 stage of the padded cells i0 <= i < i1 of the roll-wave model in one pass:
     the bulk primitives (:func:`.kt1d.primitives_range`) and face fluxes
@@ -159,7 +159,7 @@ def stage_block(i0, i1, h0, m0, phi0, phiR0, h, m, phi, phiR, fr_slow, theta, ha
     sFm = scratch[5, : n - 3]
     hb = h[j0:j1]
     primitives_range(0, n, hb, m[j0:j1], h_dry, sqrt_gc, su, sc, sh, ss, scratch[4, :3])
-    face_fluxes_range(1, n - 2, hb, su, sc, sh, ss, fr_slow, theta, half_gc, nu, dx, sFh, sFm)
+    face_fluxes_range(1, n - 2, hb, su, sc, sh, ss, rules, theta, half_gc, nu, dx, sFh, sFm)
     lam = dt / dx
     idx = 1.0 / dx
     tau_gc = a1 * dt * gc
@@ -200,30 +200,30 @@ def stage_block(i0, i1, h0, m0, phi0, phiR0, h, m, phi, phiR, fr_slow, theta, ha
 
 
 @nb.njit(**_opts)
-def stage_chunk(i0, i1, h0, m0, phi0, phiR0, h, m, phi, phiR, fr_slow, theta, half_gc, nu, sqrt_gc, a0, a1, dt, dx,
+def stage_chunk(i0, i1, h0, m0, phi0, phiR0, h, m, phi, phiR, rules, theta, half_gc, nu, sqrt_gc, a0, a1, dt, dx,
                 g_sin, gc, h_dry, law, p, kind, A, tracer, ho, mo, pho, phRo, bnd):
     """:func:`stage_block` over the cells i0 <= i < i1, block after block (one scratch, reused)."""
     scratch = np.empty((6, BLOCK + 2 * G))
     nclip = 0
     for b0 in range(i0, i1, BLOCK):
         b1 = min(b0 + BLOCK, i1)
-        nclip += stage_block(b0, b1, h0, m0, phi0, phiR0, h, m, phi, phiR, fr_slow, theta, half_gc, nu, sqrt_gc,
+        nclip += stage_block(b0, b1, h0, m0, phi0, phiR0, h, m, phi, phiR, rules, theta, half_gc, nu, sqrt_gc,
                              a0, a1, dt, dx, g_sin, gc, h_dry, law, p, kind, A, tracer, ho, mo, pho, phRo, bnd,
                              scratch)
     return nclip
 
 
 @nb.njit(**_opts)
-def stage(h0, m0, phi0, phiR0, h, m, phi, phiR, fr_slow, theta, half_gc, nu, sqrt_gc, a0, a1, dt, dx, g_sin, gc,
+def stage(h0, m0, phi0, phiR0, h, m, phi, phiR, rules, theta, half_gc, nu, sqrt_gc, a0, a1, dt, dx, g_sin, gc,
           h_dry, law, p, kind, A, tracer, ho, mo, pho, phRo, bnd):
     """One stage of the roll-wave model over every interior cell (:func:`stage_block`); returns
     the number of clipped values."""
-    return stage_chunk(G, h.shape[0] - G, h0, m0, phi0, phiR0, h, m, phi, phiR, fr_slow, theta, half_gc, nu,
+    return stage_chunk(G, h.shape[0] - G, h0, m0, phi0, phiR0, h, m, phi, phiR, rules, theta, half_gc, nu,
                        sqrt_gc, a0, a1, dt, dx, g_sin, gc, h_dry, law, p, kind, A, tracer, ho, mo, pho, phRo, bnd)
 
 
 @nb.njit(parallel=True, **_opts)
-def stage_parallel(h0, m0, phi0, phiR0, h, m, phi, phiR, fr_slow, theta, half_gc, nu, sqrt_gc, a0, a1, dt, dx, g_sin,
+def stage_parallel(h0, m0, phi0, phiR0, h, m, phi, phiR, rules, theta, half_gc, nu, sqrt_gc, a0, a1, dt, dx, g_sin,
                    gc, h_dry, law, p, kind, A, tracer, ho, mo, pho, phRo, bnd, nch):
     """:func:`stage` with the interior split into ``nch`` chunks (one per thread): every cell
     executes the same operations whatever the split (the clipped count is an integer sum), so
@@ -232,7 +232,7 @@ def stage_parallel(h0, m0, phi0, phiR0, h, m, phi, phiR, fr_slow, theta, half_gc
     nclip = 0
     for k in nb.prange(nch):
         nclip += stage_chunk(G + (n * k) // nch, G + (n * (k + 1)) // nch, h0, m0, phi0, phiR0, h, m, phi, phiR,
-                             fr_slow, theta, half_gc, nu, sqrt_gc, a0, a1, dt, dx, g_sin, gc, h_dry, law, p, kind, A,
+                             rules, theta, half_gc, nu, sqrt_gc, a0, a1, dt, dx, g_sin, gc, h_dry, law, p, kind, A,
                              tracer, ho, mo, pho, phRo, bnd)
     return nclip
 
