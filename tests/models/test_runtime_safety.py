@@ -195,19 +195,21 @@ def test_state_check_in_the_1d_models(tmp_path, monkeypatch, model):
     from thesislib.models import cone
     from thesislib.models import rollwaves1d as rw1
     from thesislib.numerics.ktradial import KTRadial
-    from thesislib.numerics.solver import KT1D
 
-    cls = KTRadial if model == "cone" else KT1D
-    orig = cls._stage_update
+    # the stage hook that writes the new state: the driver's _stage_update for the cone; the roll-wave
+    # model's own _stage (one blocked pass, kt1d_scalars.stage)
+    cls, hook = (KTRadial, "_stage_update") if model == "cone" else (rw1.RollWaveSolver, "_stage")
+    orig = getattr(cls, hook)
     field, value, text = (1, math.nan, "hu = nan in cell (17,) (not finite)") if model == "cone" else \
         (0, -2e-3, "h = -0.002 in cell (17,) (h < 0)")
 
     def broken(self, U0, U, a0, a1, dt, qsrc, Uout):
-        orig(self, U0, U, a0, a1, dt, qsrc, Uout)
+        rates = orig(self, U0, U, a0, a1, dt, qsrc, Uout)
         if a0 == 0.5 and self.t + dt > 0.1:
             Uout[field][17 + 2] = value
+        return rates
 
-    monkeypatch.setattr(cls, "_stage_update", broken)
+    monkeypatch.setattr(cls, hook, broken)
     out = tmp_path / "r.nc"
     if model == "cone":
         p = cone.ConeParams(Q=30e-6, nr=400, t_end=0.3)
