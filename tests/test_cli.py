@@ -160,8 +160,8 @@ def test_one_failed_output_leaves_none_behind(tmp_path, capsys, monkeypatch):
     assert list(tmp_path.iterdir()) == []
     save = figures.save
 
-    def save_then_fail(fig, paths):
-        save(fig, paths[:1])
+    def save_then_fail(fig, paths, **kwargs):  # kwargs: the provenance record
+        save(fig, paths[:1], **kwargs)
         assert paths[0].exists()  # the temporary of a.pdf was written
         raise OSError(28, "No space left on device")
 

@@ -5,7 +5,6 @@ import subprocess
 import sys
 from pathlib import Path
 
-import pandas as pd
 import pytest
 
 from thesislib import figures, tables
@@ -49,7 +48,7 @@ def test_figures_are_deterministic(tmp_path):
 def test_cli_table_writes_csv_and_latex(tmp_path):
     csv, tex = tmp_path / "t.csv", tmp_path / "t.tex"
     assert main(["table", "ch02", "derived_thresholds", "--out", str(csv), str(tex)]) == 0
-    df = pd.read_csv(csv)
+    df = tables.read_csv(csv)  # the provenance header (# lines) skipped
     assert list(df["material"]) == ["sand (Takagi et al. 2011)", "glass beads (Felix & Thomas 2004)"]
     # h* = 1.34 h_stop in the written table, to its printed precision
     assert (df["h* [mm]"] / df["h_stop [mm]"]).round(4).tolist() == [1.34, 1.34]

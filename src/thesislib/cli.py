@@ -6,6 +6,7 @@
     thesislib bench [--quick] [--only NAME ...]      benchmarks as JSON
     thesislib warm                                   compile/load the numba caches (numerics, every model)
     thesislib simulate MODEL --config ... --run NAME --out F.nc   one simulation (registered models)
+    thesislib site --out build/site [--config ...] [--pdf build/paper/reproduction.pdf]   the static site
 
 Further subcommands (``simulate``; ``render-notebook`` and ``mathjax``) are added by their
 modules (thesislib.simulate, thesislib.render) through :data:`SUBCOMMANDS`; the models are those
@@ -38,6 +39,7 @@ from .outputs import OutputError, check_writable, staged
 SUBCOMMANDS: dict[str, str] = {
     "simulate": "thesislib.simulate",
     "render-notebook": "thesislib.render",  # also adds ``mathjax``
+    "site": "thesislib.site",
 }
 
 
@@ -66,7 +68,7 @@ def _cmd_figure(args) -> int:
     import matplotlib
 
     matplotlib.use("Agg")  # files only: the figure modules leave the backend to their caller (a notebook: inline)
-    from . import figures
+    from . import figures, provenance
 
     cfg = load_config(args.config)
     spec = _lookup(figures.get, args.chapter, args.name)
@@ -74,21 +76,23 @@ def _cmd_figure(args) -> int:
     figures.check_formats(args.out)
     check_writable(args.out)
     fig = spec.func(config=cfg)
+    rec = provenance.record(f"{args.chapter}/{args.name}", args.rule, args.config)
     with staged(args.out) as tmp:
-        figures.save(fig, tmp)
+        figures.save(fig, tmp, provenance=rec)
     return 0
 
 
 def _cmd_table(args) -> int:
-    from . import tables
+    from . import provenance, tables
 
     cfg = load_config(args.config)
     spec = _lookup(tables.get, args.chapter, args.name)
     tables.check_formats(args.out)
     check_writable(args.out)
     df = spec.func(config=cfg)
+    rec = provenance.record(f"{args.chapter}/{args.name}", args.rule, args.config)
     with staged(args.out) as tmp:
-        tables.write(df, tmp, spec.caption, f"tab:{args.chapter}:{args.name}")
+        tables.write(df, tmp, spec.caption, f"tab:{args.chapter}:{args.name}", provenance=rec)
     return 0
 
 
@@ -140,6 +144,7 @@ def build_parser() -> argparse.ArgumentParser:
         s.add_argument("name")
         s.add_argument("--out", nargs="+", required=True, help="output files (format from the suffix)")
         s.add_argument("--config", nargs="*", default=[], help="workflow config files (YAML), merged in order")
+        s.add_argument("--rule", default=None, help="the Snakemake rule calling this, for the provenance record")
         s.set_defaults(handler=handler)
 
     s = sub.add_parser("bench", help="benchmarks, printed as JSON")

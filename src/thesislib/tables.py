@@ -103,17 +103,33 @@ def check_formats(paths) -> None:
             raise ValueError(f"unknown table format {Path(p).suffix!r} of {str(p)!r}; valid: {list(TABLE_FORMATS)}")
 
 
-def write(df: pd.DataFrame, paths, caption: str, label: str) -> None:
+def write(df: pd.DataFrame, paths, caption: str, label: str, provenance=None) -> None:
     """Write ``df`` to each path, CSV or LaTeX from the suffix (checked first: nothing is written
-    when one suffix is unknown)."""
+    when one suffix is unknown); ``provenance`` (a :class:`thesislib.provenance.Record`) heads
+    the file as comment lines, ``#`` in CSV, ``%`` in LaTeX."""
+    from .provenance import comment_lines
+
     check_formats(paths)
     for p in [paths] if isinstance(paths, (str, Path)) else paths:
         p = Path(p)
         p.parent.mkdir(parents=True, exist_ok=True)
         if p.suffix == ".csv":
-            df.to_csv(p, index=False, float_format="%.6g", lineterminator="\n")
+            body = df.to_csv(index=False, float_format="%.6g", lineterminator="\n")
+            p.write_text(comment_lines(provenance, "#") + body, encoding="utf-8")
         else:
-            p.write_text(to_latex(df, caption, label))
+            p.write_text(comment_lines(provenance, "%") + to_latex(df, caption, label), encoding="utf-8")
+
+
+def read_csv(path, **kwargs) -> pd.DataFrame:
+    """Read a table written by :func:`write`: the leading ``#`` provenance lines skipped (only
+    those: a ``#`` inside a value is kept, as pandas' ``comment="#"`` would not)."""
+    with Path(path).open(encoding="utf-8") as fh:
+        skip = 0
+        for line in fh:
+            if not line.startswith("#"):
+                break
+            skip += 1
+    return pd.read_csv(path, skiprows=skip, **kwargs)
 
 
 # ------------------------------------------------------------ parameter tables

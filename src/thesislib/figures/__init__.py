@@ -13,7 +13,8 @@ The options of ``figures: <chapter>:`` in the config are those of :data:`FIGURE_
 values of the wrong type, naming the option and the valid ones.
 
 Saving goes through :func:`save`, which writes PDF/PNG/SVG without
-timestamps, so that a rerun reproduces the files byte for byte.
+timestamps, so that a rerun reproduces the files byte for byte, and with the
+provenance record (:mod:`thesislib.provenance`) in their metadata.
 """
 
 from __future__ import annotations
@@ -135,21 +136,17 @@ def check_formats(paths) -> None:
             raise ValueError(f"unknown figure format {Path(p).suffix!r} of {str(p)!r}; valid: {sorted(known)}")
 
 
-def save(fig, paths) -> list[Path]:
-    """Save ``fig`` to each path (format from the suffix), without timestamps."""
+def save(fig, paths, provenance=None) -> list[Path]:
+    """Save ``fig`` to each path (format from the suffix), without timestamps; ``provenance`` (a
+    :class:`thesislib.provenance.Record`) goes into the PNG/PDF/SVG metadata."""
+    from ..provenance import figure_metadata
+
     out = []
     for p in [paths] if isinstance(paths, (str, Path)) else paths:
         p = Path(p)
         p.parent.mkdir(parents=True, exist_ok=True)
         suffix = p.suffix.lower()
-        if suffix == ".pdf":
-            md = {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None}
-        elif suffix == ".png":
-            md = {"Software": None}
-        elif suffix == ".svg":
-            md = {"Date": None, "Creator": None}
-        else:
-            md = None
+        md = figure_metadata(suffix, provenance)
         with plt.rc_context({"svg.hashsalt": "thesislib"}):
             fig.savefig(p, metadata=md, dpi=150 if suffix == ".png" else None)
         out.append(p)
