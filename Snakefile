@@ -12,6 +12,7 @@ from pathlib import Path
 
 from thesislib import figures as thesis_figures
 from thesislib import results as thesis_results
+from thesislib import site as thesis_site
 from thesislib import tables as thesis_tables
 from thesislib.models import registry as thesis_models
 
@@ -54,6 +55,19 @@ def figure_inputs(wildcards):
     return spec.inputs(config)
 
 
+# the Snakemake report: the workflow's description, a category per chapter, captions in RST
+report: "report/workflow.rst"
+
+
+def report_category(wildcards):
+    return thesis_site.chapter_title(wildcards.chapter)
+
+
+def rst_escape(text):
+    """A caption as literal reStructuredText (``*``, ``_``, backquotes and ``|`` are markup there)."""
+    return thesis_site.rst_escape(text)
+
+
 def table_inputs(wildcards):
     func = thesis_tables.get(wildcards.chapter, wildcards.name).func
     inputs = getattr(func, "inputs", None)
@@ -66,6 +80,7 @@ rule all:
         expand("figures/{fig}.{ext}", fig=FIGURES, ext=["pdf", "png"]),
         expand("tables/{tab}.{ext}", tab=TABLES, ext=["csv", "tex"]),
         expand("build/chapters/{nb}.html", nb=NOTEBOOKS),
+        "build/site",
 
 
 rule warm_numba:
@@ -107,16 +122,21 @@ rule figure:
         warm="build/numba_warm.stamp",
         data=figure_inputs,
     output:
-        pdf="figures/{chapter}/{name}.pdf",
-        png="figures/{chapter}/{name}.png",
+        # in the Snakemake report (snakemake --report build/report.html): one caption template,
+        # report/figure.rst, reading the registered caption from params; a category per chapter
+        pdf=report("figures/{chapter}/{name}.pdf", caption="report/figure.rst", category=report_category,
+                   labels=lambda w: {"figure": w.name, "format": "PDF"}),
+        png=report("figures/{chapter}/{name}.png", caption="report/figure.rst", category=report_category,
+                   labels=lambda w: {"figure": w.name, "format": "PNG"}),
     params:
         configs=CONFIG_ARGS,
+        caption=lambda w: rst_escape(thesis_figures.get(w.chapter, w.name).caption),
     log:
         "build/logs/figures/{chapter}/{name}.log",
     conda:
         "envs/thesislib.yaml"
     shell:
-        "thesislib figure {wildcards.chapter} {wildcards.name} --config {params.configs} "
+        "thesislib figure {wildcards.chapter} {wildcards.name} --config {params.configs} --rule figure "
         "--out {output.pdf} {output.png} > {log} 2>&1"
 
 
@@ -134,7 +154,7 @@ rule table:
     conda:
         "envs/thesislib.yaml"
     shell:
-        "thesislib table {wildcards.chapter} {wildcards.name} --config {params.configs} "
+        "thesislib table {wildcards.chapter} {wildcards.name} --config {params.configs} --rule table "
         "--out {output.csv} {output.tex} > {log} 2>&1"
 
 
@@ -171,3 +191,34 @@ rule notebook:
     shell:
         "thesislib render-notebook {input.source} --root . --config {params.configs} --timeout 1800 "
         "--ipynb {output.ipynb} --html {output.html} > {log} 2>&1"
+
+
+# ---------------------------------------------------------------- the static site (thesislib.site)
+# build/site/: front page, the executed chapters (with their MathJax), the figure gallery, the
+# tables and the manuscript PDF; relative links only, so that a copy reads offline. The PDF is an
+# input as soon as a rule of the workflow makes it (the manuscript rule).
+PAPER_PDF = "build/paper/reproduction.pdf"
+
+
+def site_pdf(wildcards):
+    made = any(str(f) == PAPER_PDF for r in workflow.rules for f in r.output)
+    return [PAPER_PDF] if made else []
+
+
+rule site:
+    input:
+        figures=expand("figures/{fig}.{ext}", fig=FIGURES, ext=["pdf", "png"]),
+        tables=expand("tables/{tab}.{ext}", tab=TABLES, ext=["csv", "tex"]),
+        chapters=expand("build/chapters/{nb}.html", nb=NOTEBOOKS),
+        mathjax="build/chapters/mathjax",
+        pdf=site_pdf,
+    output:
+        directory("build/site"),
+    params:
+        configs=CONFIG_ARGS,
+    log:
+        "build/logs/site.log",
+    conda:
+        "envs/thesislib.yaml"
+    shell:
+        "thesislib site --out {output} --config {params.configs} --pdf {input.pdf} > {log} 2>&1"
