@@ -23,6 +23,7 @@ from . import friction as fr
 from .analysis import ch03 as an3
 from .analysis import ch04 as an4
 from .analysis import ch05 as an5
+from .analysis import digitised as an_dig
 from .materials import CH5_TABLE1, GLASS_CONE, GLASS_FELIX2004, SAND_TAKAGI2011, Material, rad
 
 
@@ -223,10 +224,14 @@ def table_derived(config=None) -> pd.DataFrame:
                 "Chapter 3 section 4: computed values of the 2-D runs (grid in the 'grid' column) against the steady "
                 "theory (thesislib.channel), the thesis's statements and the quoted data.")
 def table_simulation_comparison(config=None) -> pd.DataFrame:
-    return pd.DataFrame(an3.comparison_rows({r: an3.load_run(r) for r in an3.SIM_RUNS}))
+    rows = an3.comparison_rows({r: an3.load_run(r) for r in an3.SIM_RUNS})
+    # a row per user-digitised point of figs 3.10 and 3.12 (data/digitised/, when present)
+    return pd.DataFrame(rows + an_dig.comparison_rows(CH03_DIGITISED, config))
 
 
-table_simulation_comparison.inputs = an3.inputs(*an3.SIM_RUNS)
+CH03_DIGITISED = ("fig3_10_sand_thickness_width", "fig3_12_glass")
+table_simulation_comparison.inputs = lambda config: (an3.inputs(*an3.SIM_RUNS)(config)
+                                                     + an_dig.inputs(*CH03_DIGITISED)(config))
 
 
 @register_table("ch04", "cone_geometry",

@@ -20,7 +20,9 @@ from .. import profiles
 from ..analysis.ch03 import GLASS, SAND, fig3_10_data, kappa_check_rows
 from ..analysis.ch03 import options as _opts
 from ..materials import GLASS_MANGENEY2007, rad
+from ..analysis.digitised import inputs as digitised_inputs
 from . import register
+from .digitised import overlay as overlay_digitised
 from .style import CM, G_PER_S, GLASS_COLOUR, MM, SAND_COLOUR, new_figure, panel_label
 
 LAMBDA = profiles.exponential_lambda(2.35)  # (A 3): u_s = 2.35 u  <->  lambda ~ 2.05
@@ -240,7 +242,7 @@ def _HW_axes(ax_H, ax_W, mat, col, config):
     return d
 
 
-@register("ch03", "fig3_10_sand_thickness_width",
+@register("ch03", "fig3_10_sand_thickness_width", inputs=digitised_inputs("fig3_10_sand_thickness_width"),
           caption="Sand, 32 deg: (a) thickness H and (b) channel width W against Q_M; blue: dynamic core present, red "
                   "dashed: intermediate only; magenta dashed: approximate width (3.29); band: Takagi et al. (2011) "
                   "H = 8.3 +- 0.4 mm (their W(Q_M) points are not quoted in the text).")
@@ -258,6 +260,7 @@ def fig3_10(config=None):
     b.plot(dy["QM"] * G_PER_S, dy["W_approx"] * CM, "m--", label="approximation (3.29)")
     b.legend(fontsize=6)
     panel_label(b, "b")
+    overlay_digitised((a, b), "fig3_10_sand_thickness_width")  # data/digitised/<figure>.csv, when present
     return fig
 
 
@@ -288,7 +291,7 @@ def fig3_11(config=None):
 
 
 # ------------------------------------------------------------------ fig 3.12
-@register("ch03", "fig3_12_glass",
+@register("ch03", "fig3_12_glass", inputs=digitised_inputs("fig3_12_glass"),
           caption="Glass beads, 25 deg: (a) H(Q_M) with Felix & Thomas's (2004) thicknesses at 8 and 17.5 g/s, (b) W "
                   "(solid) and W_total with minimal levees (dot-dash), (c) whole cross-section thickness profiles "
                   "with minimal levees at 3.7, 8.0, 17.5, 38 g/s (the measured laser profiles are not quoted in the "
@@ -317,6 +320,7 @@ def fig3_12(config=None):
     c.set_ylabel("h [mm]")
     c.legend(fontsize=6)
     panel_label(c, "c")
+    overlay_digitised((a, b), "fig3_12_glass")  # data/digitised/<figure>.csv, when present
     return fig
 
 
