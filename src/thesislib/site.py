@@ -75,7 +75,9 @@ nav a { margin-right: 1.2em; }
 h1 { font-size: 1.6em; } h2 { margin-top: 1.6em; border-bottom: 1px solid #eee; }
 .figures { display: flex; flex-wrap: wrap; gap: 1em; }
 .key { flex: 1 1 30em; }
-.key img, figure img { max-width: 100%; border: 1px solid #ddd; }
+.key img { max-width: 100%; border: 1px solid #ddd; }
+figure img { max-width: min(100%, 44em); max-height: 32em; border: 1px solid #ddd; }
+ul.toc { columns: 2; }
 figure { margin: 1.5em 0; padding: .8em; border: 1px solid #e4e4e4; }
 figcaption { margin-top: .4em; }
 dl.meta { display: grid; grid-template-columns: 8em 1fr; gap: .2em .8em; font-size: .9em; }
@@ -160,6 +162,11 @@ def _provenance(path: Path) -> str:
     return "; ".join(f"{_e(k)} <code>{_e(v)}</code>" for k, v in rec.items() if k != "target")
 
 
+def _toc(chapters) -> str:
+    items = "".join(f"<li><a href=\"#{_e(c)}\">{_e(chapter_title(c))}</a></li>" for c in dict.fromkeys(chapters))
+    return f"<ul class=\"toc\">{items}</ul>"
+
+
 def _gallery(root: Path, out: Path, config: dict) -> tuple[str, int]:
     from . import figures
 
@@ -191,7 +198,7 @@ def _gallery(root: Path, out: Path, config: dict) -> tuple[str, int]:
                       ("grid", grid), ("provenance", prov)])
         parts.append(f"<figure id=\"{_e(chapter)}-{_e(name)}\">{img}<figcaption><strong>{_e(chapter)}/"
                      f"{_e(name)}</strong>: {_e(spec.caption)}{meta}</figcaption></figure>")
-    return "\n".join(parts), n_built
+    return _toc(c for c, _ in figures.registry()) + "\n".join(parts), n_built
 
 
 def _tables(root: Path, out: Path, config: dict) -> tuple[str, int]:
@@ -221,7 +228,7 @@ def _tables(root: Path, out: Path, config: dict) -> tuple[str, int]:
         meta = _meta(items + [("provenance", prov)])
         parts.append(f"<section id=\"{_e(chapter)}-{_e(name)}\"><h3>{_e(chapter)}/{_e(name)}</h3>"
                      f"<p>{_e(spec.caption)}</p>{meta}{body}</section>")
-    return "\n".join(parts), n_built
+    return _toc(c for c, _ in tables.registry()) + "\n".join(parts), n_built
 
 
 def _chapters(chapters_dir: Path, out: Path) -> list[str]:
