@@ -42,7 +42,7 @@ RESULT_SUFFIX = thesis_results.SUFFIX
 
 
 wildcard_constraints:
-    chapter="ch0[2-5]",
+    chapter="ch0[2-5]|summary",  # summary: the master reproduction table (tables/summary/)
     model="|".join(SIM_MODELS),
     run="[A-Za-z0-9_]+",
     name="[A-Za-z0-9_.-]+",

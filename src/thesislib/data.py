@@ -117,7 +117,12 @@ def data_dir() -> Path:
 
 def list_datasets() -> list[str]:
     """Names (file stems) of all datasets in :func:`data_dir`, sorted."""
-    return sorted(p.stem for p in data_dir().glob("*" + _SUFFIX) if p.is_file())
+    return sorted(p.stem for p in data_dir().glob("*" + _SUFFIX) if p.is_file() and p.stem not in NOT_DATASETS)
+
+
+#: CSV files of data/ that are not datasets of this format: ``thesis_numbers.csv`` is the catalogue of
+#: every number the thesis states (its own format, read by :mod:`thesislib.analysis.summary`).
+NOT_DATASETS = ("thesis_numbers",)
 
 
 def to_si(values: Any, unit: str) -> tuple[np.ndarray, str]:

@@ -238,3 +238,48 @@ def table_pde_wave_comparison(config=None) -> pd.DataFrame:
 
 
 table_pde_wave_comparison.inputs = an5.sim_inputs(*an5.PDE_RUNS)
+
+
+# ------------------------------------------------------------ the master reproduction table (chapter "summary")
+from .analysis import summary as _summary  # noqa: E402  (one block, appended)
+from .paths import repo_root as _repo_root  # noqa: E402
+
+
+def chapter_tables(config=None, keys=None) -> dict:
+    """{(chapter, name): DataFrame} of the registered chapter tables ``keys`` (default: those the master
+    table reads, :func:`thesislib.analysis.summary.needed_tables`), each made by its own table function."""
+    keys = keys or _summary.needed_tables()
+    # the tables that read results first: a missing result is reported before any theory is computed
+    order = sorted(keys, key=lambda k: getattr(get(*k).func, "inputs", None) is None)
+    return {key: get(*key).func(config) for key in order}
+
+
+def thesis_grid_tables(root=None) -> dict:
+    """{chapter: DataFrame} of ``reproduced/paper/<chapter>_comparison.csv`` (the thesis-resolution
+    summaries; a chapter whose file is missing has not been run at the thesis resolution yet)."""
+    base = Path(root) if root is not None else _repo_root()
+    out = {}
+    for chapter in _summary.COMPARISON_TABLES:
+        p = base / "reproduced" / "paper" / f"{chapter}_comparison.csv"
+        if p.is_file():
+            out[chapter] = pd.read_csv(p, comment="#")
+    return out
+
+
+@register_table("summary", "reproduction",
+                "Every number the thesis states (data/thesis_numbers.csv) beside the value reproduced on the default "
+                "grid and on the thesis grid (reproduced/paper/), the relative difference and why they differ.")
+def table_reproduction(config=None) -> pd.DataFrame:
+    return _summary.reproduction_rows(_summary.read_numbers(), chapter_tables(config), thesis_grid_tables())
+
+
+def _reproduction_inputs(config) -> list[str]:
+    out = [f"data/{_summary.NUMBERS_FILE}"]
+    for key in _summary.needed_tables():
+        inputs = getattr(get(*key).func, "inputs", None)
+        out += [p for p in (inputs(config) if inputs else []) if p not in out]
+    out += [f"reproduced/paper/{c}_comparison.csv" for c in thesis_grid_tables()]
+    return out
+
+
+table_reproduction.inputs = _reproduction_inputs

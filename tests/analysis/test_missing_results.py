@@ -37,6 +37,7 @@ TABLES = [
     ("ch03", "simulation_comparison", "results/ch03/avalanche2d/qm85"),
     ("ch04", "rcrit_fingers", "results/ch04/cone/rcrit_q"),  # used to run the sweep
     ("ch05", "pde_wave_comparison", "results/ch05/rollwaves1d/a01"),
+    ("summary", "reproduction", "results/ch03/avalanche2d/qm85"),  # reads the chapter tables
 ]
 
 
