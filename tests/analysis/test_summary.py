@@ -171,3 +171,13 @@ def test_reproduction_table_is_registered_and_writes(chapter_tables, tmp_path):
     back = pd.read_csv(tmp_path / "r.csv", comment=None)
     assert len(back) == len(NUMBERS)
     assert np.allclose(back["reproduced (default grid)"], df["reproduced (default grid)"], rtol=1e-5, equal_nan=True)
+
+
+def test_a_row_missing_from_a_chapter_table_is_reported_not_guessed(chapter_tables):
+    key = ("ch03", "simulation_comparison")
+    short = dict(chapter_tables)
+    short[key] = chapter_tables[key][~chapter_tables[key]["run"].eq("qm16")]
+    master = sm.reproduction_rows(NUMBERS, short, {}).set_index("id")
+    row = master.loc["ch3.qm16_crest"]
+    assert math.isnan(row["reproduced (default grid)"])
+    assert row["status"].startswith("not computed (ch03/simulation_comparison: 0 rows match")

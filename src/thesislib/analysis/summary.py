@@ -590,7 +590,10 @@ def reproduction_rows(numbers: pd.DataFrame, default_tables: dict, thesis_tables
     for _, n in numbers.iterrows():
         src = SOURCES[n["id"]]
         thesis, unc = parse_value(n["thesis_value"]), parse_value(n["uncertainty"])
-        value, grid = _value(src, default_tables)
+        try:
+            value, grid, lookup_error = *_value(src, default_tables), ""
+        except KeyError as err:  # a chapter table of another configuration may lack the row
+            value, grid, lookup_error = math.nan, "", str(err.args[0])
         paper = math.nan
         sim_table = isinstance(src, Cell) and COMPARISON_TABLES.get(src.chapter) == src.table
         if sim_table:
@@ -605,7 +608,7 @@ def reproduction_rows(numbers: pd.DataFrame, default_tables: dict, thesis_tables
         if isinstance(src, NotReproduced):
             status = "not reproduced: " + src.reason
         elif not math.isfinite(value):
-            status = "not computed"
+            status = "not computed" + (f" ({lookup_error})" if lookup_error else "")
         elif not math.isfinite(thesis):
             status = "computed (thesis value " + NOT_IN_TEXT + ")"
         elif abs(value - thesis) <= rounding_tolerance(n["thesis_value"]) * (1 + 1e-9):
