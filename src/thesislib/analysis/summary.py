@@ -422,6 +422,14 @@ SOURCES: dict[str, object] = {
     "ch3.mang_stop_thickness": Func(lambda: stopping_thickness_at_round_off() * 1e3,
                                     "summary.stopping_thickness_at_round_off (mu_I(h, 1e-16) = tan zeta)"),
     "ch3.kappa3_mang": _kappa(_M, "H_max/h* - 1 [%]"),
+    # ---- additions: chapter 2, chapter 3 appendix A and figure parameters
+    "ch2.kappa_insensitive": _LIT,
+    "ch2.kappa_PF": Cell("ch03", "kappa_check", _M + (("kappa [-]", 1e-3),), "kappa [-]"),
+    "ch3.appA_lambda_russell": Func(lambda: profiles.exponential_lambda(2.7), "profiles.exponential_lambda(2.7)"),
+    "ch3.appA_us_russell": _QUOTED,
+    "ch3.appA_within15": Func(lambda: (2.7 / 2.35 - 1) * 100, "arithmetic on the two quoted ratios"),
+    **{k: _FIGPAR for k in ("ch3.fig9_QM", "ch3.fig13_QM_a", "ch3.fig13_QM_b", "ch3.fig13_QM_c", "ch3.fig13_QM_d",
+                            "ch3.section_x", "ch3.qm85_t_mid")},
     # ---- chapter 4
     "ch4.cone_radius": _cone("base radius [mm]"),
     "ch4.cone_height": _cone("height [mm]"),
@@ -447,6 +455,11 @@ SOURCES: dict[str, object] = {
     **{k: _INPUT for k in ("ch5.chute_length", "ch5.chute_zeta", "ch5.chute_width", "ch5.gate", "ch5.fig6_hstar",
                            "ch5.fig6_phi", "ch5.h0", "ch5.fig10_hstar", "ch5.fig10_hplus", "ch5.domain", "ch5.nx",
                            "ch5.nu", "ch5.f", "ch5.t20", "ch5.A01", "ch5.A05", "ch5.x_probe")},
+    **{k: _FIGPAR for k in ("ch4.contour_dt", "ch4.contour_last", "ch5.fig10_phi", "ch5.fig10_A_a", "ch5.fig10_A_c",
+                            "ch5.fig10_A_e")},
+    **{k: _INPUT for k in ("ch5.mix_8020_small", "ch5.mix_8020_large", "ch5.mix_4060_small", "ch5.mix_4060_large",
+                           "ch5.camera_fps", "ch5.camera_section", "ch5.camera_period", "ch5.phi_random_08",
+                           "ch5.phi_random_04")},
     "ch5.instab_x": _QUOTED,
     "ch5.n_waves": _QUOTED,
     "ch5.uw_8020": _pde("random_phi08", "wave speed [m/s]"),
@@ -502,6 +515,8 @@ EXPLANATIONS: dict[str, str] = {
                      "rounding of the stated 7.92 mm"),
     "ch3.sand_Winner": ("W_inner = y_transition(H_min), (3.17)-(3.18), at the computed H_min = 7.911 mm is 0.65 % "
                         "above the thesis's 7.16 mm; not identified (the outer width agrees to 0.04 %)"),
+    "ch3.appA_lambda_russell": ("lambda of the exponential profile (A 2) with u_s/u = 2.7 is 2.472; the thesis's 2.45 "
+                                "is 0.9 % low, while the same relation reproduces its lambda = 2.05 for u_s/u = 2.35"),
     "ch3.sand_Qmin": _QMIN, "ch3.glass_Qmin": _QMIN,
     "ch3.takagi_H": "the model H at 50 g/s lies inside the measured 8.3 +- 0.4 mm",
     "ch3.qm85_creep": ("the thesis's 1 % is an upper bound for its explicit friction at dt = 1e-4 s; the exact static "
