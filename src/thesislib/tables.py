@@ -23,6 +23,7 @@ from . import friction as fr
 from .analysis import ch03 as an3
 from .analysis import ch04 as an4
 from .analysis import ch05 as an5
+from .analysis import digitised as an_dig
 from .materials import CH5_TABLE1, GLASS_CONE, GLASS_FELIX2004, SAND_TAKAGI2011, Material, rad
 
 
@@ -103,17 +104,33 @@ def check_formats(paths) -> None:
             raise ValueError(f"unknown table format {Path(p).suffix!r} of {str(p)!r}; valid: {list(TABLE_FORMATS)}")
 
 
-def write(df: pd.DataFrame, paths, caption: str, label: str) -> None:
+def write(df: pd.DataFrame, paths, caption: str, label: str, provenance=None) -> None:
     """Write ``df`` to each path, CSV or LaTeX from the suffix (checked first: nothing is written
-    when one suffix is unknown)."""
+    when one suffix is unknown); ``provenance`` (a :class:`thesislib.provenance.Record`) heads
+    the file as comment lines, ``#`` in CSV, ``%`` in LaTeX."""
+    from .provenance import comment_lines
+
     check_formats(paths)
     for p in [paths] if isinstance(paths, (str, Path)) else paths:
         p = Path(p)
         p.parent.mkdir(parents=True, exist_ok=True)
         if p.suffix == ".csv":
-            df.to_csv(p, index=False, float_format="%.6g", lineterminator="\n")
+            body = df.to_csv(index=False, float_format="%.6g", lineterminator="\n")
+            p.write_text(comment_lines(provenance, "#") + body, encoding="utf-8")
         else:
-            p.write_text(to_latex(df, caption, label))
+            p.write_text(comment_lines(provenance, "%") + to_latex(df, caption, label), encoding="utf-8")
+
+
+def read_csv(path, **kwargs) -> pd.DataFrame:
+    """Read a table written by :func:`write`: the leading ``#`` provenance lines skipped (only
+    those: a ``#`` inside a value is kept, as pandas' ``comment="#"`` would not)."""
+    with Path(path).open(encoding="utf-8") as fh:
+        skip = 0
+        for line in fh:
+            if not line.startswith("#"):
+                break
+            skip += 1
+    return pd.read_csv(path, skiprows=skip, **kwargs)
 
 
 # ------------------------------------------------------------ parameter tables
@@ -207,10 +224,14 @@ def table_derived(config=None) -> pd.DataFrame:
                 "Chapter 3 section 4: computed values of the 2-D runs (grid in the 'grid' column) against the steady "
                 "theory (thesislib.channel), the thesis's statements and the quoted data.")
 def table_simulation_comparison(config=None) -> pd.DataFrame:
-    return pd.DataFrame(an3.comparison_rows({r: an3.load_run(r) for r in an3.SIM_RUNS}))
+    rows = an3.comparison_rows({r: an3.load_run(r) for r in an3.SIM_RUNS})
+    # a row per user-digitised point of figs 3.10 and 3.12 (data/digitised/, when present)
+    return pd.DataFrame(rows + an_dig.comparison_rows(CH03_DIGITISED, config))
 
 
-table_simulation_comparison.inputs = an3.inputs(*an3.SIM_RUNS)
+CH03_DIGITISED = ("fig3_10_sand_thickness_width", "fig3_12_glass")
+table_simulation_comparison.inputs = lambda config: (an3.inputs(*an3.SIM_RUNS)(config)
+                                                     + an_dig.inputs(*CH03_DIGITISED)(config))
 
 
 @register_table("ch04", "cone_geometry",
@@ -238,3 +259,55 @@ def table_pde_wave_comparison(config=None) -> pd.DataFrame:
 
 
 table_pde_wave_comparison.inputs = an5.sim_inputs(*an5.PDE_RUNS)
+
+
+@register_table("ch03", "inviscid_glass",
+                "Section 3.2, fig. 3.7: the widest (H = h*) and narrowest (H = h_start) inviscid channels of glass "
+                "beads at 25 deg and 12 g/s, with the parameters of ch. 3 table 1 and with beta = 0.136 of ch. 4 "
+                "table 1.")
+def table_inviscid_glass(config=None) -> pd.DataFrame:
+    return an3.inviscid_glass_rows()
+
+# ------------------------------------------------------------ the master reproduction table (chapter "summary")
+from .analysis import summary as _summary  # noqa: E402  (one block, appended)
+from .paths import repo_root as _repo_root  # noqa: E402
+
+
+def chapter_tables(config=None, keys=None) -> dict:
+    """{(chapter, name): DataFrame} of the registered chapter tables ``keys`` (default: those the master
+    table reads, :func:`thesislib.analysis.summary.needed_tables`), each made by its own table function."""
+    keys = keys or _summary.needed_tables()
+    # the tables that read results first: a missing result is reported before any theory is computed
+    order = sorted(keys, key=lambda k: getattr(get(*k).func, "inputs", None) is None)
+    return {key: get(*key).func(config) for key in order}
+
+
+def thesis_grid_tables(root=None) -> dict:
+    """{chapter: DataFrame} of ``reproduced/paper/<chapter>_comparison.csv`` (the thesis-resolution
+    summaries; a chapter whose file is missing has not been run at the thesis resolution yet)."""
+    base = Path(root) if root is not None else _repo_root()
+    out = {}
+    for chapter in _summary.COMPARISON_TABLES:
+        p = base / "reproduced" / "paper" / f"{chapter}_comparison.csv"
+        if p.is_file():
+            out[chapter] = pd.read_csv(p, comment="#")
+    return out
+
+
+@register_table("summary", "reproduction",
+                "Every number the thesis states (data/thesis_numbers.csv) beside the value reproduced on the default "
+                "grid and on the thesis grid (reproduced/paper/), the relative difference and why they differ.")
+def table_reproduction(config=None) -> pd.DataFrame:
+    return _summary.reproduction_rows(_summary.read_numbers(), chapter_tables(config), thesis_grid_tables())
+
+
+def _reproduction_inputs(config) -> list[str]:
+    out = [f"data/{_summary.NUMBERS_FILE}"]
+    for key in _summary.needed_tables():
+        inputs = getattr(get(*key).func, "inputs", None)
+        out += [p for p in (inputs(config) if inputs else []) if p not in out]
+    out += [f"reproduced/paper/{c}_comparison.csv" for c in thesis_grid_tables()]
+    return out
+
+
+table_reproduction.inputs = _reproduction_inputs
