@@ -24,7 +24,7 @@ CONFIGS = [str(ROOT / "config" / "config.yaml"), str(ROOT / "config" / "test.yam
 
 # inputs registered by another branch of this round (issue 12 item 2, the master reproduction
 # table, chapter "summary"): accepted unregistered only until that registration is merged
-PENDING = {"tables/summary/reproduction.csv"}
+PENDING: set = set()  # inputs not yet made by a registered figure or table (none)
 
 
 def _png(path: Path, w: int = 8, h: int = 6) -> None:
