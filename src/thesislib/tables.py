@@ -238,3 +238,28 @@ def table_pde_wave_comparison(config=None) -> pd.DataFrame:
 
 
 table_pde_wave_comparison.inputs = an5.sim_inputs(*an5.PDE_RUNS)
+
+
+# ------------------------------------------------------------------ ch04 beyond the thesis: steady onset
+from .analysis import ch04_steady as an4s  # noqa: E402
+
+
+@register_table("ch04", "steady_onset",
+                "Beyond the thesis (ch. 4 section 5): steady axisymmetric onset radius r* (Fr first falls to beta*; "
+                "inviscid and viscous, gate state 4.3) and its flow-rule limit, against the time-dependent r_Fr_min "
+                "and r_crit (grid in the 'nr' column) and the measured r_crit.")
+def table_steady_onset(config=None) -> pd.DataFrame:
+    return an4s.table_rows(an4s.comparison(config))
+
+
+table_steady_onset.inputs = an4s.inputs
+
+
+@register_table("ch04", "steady_onset_fits",
+                "Linear fits r = slope Q + intercept of the steady onset, the time-dependent radii and the two "
+                "measured critical radii (the r_crit(Q) offset decomposed).")
+def table_steady_onset_fits(config=None) -> pd.DataFrame:
+    return an4s.fits(an4s.comparison(config))
+
+
+table_steady_onset_fits.inputs = an4s.inputs

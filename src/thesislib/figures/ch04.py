@@ -205,3 +205,7 @@ def plot_rcrit_fingers(sw: pd.DataFrame):
                   "W_total(Q_finger) of those fingers against the measured mean width.")
 def fig4_8(config=None):
     return plot_rcrit_fingers(sweep(config))
+
+
+# ------------------------------------------------------------------ beyond the thesis (steady onset, 2-D cone)
+from . import ch04_beyond  # noqa: E402,F401  (registers its figures)
