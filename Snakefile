@@ -36,7 +36,7 @@ SIM_MODELS = thesis_models.models()  # model name -> ModelSpec (chapter, multith
 SIMULATIONS = [
     str(thesis_results.result_path(spec.chapter, model, run, relative=True))
     for model, spec in SIM_MODELS.items()
-    for run in (config.get(spec.chapter, {}).get("simulations", {}).get("runs", {}) or {})
+    for run in (config.get(spec.chapter, {}).get(spec.section, {}).get("runs", {}) or {})
 ]
 RESULT_SUFFIX = thesis_results.SUFFIX
 

@@ -42,17 +42,18 @@ SIMULATION_KEYS = ("defaults", "runs")  # the keys of ``<chapter>: simulations:`
 def _section(config: dict, model: str) -> dict:
     """``<chapter>: simulations:`` of ``config`` for ``model``, its keys checked (ConfigError naming the valid ones)."""
     chapter = chapter_of(model)
-    sec = ((config or {}).get(chapter) or {}).get("simulations") or {}
+    key_s = registry.get(model).section  # "simulations" unless the model has its own section
+    sec = ((config or {}).get(chapter) or {}).get(key_s) or {}
     if not isinstance(sec, dict):
-        raise ConfigError(f"{chapter}: simulations: must be a mapping with keys {list(SIMULATION_KEYS)}, "
+        raise ConfigError(f"{chapter}: {key_s}: must be a mapping with keys {list(SIMULATION_KEYS)}, "
                           f"got a {type(sec).__name__}")
     bad = sorted(set(sec) - set(SIMULATION_KEYS), key=str)
     if bad:
-        raise ConfigError(f"unknown key(s) {bad} under {chapter}: simulations: in the config; "
+        raise ConfigError(f"unknown key(s) {bad} under {chapter}: {key_s}: in the config; "
                           f"valid: {list(SIMULATION_KEYS)}")
     for key in SIMULATION_KEYS:
         if sec.get(key) is not None and not isinstance(sec[key], dict):
-            raise ConfigError(f"{chapter}: simulations: {key}: must be a mapping, got a {type(sec[key]).__name__}")
+            raise ConfigError(f"{chapter}: {key_s}: {key}: must be a mapping, got a {type(sec[key]).__name__}")
     return sec
 
 
@@ -71,7 +72,7 @@ def run_params(config: dict, model: str, run: str) -> dict:
     runs = sec.get("runs") or {}
     if run not in runs:
         raise ConfigError(
-            f"run {run!r} is not defined under {chapter}: simulations: runs: in the config "
+            f"run {run!r} is not defined under {chapter}: {registry.get(model).section}: runs: in the config "
             f"(defined: {sorted(runs)})"
         )
     entry = runs[run] or {}

@@ -9,4 +9,5 @@ Importing this package registers every model.
 
 from . import avalanche2d, cone, rollwaves1d  # noqa: F401  (each registers itself)
 from . import dambreak  # noqa: F401  (ch. 2 verification, the worked example of docs/architecture.md)
+from . import cone2d  # noqa: F401  (ch. 4 beyond the thesis: the 2-D developed cone)
 from .registry import get, models, register_model, warm_all  # noqa: F401

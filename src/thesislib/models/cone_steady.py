@@ -22,9 +22,10 @@ stay supercritical (S1 has no regular solution leaving Fr = 1 downstream); the t
 h, u and Fr "rapidly adjust to the steady solution of (3.3)-(3.4)" whatever the gate values (section
 4.1).  That solution is subcritical.  Subcritical steady flow is controlled from downstream: the
 linearisation of (S1) about the local balance N = 0 grows downstream (dN/du < 0 and 1 - Fr^{-2} < 0:
-d(du)/dr = +|dN/du| du / (u (Fr^{-2} - 1)) > 0), on a relaxation length of a few mm here, so that
-integrating *upstream* every solution collapses onto one curve, the slow manifold (the steady analogue of the flow rule; with inertia, pressure gradient
-and the hoop term h/r it is not exactly N = 0).  It is computed by integrating (S1) from r_end,
+d(du)/dr = +|dN/du| du / (u (Fr^{-2} - 1)) > 0), on a relaxation length short compared with r, so
+that integrating *upstream* every solution collapses onto one curve, the slow manifold (the steady
+analogue of the flow rule; with inertia, pressure gradient and the hoop term h/r it is not exactly
+N = 0).  It is computed by integrating (S1) from r_end,
 beyond the onset, towards the gate, starting on the local balance N = 0; the start's error decays
 like exp(-(r_end - r)/ell) and the result is checked to be independent of r_end (:func:`inviscid`
 reports the change with a second r_end).  Friction is the dynamic law mu_D (3.7) throughout: the

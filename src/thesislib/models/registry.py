@@ -25,7 +25,9 @@ class ModelSpec:
     ``run``: ``run(p, out=None, **options)``, ``p`` an instance of ``params`` and ``options`` those of
     :meth:`thesislib.models.runner.Runner.run`; :meth:`simulate` builds ``p`` from a config dict;
     ``multithreaded``: its kernels run in parallel (numba prange), so its Snakemake jobs get every core;
-    ``warm``: compiles (or loads from the numba cache) its kernels on a tiny problem."""
+    ``warm``: compiles (or loads from the numba cache) its kernels on a tiny problem;
+    ``section``: the key of its runs under the chapter (``<chapter>: <section>:``, default
+    ``simulations``; a second model of a chapter has its own, e.g. ``simulations_cone2d``)."""
 
     name: str
     chapter: str
@@ -34,6 +36,7 @@ class ModelSpec:
     multithreaded: bool = False
     warm: Callable[[], None] | None = None
     module: str = ""
+    section: str = "simulations"
 
     def simulate(self, d: dict, out=None, **options) -> dict:
         """One run from ``d``, the merged run dict of :func:`thesislib.simulate.run_params`."""
@@ -44,10 +47,11 @@ _MODELS: dict[str, ModelSpec] = {}
 
 
 def register_model(name: str, *, chapter: str, params: type, run: Callable, multithreaded: bool = False,
-                   warm: Callable[[], None] | None = None) -> ModelSpec:
+                   warm: Callable[[], None] | None = None, section: str = "simulations") -> ModelSpec:
     """Register a model under ``name`` (one name, one model)."""
     old = _MODELS.get(name)
-    spec = ModelSpec(name, chapter, params, run, bool(multithreaded), warm, getattr(run, "__module__", ""))
+    spec = ModelSpec(name, chapter, params, run, bool(multithreaded), warm, getattr(run, "__module__", ""),
+                     section)
     if old is not None and old.module != spec.module:
         raise ValueError(f"model name {name!r} is already registered by {old.module}")
     _MODELS[name] = spec
