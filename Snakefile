@@ -39,6 +39,12 @@ SIMULATIONS = [
     for run in (config.get(spec.chapter, {}).get(spec.section, {}).get("runs", {}) or {})
 ]
 RESULT_SUFFIX = thesis_results.SUFFIX
+# the movie of the 2-D cone run q37 (thesislib.figures.ch04_beyond.write_movie), when the config defines it
+CONE2D_MOVIES = [
+    f"figures/ch04/cone2d_movie_{r}.gif"
+    for r in (config.get("ch04", {}).get("simulations_cone2d", {}).get("runs", {}) or {})
+    if r == "q37"
+]
 
 
 wildcard_constraints:
@@ -66,6 +72,7 @@ rule all:
         expand("figures/{fig}.{ext}", fig=FIGURES, ext=["pdf", "png"]),
         expand("tables/{tab}.{ext}", tab=TABLES, ext=["csv", "tex"]),
         expand("build/chapters/{nb}.html", nb=NOTEBOOKS),
+        CONE2D_MOVIES,
 
 
 rule warm_numba:
@@ -171,3 +178,18 @@ rule notebook:
     shell:
         "thesislib render-notebook {input.source} --root . --config {params.configs} --timeout 1800 "
         "--ipynb {output.ipynb} --html {output.html} > {log} 2>&1"
+
+
+# ---------------------------------------------------------------- ch04 beyond the thesis: movie of a 2-D cone run
+rule cone2d_movie:
+    input:
+        "results/ch04/cone2d/{run}" + RESULT_SUFFIX,
+    output:
+        "figures/ch04/cone2d_movie_{run}.gif",
+    log:
+        "build/logs/figures/ch04/cone2d_movie_{run}.log",
+    conda:
+        "envs/thesislib.yaml"
+    shell:
+        "python -c 'import sys; from thesislib.figures import ch04_beyond as f; f.write_movie(sys.argv[1], sys.argv[2])' "
+        "{input} {output} > {log} 2>&1"

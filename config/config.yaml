@@ -123,6 +123,20 @@ ch04:
       # the two fluxes whose critical radius the text quotes (fig. 4.5: 172.2 and 302.7 mm)
       meas_q11_93: {Q_cm3s: 11.93}
       meas_q35_16: {Q_cm3s: 35.16}
+  # Beyond the thesis: the 2-D flow on the developed cone (thesislib.models.cone2d), results
+  # results/ch04/cone2d/<run>.nc.  Coarse grid: dr = 2 mm (nr = 254 over L_r), 256 azimuthal cells
+  # (r dtheta = 1.8 mm at the gate, 5.5 mm at the rim); gate on the steady solution, thickness
+  # perturbed by 2 % in 32 random-phase modes (seed 0).  One job per run, one core each.
+  simulations_cone2d:
+    defaults: {material: glass_cone, R_gate: 0.085, Lr: 0.5084, nr: 254, ntheta: 256, t_end: 30.0,
+               perturbation: 0.02, perturbation_modes: 32, seed: 0, gate_state: steady,
+               output_times: [2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30]}
+    runs:
+      q15: {Q_cm3s: 15}
+      q22: {Q_cm3s: 22}
+      q29: {Q_cm3s: 29}
+      q37: {Q_cm3s: 37, output_times: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20,
+                                       21, 22, 23, 24, 25, 26, 27, 28, 29, 30]}
 
 # Chapter 5 section 6: 1-D bidisperse roll-wave runs (figs 5.12-5.15), one Snakemake job each,
 # results/ch05/rollwaves1d/<run>.nc.  Any field of thesislib.models.rollwaves1d.RollWaves1DParams

@@ -31,6 +31,16 @@ ch03:
 ch04:
   simulations:
     defaults: {nr: 2000}   # the thesis's 2000 points over L_r = 508.4 mm (dr = 0.254 mm)
+  # the 2-D developed cone: dr = 1 mm, 768 azimuthal cells (r dtheta <= 3.6 mm), 96 modes, more fluxes
+  simulations_cone2d:
+    defaults: {nr: 508, ntheta: 768, perturbation_modes: 96}
+    runs:
+      q10: {Q_cm3s: 10}
+      q12: {Q_cm3s: 11.93}
+      q18: {Q_cm3s: 18}
+      q25: {Q_cm3s: 25}
+      q33: {Q_cm3s: 33}
+      q35: {Q_cm3s: 35.16}
 
 ch05:
   simulations:

@@ -47,6 +47,11 @@ ch04:
       rcrit_q37: {Q_cm3s: 37}
       meas_q11_93: {Q_cm3s: 11.93, nr: 2000}   # a low flux needs the thesis grid (gate)
       meas_q35_16: {Q_cm3s: 35.16}
+  simulations_cone2d:   # one tiny 2-D run (seconds): dr = 4 mm, 64 azimuthal cells, 2 s
+    defaults: {material: glass_cone, R_gate: 0.085, Lr: 0.5084, nr: 127, ntheta: 64, t_end: 2.0,
+               perturbation: 0.02, perturbation_modes: 8, seed: 0, output_times: [1, 2]}
+    runs:
+      q37: {Q_cm3s: 37}
 
 ch05:
   simulations:

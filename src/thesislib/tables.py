@@ -263,3 +263,18 @@ def table_steady_onset_fits(config=None) -> pd.DataFrame:
 
 
 table_steady_onset_fits.inputs = an4s.inputs
+
+
+# ------------------------------------------------------------------ ch04 beyond the thesis: the 2-D cone
+from .analysis import ch04_cone2d as an4c  # noqa: E402
+
+
+@register_table("ch04", "cone2d_fingers",
+                "Beyond the thesis: the 2-D developed-cone runs (grid and gate perturbation in their columns): "
+                "break-up time and radius (mean front when the first material stops, as measured), fingers reaching "
+                "the bottom, their width and spacing, against the axisymmetric r_crit and (4.4)-(4.6).")
+def table_cone2d_fingers(config=None) -> pd.DataFrame:
+    return an4c.table_rows(an4c.comparison(config))
+
+
+table_cone2d_fingers.inputs = lambda config: an4c.inputs(config) + an4.inputs_sweep(config)

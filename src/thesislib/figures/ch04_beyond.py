@@ -5,15 +5,23 @@ Registered through :mod:`thesislib.figures.ch04` (which imports this module):
 * ``steady_onset``: (a) the steady onset radius r*(Q) where the steady Froude number reaches beta*
   (inviscid and viscous, :mod:`thesislib.analysis.ch04_steady`) with the flow-rule limit, against
   the time-dependent r_Fr_min and r_crit of the sweep and the two measured critical radii; (b) the
-  steady Fr(r) at Q = 37 cm^3/s against the time-dependent profiles of run ``q37``.
+  steady Fr(r) at Q = 37 cm^3/s against the time-dependent profiles of run ``q37``;
+* ``cone2d_fields``: thickness and speed of the 2-D run ``q37`` (:mod:`thesislib.analysis.ch04_cone2d`) on
+  the developed cone and seen from above, at three times;
+* ``cone2d_fingers``: the 2-D r_crit, finger number, width and spacing against Q with the axisymmetric
+  theory (4.4)-(4.6) and the measurements;
+* :func:`write_movie`: a GIF of one 2-D run (Snakemake rule ``cone2d_movie``).
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
 from ..analysis import CM3
 from ..analysis import ch04 as an4
+from ..analysis import ch04_cone2d as c2
 from ..analysis import ch04_steady as st
 from . import register
 from .style import MM, new_figure, panel_label
@@ -83,3 +91,164 @@ def plot_steady_onset(df, q37: dict | None):
 def fig_steady_onset(config=None):
     q37 = an4.get_run(config, an4.MAIN_RUN) if an4.inputs_main(config) else None
     return plot_steady_onset(st.comparison(config), q37)
+
+
+# ------------------------------------------------------------------ the 2-D developed cone
+def _polar_axes(fig, spec, r_out):
+    ax = fig.add_subplot(spec, projection="polar")
+    ax.set_ylim(0, r_out * MM)
+    ax.set_yticklabels([])
+    ax.set_xticklabels([])
+    ax.grid(False)
+    return ax
+
+
+def _frames(d, times):
+    """Indices of the frames nearest to ``times`` (distinct)."""
+    t = np.asarray(d["t"], float)
+    return sorted({int(np.argmin(np.abs(t - x))) for x in times})
+
+
+def plot_cone2d_fields(d: dict, n_times: int = 3):
+    """Thickness and speed at several times on the developed cone (the pac-man domain: polar angle theta
+    in [0, 2 pi cos zeta), the removed wedge blank) and seen from above as the camera sees it (azimuth
+    phi = theta / cos zeta over the full turn, horizontal radius r cos zeta)."""
+    import matplotlib.pyplot as plt
+
+    from .style import RC
+
+    p = c2.params_of(d)
+    cz = math.cos(p.material.zeta)
+    r = d["r"]
+    dth = float(d["info"]["dtheta"])
+    th_f = np.arange(p.ntheta + 1) * dth
+    r_f = np.concatenate([[p.R_gate], r + 0.5 * p.dr])
+    nt = len(d["t"])
+    ks = _frames(d, np.linspace(d["t"][0], d["t"][-1], n_times)) if nt else []
+    with plt.rc_context(RC):
+        fig = plt.figure(figsize=(2.6 * len(ks), 2.6 * 4), constrained_layout=True)
+        gs = fig.add_gridspec(4, max(len(ks), 1))
+        hmax = float(np.nanmax([np.max(d["h"][k]) for k in ks])) * MM if ks else 1.0
+        for c, k in enumerate(ks):
+            h = d["h"][k].astype(float)
+            sp = np.hypot(d["hu"][k].astype(float), d["hv"][k].astype(float)) / np.where(h > p.h_dry, h, np.inf)
+            hp = np.where(h > p.h_front, h * MM, np.nan)
+            spp = np.where(h > p.h_front, sp * 1e3, np.nan)
+            for row, (field, cmap, vmax, lab) in enumerate(((hp, "viridis", hmax, "h [mm]"),
+                                                            (spp, "magma", 150.0, "|u| [mm/s]"))):
+                ax = _polar_axes(fig, gs[row, c], p.r_outer)
+                ax.set_thetamin(0)
+                ax.set_thetamax(math.degrees(2 * math.pi * cz))
+                m = ax.pcolormesh(th_f, r_f * MM, field, cmap=cmap, vmin=0, vmax=vmax, shading="flat")
+                ax.set_title(f"developed, t = {d['t'][k]:g} s", fontsize=7)
+                if c == len(ks) - 1:
+                    fig.colorbar(m, ax=ax, shrink=0.6, label=lab)
+                axt = _polar_axes(fig, gs[row + 2, c], p.r_outer * cz)
+                mt = axt.pcolormesh(th_f / cz, r_f * cz * MM, field, cmap=cmap, vmin=0, vmax=vmax, shading="flat")
+                axt.set_title(f"from above, t = {d['t'][k]:g} s", fontsize=7)
+                if c == len(ks) - 1:
+                    fig.colorbar(mt, ax=axt, shrink=0.6, label=lab)
+        fig.suptitle(f"2-D cone, Q = {p.Q * CM3:g} cm$^3$/s, grid {p.nr} (dr = {p.dr * MM:.2g} mm) x "
+                     f"{p.ntheta}; gate perturbation {p.perturbation:g} in {p.perturbation_modes} modes", fontsize=8)
+    return fig
+
+
+@register("ch04", "cone2d_fields", inputs=lambda config: c2.inputs_movie(config),
+          caption="Beyond the thesis: the 2-D depth-averaged flow at Q = 37 cm^3/s on the developed cone (the "
+                  "'pac-man' domain of fig. 4.6, polar angle over 2 pi cos zeta; rows 1-2: thickness, speed) and "
+                  "seen from above as the camera sees it (rows 3-4), at three times; cells thinner than h_front "
+                  "blank.")
+def fig_cone2d_fields(config=None):
+    return plot_cone2d_fields(c2.get_run(config, c2.MOVIE_RUN))
+
+
+def plot_cone2d_fingers(df, sw):
+    meas = an4.measured_critical_radius()
+    wmeas = float(an4.data.load("ch4_finger_width").table.iloc[0]["mean_finger_width"])
+    fig, (a, b, c) = new_figure(3, 1, width=2.8, height=2.6)
+    Q = df["Q"].to_numpy() * CM3
+    if sw is not None and len(sw):
+        a.plot(sw["Q"] * CM3, sw["r_crit"] * MM, "o", color="0.6", ms=3, label="axisymmetric $r_{crit}$")
+        ok = np.isfinite(sw["n"].to_numpy(float))
+        b.plot(sw["Q"][ok] * CM3, sw["n"][ok], "o", color="0.6", ms=3, label="(4.4)-(4.6), axisymmetric $r_{crit}$")
+    a.plot(Q, df["r_crit_2d"] * MM, "s", color="C3", mec="k", ms=5, label="2-D: mean front at first stop")
+    a.plot(Q, df["r_front_Fr_beta"] * MM, "x", color="C0", label=r"2-D: mean front at $Fr_{min} = \beta_*$")
+    a.plot(meas["volume_flux"] * CM3, meas["critical_radius"] * MM, "^", color="C2", mec="k", ms=6,
+           label="experiment (quoted)")
+    a.set_xlabel(r"Q [cm$^3$/s]")
+    a.set_ylabel(r"$r_{crit}$ [mm]")
+    a.legend(fontsize=6, loc="upper left")
+    panel_label(a, "a")
+    b.plot(Q, df["n_bottom"], "s", color="C3", mec="k", ms=5, label="2-D: fingers reaching the bottom")
+    b.plot(Q, df["n_theory_2d"], "+", color="C3", ms=7, label="(4.4)-(4.6) with the 2-D $r_{crit}$")
+    b.set_xlabel(r"Q [cm$^3$/s]")
+    b.set_ylabel("number of fingers")
+    b.text(0.97, 0.03, "measured numbers not quoted in the text", transform=b.transAxes, fontsize=6, ha="right")
+    b.legend(fontsize=6, loc="upper left")
+    panel_label(b, "b")
+    c.plot(Q, df["width_bottom"] * MM, "s", color="C3", mec="k", ms=5, label="2-D: flowing width")
+    c.plot(Q, df["wet_width_bottom"] * MM, "o", color="C1", ms=4, label="2-D: width incl. levees")
+    c.plot(Q, df["spacing_bottom"] * MM, "x", color="C0", label="2-D: spacing")
+    c.axhline(wmeas * MM, color="C2", ls="--", label=f"measured mean width {wmeas * MM:g} mm")
+    c.set_xlabel(r"Q [cm$^3$/s]")
+    c.set_ylabel("at the bottom [mm]")
+    c.set_ylim(0, None)
+    c.legend(fontsize=6, loc="upper left")
+    panel_label(c, "c")
+    if len(df):
+        fig.suptitle(f"2-D grid {int(df['nr'].iloc[0])} x {int(df['ntheta'].iloc[0])} (dr = "
+                     f"{df['dr'].iloc[0] * MM:.2g} mm); fingers counted {c2.R_COUNT_FROM_RIM * MM:g} mm inside the rim",
+                     fontsize=8)
+    return fig
+
+
+@register("ch04", "cone2d_fingers", inputs=lambda config: c2.inputs(config) + an4.inputs_sweep(config),
+          caption="Beyond the thesis: the 2-D runs against the axisymmetric theory and the experiments: (a) r_crit "
+                  "(2-D: mean front when the first material stops, as measured), (b) the number of fingers reaching "
+                  "the bottom against (4.4)-(4.6), (c) their width and spacing against the measured mean width.")
+def fig_cone2d_fingers(config=None):
+    df = c2.comparison(config)
+    try:
+        sw = an4.sweep(config)
+    except an4.results.MissingResultError:
+        sw = None
+    return plot_cone2d_fingers(df, sw)
+
+
+def write_movie(result_path, out_path, fps: int = 4) -> None:
+    """GIF of one run (thickness from above, every frame) with matplotlib's PillowWriter."""
+    import matplotlib.pyplot as plt
+    from matplotlib.animation import FuncAnimation, PillowWriter
+
+    from .. import results
+
+    from .style import RC
+
+    d = results.load(result_path)
+    p = c2.params_of(d)
+    cz = math.cos(p.material.zeta)
+    dth = float(d["info"]["dtheta"])
+    th_f = np.arange(p.ntheta + 1) * dth / cz
+    r_f = np.concatenate([[p.R_gate], d["r"] + 0.5 * p.dr]) * cz * MM
+    hmax = float(np.max(d["h"])) * MM
+    with plt.rc_context(RC):
+        fig = plt.figure(figsize=(4, 4.2))
+        ax = fig.add_subplot(projection="polar")
+        ax.set_yticklabels([])
+        ax.set_xticklabels([])
+        ax.grid(False)
+        h0 = d["h"][0].astype(float)
+        mesh = ax.pcolormesh(th_f, r_f, np.where(h0 > p.h_front, h0 * MM, np.nan), cmap="viridis", vmin=0,
+                             vmax=hmax, shading="flat")
+        fig.colorbar(mesh, ax=ax, shrink=0.7, label="h [mm]")
+        title = ax.set_title("")
+
+        def draw(k):
+            h = d["h"][k].astype(float)
+            mesh.set_array(np.where(h > p.h_front, h * MM, np.nan).ravel())
+            title.set_text(f"Q = {p.Q * CM3:g} cm$^3$/s, t = {d['t'][k]:g} s (from above)")
+            return mesh, title
+
+        anim = FuncAnimation(fig, draw, frames=len(d["t"]), blit=False)
+        anim.save(str(out_path), writer=PillowWriter(fps=fps))
+        plt.close(fig)

@@ -295,5 +295,5 @@ def warm() -> None:
 SECTION = "simulations_cone2d"  # its runs: ch04: simulations_cone2d: (ch04: simulations: holds the cone's)
 # one core per job (several runs side by side): on a shared machine the parallel kernels cost ~10 times the
 # CPU of the serial ones (measured, 254 x 256 grid), so the jobs run serially
-register_model("cone2d", chapter="ch04", params=Cone2DParams, run=run, multithreaded=False, warm=warm,
-               section=SECTION)
+register_model("cone2d", chapter="ch04", params=Cone2DParams, run=run, multithreaded=False,
+               warm=lambda: warm(), section=SECTION)

@@ -1,0 +1,205 @@
+r"""Chapter 4 beyond the thesis: measurements on the 2-D developed-cone runs (:mod:`thesislib.models.cone2d`).
+
+Runs ``results/ch04/cone2d/<run>`` (config ``ch04: simulations_cone2d: runs:``).  Measured per run:
+
+* break-up: the first time a cell beyond the gate layer is at rest (the experiment's t*, the first
+  material stops) and r_crit_2d, the mean front radius then (the experiment's <r>(t*), ch. 4 eq. 2.1);
+  also the mean front when the minimum Froude number first reaches beta* (the thesis's axisymmetric
+  criterion applied to the 2-D run);
+* fingers: at radius r on a frame, the azimuthal runs (periodic) of flowing cells (thicker than
+  h_front and moving); their number n(r), mean width (r dtheta times the cells) and the spacing
+  2 pi r cos(zeta) / n; the wet width (runs of cells thicker than h_front, levees included);
+* fingers reaching the bottom: n at ``R_COUNT_FROM_RIM`` inside the rim on the last frame;
+* the adjustment region: from r_crit_2d to the radius beyond which n(r) on the last frame stays
+  within one of its value at the bottom.
+Compared with the axisymmetric r_crit (:mod:`thesislib.analysis.ch04` sweep, interpolated in Q), the
+finger number (4.4)-(4.6) (:func:`thesislib.fingering.finger_number`) with either r_crit, the
+measured r_crit (data/ch4_critical_radius.csv) and the measured mean finger width 18 mm
+(data/ch4_finger_width.csv).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from .. import data, results
+from .. import fingering as fg
+from ..models import cone2d
+from ..simulate import run_params
+from . import CM3, MM
+from . import ch04 as an4
+
+CHAPTER, MODEL = "ch04", "cone2d"
+MOVIE_RUN = "q37"
+R_COUNT_FROM_RIM = 0.02  # fingers that reach the bottom are counted 20 mm inside the rim [m]
+
+
+def runs(config) -> list[str]:
+    """The cone2d runs of the config (``ch04: simulations_cone2d: runs:``), by increasing flux."""
+    config = an4.config_or_active(config)
+    names = list(((config.get(CHAPTER) or {}).get(cone2d.SECTION) or {}).get("runs") or {})
+    return sorted(names, key=lambda r: cone2d.Cone2DParams.from_dict(run_params(config, MODEL, r)).Q)
+
+
+def inputs(config) -> list[str]:
+    return results.targets(CHAPTER, MODEL, runs(config))
+
+
+def inputs_movie(config) -> list[str]:
+    return results.targets(CHAPTER, MODEL, [MOVIE_RUN]) if MOVIE_RUN in runs(config) else []
+
+
+def get_run(config, run: str, compute_missing: bool = False) -> dict:
+    """``results/ch04/cone2d/<run>``; missing: MissingResultError, or computed now (notebook only)."""
+    try:
+        return results.load_run(CHAPTER, MODEL, run)
+    except results.MissingResultError:
+        if not compute_missing:
+            raise
+    p = cone2d.Cone2DParams.from_dict(run_params(an4.config_or_active(config), MODEL, run))
+    return cone2d.run(p, out=None, progress=False)
+
+
+def params_of(d: dict) -> cone2d.Cone2DParams:
+    return cone2d.Cone2DParams.from_dict(d["info"]["params"])
+
+
+# ------------------------------------------------------------------ fingers
+def azimuthal_runs(mask: np.ndarray) -> np.ndarray:
+    """Lengths (cells) of the runs of True in a periodic 1-D mask (all True: one run of its length)."""
+    mask = np.asarray(mask, dtype=bool)
+    if mask.all():
+        return np.array([mask.size])
+    if not mask.any():
+        return np.array([], dtype=int)
+    k = int(np.argmin(mask))  # start the scan on a False cell: no run wraps round
+    m = np.roll(mask, -k).astype(np.int8)
+    d = np.diff(np.concatenate([[0], m, [0]]))
+    return np.flatnonzero(d == -1) - np.flatnonzero(d == 1)
+
+
+def fingers_at(h_row, hu_row, hv_row, r: float, dtheta: float, h_front: float) -> dict:
+    """Fingers on the circle r of one frame (module doc): number, mean flowing width, spacing, wet width [m]."""
+    h_row = np.asarray(h_row, dtype=float)
+    moving = (h_row > h_front) & ((np.asarray(hu_row) != 0) | (np.asarray(hv_row) != 0))
+    flow = azimuthal_runs(moving)
+    wet = azimuthal_runs(h_row > h_front)
+    per = h_row.size * dtheta * r
+    n = int(flow.size)
+    return {"n": n, "width": float(flow.mean() * dtheta * r) if n else math.nan,
+            "spacing": per / n if n else math.nan,
+            "wet_width": float(wet.mean() * dtheta * r) if wet.size else math.nan,
+            "wet_fraction": float((h_row > h_front).mean())}
+
+
+def finger_profile(d: dict, frame: int = -1) -> pd.DataFrame:
+    """n(r), widths and spacing on every radius of a frame (-1: the final state)."""
+    p = params_of(d)
+    dth = float(d["info"]["dtheta"])
+    if frame == -1:
+        H, HU, HV = d["final_h"], d["final_hu"], d["final_hv"]
+    else:
+        H, HU, HV = d["h"][frame], d["hu"][frame], d["hv"][frame]
+    rows = [{"r": float(r), **fingers_at(H[i], HU[i], HV[i], float(r), dth, p.h_front)} for i, r in enumerate(d["r"])]
+    return pd.DataFrame(rows)
+
+
+def break_up(d: dict) -> dict:
+    """t* and r_crit_2d (first material at rest), the front spread then, and the Fr_min = beta* crossing."""
+    t = np.asarray(d["diag_t"], float)
+    nst = np.asarray(d["diag_n_static"], float)
+    out = {"t_stop": math.nan, "r_crit_2d": math.nan, "r_front_min_stop": math.nan, "r_front_max_stop": math.nan}
+    k = np.flatnonzero(nst > 0)
+    if k.size:
+        k = int(k[0])
+        out.update(t_stop=float(t[k]), r_crit_2d=float(d["diag_r_front_mean"][k]),
+                   r_front_min_stop=float(d["diag_r_front_min"][k]), r_front_max_stop=float(d["diag_r_front_max"][k]))
+    tc, rc, _ = fg.crossing(t, d["diag_r_front_mean"], d["diag_Fr_min"], float(d["info"]["beta_star"]))
+    out.update(t_Fr_beta=tc, r_front_Fr_beta=rc)
+    return out
+
+
+def adjustment(prof: pd.DataFrame, r_from: float, r_bottom: float) -> dict:
+    """Finger number at the bottom and the radius beyond which n(r) stays within 1 of it (the end of
+    the adjustment region that starts at ``r_from``)."""
+    sel = prof[(prof["r"] >= r_from) & (prof["r"] <= r_bottom)]
+    if sel.empty:
+        return {"n_bottom": math.nan, "r_settled": math.nan}
+    nb = int(prof.iloc[(prof["r"] - r_bottom).abs().argmin()]["n"])
+    off = np.flatnonzero(np.abs(sel["n"].to_numpy() - nb) > 1)
+    r = sel["r"].to_numpy()
+    if off.size == 0:
+        r_set = float(r[0])
+    else:
+        r_set = float(r[off[-1] + 1]) if off[-1] + 1 < r.size else math.nan
+    return {"n_bottom": nb, "r_settled": r_set}
+
+
+def measure(d: dict) -> dict:
+    """All the measurements of one run (SI)."""
+    p = params_of(d)
+    b = break_up(d)
+    prof = finger_profile(d)
+    r_bottom = p.r_outer - R_COUNT_FROM_RIM
+    bottom = prof.iloc[(prof["r"] - r_bottom).abs().argmin()]
+    adj = adjustment(prof, b["r_crit_2d"] if math.isfinite(b["r_crit_2d"]) else p.R_gate, r_bottom)
+    front_reached = float(d["diag_r_front_max"][-1]) >= p.r_outer - 1e-9
+    return {"Q": p.Q, "nr": p.nr, "ntheta": p.ntheta, "dr": p.dr, "perturbation": p.perturbation,
+            "modes": p.perturbation_modes, "seed": p.seed, "t_end": float(d["info"]["t_final"]), **b,
+            "n_bottom": int(bottom["n"]), "width_bottom": float(bottom["width"]),
+            "spacing_bottom": float(bottom["spacing"]), "wet_width_bottom": float(bottom["wet_width"]),
+            "r_settled": adj["r_settled"], "front_reached_rim": front_reached}
+
+
+def axisymmetric_rcrit(config, Q) -> float:
+    """r_crit of the axisymmetric sweep interpolated at Q (nan without the sweep results)."""
+    try:
+        sw = an4.sweep(config)
+    except results.MissingResultError:
+        return math.nan
+    sw = sw[~sw["gate_crossing"]].sort_values("Q")
+    if len(sw) < 2:
+        return math.nan
+    return float(np.interp(Q, sw["Q"], sw["r_crit"], left=math.nan, right=math.nan))
+
+
+def comparison(config, compute_missing: bool = False, with_axisymmetric: bool = True) -> pd.DataFrame:
+    """One row per cone2d run: the measurements, the axisymmetric r_crit and the finger numbers of
+    (4.4)-(4.6) with the axisymmetric and the 2-D r_crit (SI)."""
+    rows = []
+    for run in runs(config):
+        d = get_run(config, run, compute_missing)
+        m = {"run": run, **measure(d)}
+        m["r_crit_axi"] = axisymmetric_rcrit(config, m["Q"]) if with_axisymmetric else math.nan
+        mat = params_of(d).material
+        for key, rc in (("n_theory_axi", m["r_crit_axi"]), ("n_theory_2d", m["r_crit_2d"])):
+            try:
+                m[key] = fg.finger_number(m["Q"], rc, mat).n if math.isfinite(rc) else math.nan
+            except ValueError:
+                m[key] = math.nan
+        rows.append(m)
+    return pd.DataFrame(rows)
+
+
+def table_rows(df: pd.DataFrame) -> pd.DataFrame:
+    """Rows of ``ch04/cone2d_fingers`` (display units)."""
+    w = float(data.load("ch4_finger_width").table.iloc[0]["mean_finger_width"])
+    return pd.DataFrame({
+        "Q [cm3/s]": df["Q"] * CM3, "grid nr x ntheta": [f"{a} x {b}" for a, b in zip(df["nr"], df["ntheta"])],
+        "perturbation": df["perturbation"], "modes": df["modes"], "t_end [s]": df["t_end"],
+        "t* first stop [s]": df["t_stop"], "r_crit 2-D (mean front at t*) [mm]": df["r_crit_2d"] * MM,
+        "front min-max at t* [mm]": [f"{a * MM:.0f}-{b * MM:.0f}" for a, b in
+                                     zip(df["r_front_min_stop"], df["r_front_max_stop"])],
+        "mean front at Fr_min = beta* [mm]": df["r_front_Fr_beta"] * MM,
+        "r_crit axisymmetric [mm]": df["r_crit_axi"] * MM,
+        "fingers at the bottom (2-D)": df["n_bottom"], "n (4.4)-(4.6), axisymmetric r_crit": df["n_theory_axi"],
+        "n (4.4)-(4.6), 2-D r_crit": df["n_theory_2d"],
+        "finger width at the bottom [mm]": df["width_bottom"] * MM,
+        "wet width at the bottom [mm]": df["wet_width_bottom"] * MM,
+        "spacing at the bottom [mm]": df["spacing_bottom"] * MM,
+        "measured mean finger width [mm]": w * MM,
+        "n settled beyond r [mm]": df["r_settled"] * MM, "front reached the rim": df["front_reached_rim"],
+    })
