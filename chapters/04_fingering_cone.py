@@ -375,5 +375,104 @@ display(comparison)
 #   the flow continues in fingers, which a 1-D axisymmetric model cannot
 #   represent (the thesis suggests 2-D simulations).
 
+# %% [markdown]
+# ## Beyond the thesis (1): steady axisymmetric solutions and the offset of $r_{crit}(Q)$
+#
+# The conclusions (section 5) propose to compute "steady axisymmetric
+# solutions" of (3.3)–(3.4) and to compare them with the time-dependent runs
+# "aiming to reveal the origin of the offset in the $r_{crit}(Q)$ curve".
+# Steady mass conservation gives $r h \bar u_r = Q/(2\pi\cos\zeta)$; the steady
+# momentum balance is then an ODE for $\bar u_r(r)$ (viscous: second order),
+# singular at $Fr = 1$ (`thesislib.models.cone_steady`).  At the gate
+# $\mu_D(h_{gate}, 1) > \tan\zeta$, so no steady flow stays supercritical: the
+# flow becomes subcritical at once, and a subcritical steady flow is set from
+# downstream, so that integrating upstream every solution collapses onto one
+# curve (the slow manifold).  Without inertia, pressure gradient and hoop stress
+# this curve is the local flow rule $\mu_D(h, Fr) = \tan\zeta$, which reaches
+# $Fr = \beta_*$ at $r_{eq} = Q/(2\pi\cos\zeta\, h_*\beta_*\sqrt{g h_*\cos\zeta})$,
+# exactly proportional to $Q$; at first order those terms shift the onset by a
+# constant, $\frac{3}{10}(2 + 3\beta_*^2)/|\partial_h\mu_D|$ (tested).  The viscous
+# solution starts from the gate state (4.3) and joins the inviscid one within
+# a millimetre.  For each flux of the sweep: the steady onset radius $r_*$ where
+# the steady $Fr$ first falls to $\beta_*$, against the time-dependent runs.
+
+# %%
+from thesislib.analysis import ch04_steady as an4s  # noqa: E402
+
+st_rows = []
+for _, row in sw.iterrows():
+    st_rows.append({**an4s.steady_onset(float(row["Q"]), M), "run": row["run"], "r_crit": row["r_crit"],
+                    "r_Fr_min": row["r_Fr_min"], "t_crit": row["t_crit"], "nr": row["nr"], "dr": row["dr"]})
+st = pd.DataFrame(st_rows)
+st["delay"] = st["r_Fr_min"] - st["r_star_viscous"]
+st["front_lag"] = st["r_crit"] - st["r_Fr_min"]
+display(an4s.table_rows(st).round(2))
+st_fits = an4s.fits(st)
+display(st_fits.round(2))
+f = st_fits.set_index("quantity")
+show(figs.ch04_beyond.plot_steady_onset(st, q37))
+
+# %% [markdown]
+# **What the steady solutions say.**  Their onset radius is nearly the flow
+# rule's, proportional to $Q$: the fits above give the slope (mm per cm³/s) and
+# the intercept of each curve.  The time-dependent $r_{crit}$ is the steady
+# onset, plus the distance by which the minimum of $Fr$ lags behind it in the
+# still-unsteady flow behind the front ("delay", almost constant), plus the
+# distance from that minimum to the front ("front lag", growing with $Q$).  The
+# intercept of the model's $r_{crit}(Q)$ is therefore of the order of the
+# front's length (the thesis's suspicion in its conclusions), and its slope is
+# set by the flow rule at $Fr = \beta_*$: a steeper model gradient than the
+# experiments' cannot be removed by the transient, only by the friction
+# parameters ($\beta_*$, $\beta$, $L$).  The two measured radii (their slope and
+# intercept are printed below) lie off all of these curves.
+#
+# A consequence used below: since the flow adjusts to the steady solution
+# whatever the gate state (section 4.1), the gate may be placed *on* the steady
+# solution (same $Q$, the steady $Fr$ at $R_{gate}$ in (4.3)).  On the thesis's
+# grid this gives the same $r_{crit}$; on coarse grids it removes the spurious
+# $Fr < \beta_*$ of the Fr = 1 gate's adjustment jump inside the first cell.
+
+# %%
+print(f"steady onset: slope {f.loc['steady onset r* (viscous)', 'slope [mm per cm3/s]']:.2f} mm per cm3/s, "
+      f"intercept {f.loc['steady onset r* (viscous)', 'intercept [mm]']:.1f} mm; time-dependent r_crit: slope "
+      f"{f.loc['time-dependent r_crit', 'slope [mm per cm3/s]']:.2f}, intercept "
+      f"{f.loc['time-dependent r_crit', 'intercept [mm]']:.1f} mm; measured: slope "
+      f"{f.loc['measured r_crit (2 points)', 'slope [mm per cm3/s]']:.2f}, intercept "
+      f"{f.loc['measured r_crit (2 points)', 'intercept [mm]']:.1f} mm")
+
+# %% [markdown]
+# ## Beyond the thesis (2): the 2-D flow on the developed cone
+#
+# `thesislib.models.cone2d` solves the depth-averaged equations with the
+# azimuthal velocity on the whole developed cone (fig. 4.6: polar angle over
+# $2\pi\cos\zeta$, the two edges of the removed wedge identified), on the shared
+# Kurganov–Tadmor driver with the same friction, static friction and face rules
+# (`thesislib.numerics.ktpolar`).  The gate carries the state (4.3) on the
+# steady solution with its thickness perturbed by a few per cent in random-phase
+# azimuthal modes (amplitude, number of modes and seed are parameters).  For
+# azimuthally uniform data it reproduces the axisymmetric solver bit for bit
+# (tested).  The runs of the active config (the test config: one tiny run
+# computed here) and their measurements: break-up (the first material at rest;
+# $r_{crit}$ is the mean front then, as measured), fingers reaching the bottom
+# (20 mm inside the rim), their width and spacing.
+
+# %%
+from thesislib.analysis import ch04_cone2d as an4c  # noqa: E402
+
+c2_runs = {r: an4c.get_run(cfg, r, compute_missing=True) for r in an4c.runs(cfg)}
+c2_rows = []
+for r, d in c2_runs.items():
+    mrow = {"run": r, **an4c.measure(d), "r_crit_axi": an4c.axisymmetric_rcrit(sweep_cfg, an4c.params_of(d).Q)}
+    for key, rc in (("n_theory_axi", mrow["r_crit_axi"]), ("n_theory_2d", mrow["r_crit_2d"])):
+        try:
+            mrow[key] = fg.finger_number(mrow["Q"], rc, M).n if math.isfinite(rc) else math.nan
+        except ValueError:
+            mrow[key] = math.nan
+    c2_rows.append(mrow)
+c2_df = pd.DataFrame(c2_rows)
+display(an4c.table_rows(c2_df).T)
+if an4c.MOVIE_RUN in c2_runs:
+    show(figs.ch04_beyond.plot_cone2d_fields(c2_runs[an4c.MOVIE_RUN]))
+
 # %%
 print(f"notebook run time: {time.perf_counter() - T0:.1f} s")

@@ -137,9 +137,11 @@ def make_solver(p: Cone2DParams) -> KTPolar:
     p.validate()
     m = p.material
     _, u_g = p.gate()
-    return KTPolar(p.n_cells, p.ntheta, p.dr, p.R_gate, g=m.g, zeta=m.zeta, nu=p.nu(), law="basal",
-                   params=fr.friction_params(m), theta=p.theta, cfl=p.cfl, h_dry=p.h_dry, dt_max=p.dt_max,
-                   gate=(p.gate_profile(), u_g))
+    s = KTPolar(p.n_cells, p.ntheta, p.dr, p.R_gate, g=m.g, zeta=m.zeta, nu=p.nu(), law="basal",
+                params=fr.friction_params(m), theta=p.theta, cfl=p.cfl, h_dry=p.h_dry, dt_max=p.dt_max,
+                gate=(p.gate_profile(), u_g))
+    p.apply_face_rules(s)  # held_face, slow_face (models.base.FaceRules, inherited from ConeParams)
+    return s
 
 
 @nb.njit(cache=True)

@@ -309,7 +309,7 @@ class KTPolar(Solver):
         w = self.w
         par = self._par()
         (kt2d.face_fluxes if par else kt2d.face_fluxes_serial)(
-            U[0], w["u"], w["v"], w["c"], w["h15"], w["st"], self.fr_slow, self.theta, self.half_gc, 0.0,
+            U[0], w["u"], w["v"], w["c"], w["h15"], w["st"], self.face_rules, self.theta, self.half_gc, 0.0,
             self.dr, self.dth, w["FXh"], w["FXm"], w["FXn"], w["FYh"], w["FYm"], w["FYn"])
         (polar_face_terms if par else polar_face_terms_serial)(
             w["u"], w["v"], w["h15"], self.nu, self.dr, self.dth, self.rc, self.rf, self.gate_fh, self.gate_fm,
