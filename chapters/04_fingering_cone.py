@@ -460,16 +460,8 @@ print(f"steady onset: slope {f.loc['steady onset r* (viscous)', 'slope [mm per c
 from thesislib.analysis import ch04_cone2d as an4c  # noqa: E402
 
 c2_runs = {r: an4c.get_run(cfg, r, compute_missing=True) for r in an4c.runs(cfg)}
-c2_rows = []
-for r, d in c2_runs.items():
-    mrow = {"run": r, **an4c.measure(d), "r_crit_axi": an4c.axisymmetric_rcrit(sweep_cfg, an4c.params_of(d).Q)}
-    for key, rc in (("n_theory_axi", mrow["r_crit_axi"]), ("n_theory_2d", mrow["r_crit_2d"])):
-        try:
-            mrow[key] = fg.finger_number(mrow["Q"], rc, M).n if math.isfinite(rc) else math.nan
-        except ValueError:
-            mrow[key] = math.nan
-    c2_rows.append(mrow)
-c2_df = pd.DataFrame(c2_rows)
+c2_df = pd.DataFrame([an4c.row(r, d, an4c.axisymmetric_rcrit(sweep_cfg, an4c.params_of(d).Q))
+                      for r, d in c2_runs.items()])
 display(an4c.table_rows(c2_df).T)
 if an4c.MOVIE_RUN in c2_runs:
     show(figs.ch04_beyond.plot_cone2d_fields(c2_runs[an4c.MOVIE_RUN]))

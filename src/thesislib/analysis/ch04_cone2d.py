@@ -172,16 +172,22 @@ def comparison(config, compute_missing: bool = False, with_axisymmetric: bool = 
     rows = []
     for run in runs(config):
         d = get_run(config, run, compute_missing)
-        m = {"run": run, **measure(d)}
-        m["r_crit_axi"] = axisymmetric_rcrit(config, m["Q"]) if with_axisymmetric else math.nan
-        mat = params_of(d).material
-        for key, rc in (("n_theory_axi", m["r_crit_axi"]), ("n_theory_2d", m["r_crit_2d"])):
-            try:
-                m[key] = fg.finger_number(m["Q"], rc, mat).n if math.isfinite(rc) else math.nan
-            except ValueError:
-                m[key] = math.nan
-        rows.append(m)
+        Q = params_of(d).Q
+        rows.append(row(run, d, axisymmetric_rcrit(config, Q) if with_axisymmetric else math.nan))
     return pd.DataFrame(rows)
+
+
+def row(run: str, d: dict, r_crit_axi: float) -> dict:
+    """One row of :func:`comparison`: :func:`measure` of ``d``, the axisymmetric r_crit given, and the
+    finger numbers (4.4)-(4.6) with it and with the 2-D r_crit (nan where undefined)."""
+    m = {"run": run, **measure(d), "r_crit_axi": r_crit_axi}
+    mat = params_of(d).material
+    for key, rc in (("n_theory_axi", r_crit_axi), ("n_theory_2d", m["r_crit_2d"])):
+        try:
+            m[key] = fg.finger_number(m["Q"], rc, mat).n if math.isfinite(rc) else math.nan
+        except ValueError:
+            m[key] = math.nan
+    return m
 
 
 def table_rows(df: pd.DataFrame) -> pd.DataFrame:

@@ -54,6 +54,7 @@ import numpy as np
 from . import kt2d
 from .core import CFL_THESIS, H_DRY, THETA_THESIS, face_coef, project_cell, ssp_combine
 from .driver import Solver
+from .solver import KT2D
 from .ktradial import developed_cone_angle
 
 G = 2
@@ -260,33 +261,16 @@ class KTPolar(Solver):
         """Volume inflow rate through the gate, dtheta R sum_j h_gj u_g [m^3/s]."""
         return self.dth * self.r0 * float(np.sum(self.gate_fh))
 
-    def set_state(self, h, hu=None, hv=None):
-        """Interior state (nr x ntheta): h, h u_r, h u_theta (momenta zero in cells at or below h_dry)."""
-        h = np.asarray(h, dtype=np.float64)
-        if h.shape != self.shape:
-            raise ValueError(f"h must have shape {self.shape}, got {h.shape}")
-        if np.any(h < 0) or not np.all(np.isfinite(h)):
-            raise ValueError("h must be finite and >= 0 m")
-        hu = np.zeros_like(h) if hu is None else np.asarray(hu, dtype=np.float64)
-        hv = np.zeros_like(h) if hv is None else np.asarray(hv, dtype=np.float64)
-        dry = h <= self.h_dry
-        self._interior(self.h)[...] = h
-        self._interior(self.m)[...] = np.where(dry, 0.0, hu)
-        self._interior(self.n)[...] = np.where(dry, 0.0, hv)
-
-    def get_state(self):
-        return (self._interior(self.h).copy(), self._interior(self.m).copy(), self._interior(self.n).copy())
+    set_state = KT2D.set_state  # same state layout as the 2-D solver (interior nr x ntheta)
+    get_state = KT2D.get_state
 
     def volume(self) -> float:
         """dtheta sum_ij h_ij r_i dr [m^3] (the cells' areas on the developed cone = on the cone)."""
         return float(np.sum(self._interior(self.h) * self.rc[:, None])) * self.dr * self.dth
 
     # ---- driver hooks (thesislib.numerics.driver)
-    def _fields(self):
-        return self.h, self.m, self.n
-
-    def _fields1(self):
-        return self._h1, self._m1, self._n1
+    _fields = KT2D._fields  # (h, h u_r, h u_theta) and the stage buffers, as the 2-D solver
+    _fields1 = KT2D._fields1
 
     def _fill(self, U, t):
         w = self.w

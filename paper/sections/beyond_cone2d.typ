@@ -1,0 +1,93 @@
+// Chapter 4, beyond the thesis: steady axisymmetric solutions and the 2-D "pac-man" cone model.
+// Every number below is read from the generated tables (tables/ch04/*.csv; comment rows dropped).
+#let rows(path) = csv(path).filter(r => r.len() > 0 and not r.at(0).starts-with("#"))
+#let num(x, d: 1) = str(calc.round(x, digits: d))
+#let fmt(x, d: 1) = if x.match(regex("^-?[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?$")) != none { num(float(x), d: d) } else { x }
+#let fits = rows("/tables/ch04/steady_onset_fits.csv")
+#let fit(name, col) = float(fits.find(r => r.at(0) == name).at(col))
+#let onset = rows("/tables/ch04/steady_onset.csv")
+#let col(tab, name) = tab.at(0).position(h => h == name)
+#let pick(tab, names) = {
+  let idx = names.map(n => col(tab, n))
+  tab.slice(1).map(r => idx.map(i => fmt(r.at(i))))
+}
+
+== Steady axisymmetric solutions and the offset of $r_"crit"(Q)$
+
+The thesis closes chapter 4 by asking for steady axisymmetric solutions of (3.3)–(3.4), viscous and
+inviscid, to reveal the origin of the offset in the $r_"crit"(Q)$ curve. Steady mass conservation
+gives $r h u = Q\/(2 pi cos zeta)$, and the steady momentum balance becomes an ordinary differential
+equation for $u(r)$, singular at $"Fr" = 1$. At the gate the dynamic friction at $"Fr" = 1$ exceeds
+$tan zeta$, so no steady flow can stay supercritical. The flow turns subcritical at once, and a
+subcritical steady flow is set from downstream: integrated upstream, every solution collapses onto
+one curve, which we compute. The viscous solution starts from the gate state (4.3) and joins it within
+about a millimetre. Without inertia, pressure gradient and hoop stress, this curve is the local flow rule
+$mu_D(h, "Fr") = tan zeta$. The flow rule reaches $"Fr" = beta_*$ at a radius exactly proportional to
+$Q$. To first order, the neglected terms shift the onset by a constant,
+$(3\/10)(2 + 3 beta_*^2)\/|partial_h mu_D|$ (a test checks this limit). A second test checks that
+the time-dependent model, on a cone cut short of the onset, settles onto the viscous steady solution
+to within $10^(-4)$.
+
+Fitting $r = a Q + b$ over the sweep (#onset.len() - 1 runs, $Q$ in cm³/s, $r$ in mm):
+
+#table(
+  columns: 3,
+  [], [slope $a$ \[mm per cm³/s\]], [intercept $b$ \[mm\]],
+  ..fits.slice(1).map(r => (r.at(0), fmt(r.at(1), d: 2), fmt(r.at(2), d: 1))).flatten(),
+)
+
+The steady onset radius $r_*$ (viscous and inviscid agree to well under a grain diameter) has slope
+#num(fit("steady onset r* (viscous)", 1), d: 2) and intercept
+#num(fit("steady onset r* (viscous)", 2)) mm. The time-dependent $r_"crit"$ has slope
+#num(fit("time-dependent r_crit", 1), d: 2) and intercept #num(fit("time-dependent r_crit", 2)) mm.
+The difference splits in two. The first part is the lag of the Froude minimum behind $r_*$ in the
+still unsteady flow (intercept #num(fit("delay r_Fr_min - r*", 2)) mm, slope
+#num(fit("delay r_Fr_min - r*", 1), d: 2)). The second is the distance from that minimum to the front
+(intercept #num(fit("front lag r_crit - r_Fr_min", 2)) mm, slope
+#num(fit("front lag r_crit - r_Fr_min", 1), d: 2)), the "length of the front relative to the minimum
+point" that the thesis suspects.
+
+So the axisymmetric model's offset comes from inertia and the front's length and is a few
+centimetres. Its gradient comes from the flow rule at $"Fr" = beta_*$: the transient adds only
+#num(fit("time-dependent r_crit", 1) - fit("steady onset r* (viscous)", 1), d: 2) mm per cm³/s. The
+two measured radii have slope #num(fit("measured r_crit (2 points)", 1), d: 2) and intercept
+#num(fit("measured r_crit (2 points)", 2)) mm. Neither can come from the axisymmetric transient. A
+gentler gradient requires different friction parameters ($beta_*$, $beta$, $L$) or a break-up
+criterion other than the first arrival of $"Fr" = beta_*$.
+
+A by-product is that the gate state hardly matters. Since the flow adjusts to the steady solution,
+the gate can be placed on it (same $Q$, the steady Froude number at $R_"gate"$ in (4.3)). On the
+thesis grid $r_"crit"$ is then unchanged. On much coarser grids the spurious stop just behind a
+$"Fr" = 1$ gate, where the adjustment jump falls inside the first cell, disappears for the larger
+fluxes. The 2-D model below uses this gate.
+
+#figure(image("/figures/ch04/steady_onset.png"),
+  caption: [Steady onset radius against the time-dependent $r_"crit"$ and the measurements (a); steady
+  Froude profile over the time-dependent ones at $Q = 37$ cm³/s (b).])
+
+== The 2-D flow on the developed cone ("pac-man" domain)
+
+#let c2 = rows("/tables/ch04/cone2d_fingers.csv")
+The model `cone2d` solves the depth-averaged equations with the azimuthal velocity on the whole
+developed cone. This is the disk with the wedge $2 pi (1 - cos zeta)$ removed and the two edges
+identified (fig. 4.6). It runs on the same Kurganov–Tadmor driver, with the same friction, exact
+static friction and face rules. The gate thickness is perturbed by a few per cent in random-phase
+azimuthal modes. With azimuthally uniform data the model reproduces the axisymmetric solver bit for
+bit.
+
+#table(
+  columns: 7,
+  [$Q$ \[cm³/s\]], [grid], [$r_"crit"$ 2-D \[mm\]], [$r_"crit"$ axisym. \[mm\]],
+  [fingers at the bottom], [$n$ (4.4)–(4.6)], [finger width \[mm\]],
+  ..pick(c2, ("Q [cm3/s]", "grid nr x ntheta", "r_crit 2-D (mean front at t*) [mm]", "r_crit axisymmetric [mm]",
+              "fingers at the bottom (2-D)", "n (4.4)-(4.6), axisymmetric r_crit",
+              "finger width at the bottom [mm]")).flatten(),
+)
+
+FINDINGS
+
+#figure(image("/figures/ch04/cone2d_fingers.png"),
+  caption: [2-D runs against the axisymmetric theory and the experiments: break-up radius, fingers
+  reaching the bottom, finger width and spacing.])
+#figure(image("/figures/ch04/cone2d_fields.png"),
+  caption: [Thickness and speed at $Q = 37$ cm³/s on the developed cone and seen from above.])
