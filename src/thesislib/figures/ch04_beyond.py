@@ -124,18 +124,28 @@ def plot_cone2d_fields(d: dict, n_times: int = 3):
     th_f = np.arange(p.ntheta + 1) * dth
     r_f = np.concatenate([[p.R_gate], r + 0.5 * p.dr])
     nt = len(d["t"])
-    ks = _frames(d, np.linspace(d["t"][0], d["t"][-1], n_times)) if nt else []
+    t_stop = c2.break_up(d)["t_stop"]
+    want = np.linspace(d["t"][0], d["t"][-1], n_times)
+    if math.isfinite(t_stop) and n_times >= 3:  # the first stop among the times shown
+        want[n_times // 2] = t_stop
+    ks = _frames(d, want) if nt else []
     with plt.rc_context(RC):
         fig = plt.figure(figsize=(2.6 * len(ks), 2.6 * 4), constrained_layout=True)
         gs = fig.add_gridspec(4, max(len(ks), 1))
         hmax = float(np.nanmax([np.max(d["h"][k]) for k in ks])) * MM if ks else 1.0
+        smax = 1.0
+        for k in ks:
+            hk = d["h"][k].astype(float)
+            wet = hk > p.h_front
+            if wet.any():
+                smax = max(smax, float(np.max(np.hypot(d["hu"][k][wet], d["hv"][k][wet]) / hk[wet])) * 1e3)
         for c, k in enumerate(ks):
             h = d["h"][k].astype(float)
             sp = np.hypot(d["hu"][k].astype(float), d["hv"][k].astype(float)) / np.where(h > p.h_dry, h, np.inf)
             hp = np.where(h > p.h_front, h * MM, np.nan)
             spp = np.where(h > p.h_front, sp * 1e3, np.nan)
             for row, (field, cmap, vmax, lab) in enumerate(((hp, "viridis", hmax, "h [mm]"),
-                                                            (spp, "magma", 150.0, "|u| [mm/s]"))):
+                                                            (spp, "magma", smax, "|u| [mm/s]"))):
                 ax = _polar_axes(fig, gs[row, c], p.r_outer)
                 ax.set_thetamin(0)
                 ax.set_thetamax(math.degrees(2 * math.pi * cz))
@@ -193,6 +203,7 @@ def plot_cone2d_fingers(df, sw):
     c.set_xlabel(r"Q [cm$^3$/s]")
     c.set_ylabel("at the bottom [mm]")
     c.set_ylim(0, None)
+    c.set_xlim(a.get_xlim())
     c.legend(fontsize=6, loc="upper left")
     panel_label(c, "c")
     if len(df):
