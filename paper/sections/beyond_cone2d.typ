@@ -2,7 +2,7 @@
 // Every number below is read from the generated tables (tables/ch04/*.csv; comment rows dropped).
 #let rows(path) = csv(path).filter(r => r.len() > 0 and not r.at(0).starts-with("#"))
 #let num(x, d: 1) = str(calc.round(x, digits: d))
-#let fmt(x, d: 1) = if x.match(regex("^-?[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?$")) != none { num(float(x), d: d) } else { x }
+#let fmt(x, d: 1) = if x.match(regex("^-?[0-9]+([.][0-9]+)?([eE][-+]?[0-9]+)?$")) != none { num(float(x), d: d) } else { x }
 #let fits = rows("/tables/ch04/steady_onset_fits.csv")
 #let fit(name, col) = float(fits.find(r => r.at(0) == name).at(col))
 #let onset = rows("/tables/ch04/steady_onset.csv")
@@ -28,7 +28,7 @@ $(3\/10)(2 + 3 beta_*^2)\/|partial_h mu_D|$ (a test checks this limit). A second
 the time-dependent model, on a cone cut short of the onset, settles onto the viscous steady solution
 to within $10^(-4)$.
 
-Fitting $r = a Q + b$ over the sweep (#onset.len() - 1 runs, $Q$ in cm³/s, $r$ in mm):
+Fitting $r = a Q + b$ over the sweep (#(onset.len() - 1) runs, $Q$ in cm³/s, $r$ in mm):
 
 #table(
   columns: 3,
@@ -84,7 +84,38 @@ bit.
               "finger width at the bottom [mm]")).flatten(),
 )
 
-FINDINGS
+#let cq = c2.slice(1).filter(r => float(r.at(col(c2, "Q [cm3/s]"))) == 37.0)
+#if cq.len() > 0 {
+  let r = cq.at(0)
+  let v(name) = r.at(col(c2, name))
+  let fv(name) = float(v(name))
+  [
+    *What the 2-D run at $Q = 37$ cm³/s shows* (grid #v("grid nr x ntheta"), gate perturbation
+    #v("perturbation") in #v("modes") modes, #fmt(v("t_end [s]")) s simulated). The minimum Froude number
+    reaches $beta_*$ when the mean front is at #fmt(v("mean front at Fr_min = beta* [mm]")) mm. The
+    axisymmetric model gives #fmt(v("r_crit axisymmetric [mm]")) mm. The first material stops at
+    $t^* =$ #fmt(v("t* first stop [s]"), d: 2) s, with the mean front at
+    #fmt(v("r_crit 2-D (mean front at t*) [mm]")) mm (front between #v("front min-max at t* [mm]") mm).
+    The break-up is thus where the axisymmetric theory puts it, and the front is still circular to
+    within about one radial cell.
+    #if fv("fingers at the bottom (2-D)") == 0 [
+      No finger reaches the bottom. The part of the front behind which $"Fr" < beta_*$ stops as a
+      whole ring; the inflow then piles up behind it and remobilises it as an axisymmetric surge. The
+      small gate perturbations do not grow into fingers on this grid. In this run the 2-D model
+      therefore shows no adjustment region between the first stop and developed fingers, because no
+      fingers develop. It cannot yet explain the steeper $r_"crit"$ and finger-number gradients. Any
+      explanation must come from what this model leaves out (bed heterogeneity, larger or different
+      seeds) or from finer azimuthal grids.
+    ] else [
+      #fmt(v("fingers at the bottom (2-D)"), d: 0) fingers reach the bottom. The theory (4.4)–(4.6)
+      gives #fmt(v("n (4.4)-(4.6), axisymmetric r_crit")) with the axisymmetric $r_"crit"$. Their
+      width is #fmt(v("finger width at the bottom [mm]")) mm (#fmt(v("wet width at the bottom [mm]"))
+      mm with the levees), against the measured mean of #fmt(v("measured mean finger width [mm]"), d: 0)
+      mm. The finger number settles beyond #fmt(v("n settled beyond r [mm]")) mm: this is the
+      adjustment region.
+    ]
+  ]
+} else [The 2-D run at $Q = 37$ cm³/s has not been made.]
 
 #figure(image("/figures/ch04/cone2d_fingers.png"),
   caption: [2-D runs against the axisymmetric theory and the experiments: break-up radius, fingers
