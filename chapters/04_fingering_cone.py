@@ -466,5 +466,37 @@ display(an4c.table_rows(c2_df).T)
 if an4c.MOVIE_RUN in c2_runs:
     show(figs.ch04_beyond.plot_cone2d_fields(c2_runs[an4c.MOVIE_RUN]))
 
+# %% [markdown]
+# The rows these two sections add to the comparison table of this chapter (the
+# thesis proposes both computations in its conclusions without doing them):
+
+# %%
+fv = f.loc["steady onset r* (viscous)"]
+ft = f.loc["time-dependent r_crit"]
+beyond_rows = [
+    ("steady onset r*(Q) [mm]", "proposed (section 5), not computed",
+     f"{fv['slope [mm per cm3/s]']:.2f} Q + {fv['intercept [mm]']:.1f}",
+     "viscous = inviscid to < 0.02 mm; Q in cm3/s"),
+    ("offset of the model's r_crit(Q) [mm]", "related to the front's length (section 5)",
+     f"{ft['intercept [mm]']:.1f} = {fv['intercept [mm]']:.1f} (steady) + "
+     f"{f.loc['delay r_Fr_min - r*', 'intercept [mm]']:.1f} (unsteady delay) + "
+     f"{f.loc['front lag r_crit - r_Fr_min', 'intercept [mm]']:.1f} (front length)", "intercepts of the fits"),
+    ("gradient of r_crit(Q) [mm per cm3/s]", f"{f.loc['measured r_crit (2 points)', 'slope [mm per cm3/s]']:.2f} "
+     "(measured, 2 points)", f"{ft['slope [mm per cm3/s]']:.2f} (steady alone: {fv['slope [mm per cm3/s]']:.2f})",
+     "set by the flow rule at Fr = beta*"),
+]
+for _, r2 in c2_df.iterrows():
+    beyond_rows += [
+        (f"2-D break-up radius at Q = {r2['Q'] * 1e6:g} cm3/s [mm]", "2-D simulation proposed (sections 4.2, 5)",
+         f"{r2['r_crit_2d'] * 1e3:.1f} (axisymmetric {r2['r_crit_axi'] * 1e3:.1f})",
+         f"grid {r2['nr']} x {r2['ntheta']}, gate perturbation {r2['perturbation']:g}, {r2['t_end']:g} s"),
+        (f"2-D fingers reaching the bottom at Q = {r2['Q'] * 1e6:g} cm3/s", "(4.4)-(4.6)",
+         f"{r2['n_bottom']} ((4.4)-(4.6): {r2['n_theory_axi']:.0f})",
+         "front reached the rim" if r2["front_reached_rim"] else "front has not reached the rim"),
+    ]
+comparison_beyond = pd.concat([comparison, pd.DataFrame(beyond_rows, columns=comparison.columns)],
+                              ignore_index=True)
+display(comparison_beyond.tail(len(beyond_rows)))
+
 # %%
 print(f"notebook run time: {time.perf_counter() - T0:.1f} s")
