@@ -37,9 +37,15 @@ SIM_MODELS = thesis_models.models()  # model name -> ModelSpec (chapter, multith
 SIMULATIONS = [
     str(thesis_results.result_path(spec.chapter, model, run, relative=True))
     for model, spec in SIM_MODELS.items()
-    for run in (config.get(spec.chapter, {}).get("simulations", {}).get("runs", {}) or {})
+    for run in (config.get(spec.chapter, {}).get(spec.section, {}).get("runs", {}) or {})
 ]
 RESULT_SUFFIX = thesis_results.SUFFIX
+# the movie of the 2-D cone run q37 (thesislib.figures.ch04_beyond.write_movie), when the config defines it
+CONE2D_MOVIES = [
+    f"figures/ch04/cone2d_movie_{r}.gif"
+    for r in (config.get("ch04", {}).get("simulations_cone2d", {}).get("runs", {}) or {})
+    if r == "q37"
+]
 
 
 wildcard_constraints:
@@ -82,6 +88,7 @@ rule all:
         expand("build/chapters/{nb}.html", nb=NOTEBOOKS),
         "build/paper/reproduction.pdf",
         "build/site",
+        CONE2D_MOVIES,
 
 
 rule warm_numba:
@@ -246,3 +253,17 @@ rule site:
         "envs/thesislib.yaml"
     shell:
         "thesislib site --out {output} --config {params.configs} --pdf {input.pdf} > {log} 2>&1"
+
+# ---------------------------------------------------------------- ch04 beyond the thesis: movie of a 2-D cone run
+rule cone2d_movie:
+    input:
+        "results/ch04/cone2d/{run}" + RESULT_SUFFIX,
+    output:
+        "figures/ch04/cone2d_movie_{run}.gif",
+    log:
+        "build/logs/figures/ch04/cone2d_movie_{run}.log",
+    conda:
+        "envs/thesislib.yaml"
+    shell:
+        "python -c 'import sys; from thesislib.figures import ch04_beyond as f; f.write_movie(sys.argv[1], sys.argv[2])' "
+        "{input} {output} > {log} 2>&1"

@@ -311,3 +311,42 @@ def _reproduction_inputs(config) -> list[str]:
 
 
 table_reproduction.inputs = _reproduction_inputs
+
+# ------------------------------------------------------------------ ch04 beyond the thesis: steady onset
+from .analysis import ch04_steady as an4s  # noqa: E402
+
+
+@register_table("ch04", "steady_onset",
+                "Beyond the thesis (ch. 4 section 5): steady axisymmetric onset radius r* (Fr first falls to beta*; "
+                "inviscid and viscous, gate state 4.3) and its flow-rule limit, against the time-dependent r_Fr_min "
+                "and r_crit (grid in the 'nr' column) and the measured r_crit.")
+def table_steady_onset(config=None) -> pd.DataFrame:
+    return an4s.table_rows(an4s.comparison(config))
+
+
+table_steady_onset.inputs = an4s.inputs
+
+
+@register_table("ch04", "steady_onset_fits",
+                "Linear fits r = slope Q + intercept of the steady onset, the time-dependent radii and the two "
+                "measured critical radii (the r_crit(Q) offset decomposed).")
+def table_steady_onset_fits(config=None) -> pd.DataFrame:
+    return an4s.fits(an4s.comparison(config))
+
+
+table_steady_onset_fits.inputs = an4s.inputs
+
+
+# ------------------------------------------------------------------ ch04 beyond the thesis: the 2-D cone
+from .analysis import ch04_cone2d as an4c  # noqa: E402
+
+
+@register_table("ch04", "cone2d_fingers",
+                "Beyond the thesis: the 2-D developed-cone runs (grid and gate perturbation in their columns): "
+                "break-up time and radius (mean front when the first material stops, as measured), fingers reaching "
+                "the bottom, their width and spacing, against the axisymmetric r_crit and (4.4)-(4.6).")
+def table_cone2d_fingers(config=None) -> pd.DataFrame:
+    return an4c.table_rows(an4c.comparison(config))
+
+
+table_cone2d_fingers.inputs = lambda config: an4c.inputs(config) + an4.inputs_sweep(config)
