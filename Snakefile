@@ -13,6 +13,7 @@ from pathlib import Path
 from thesislib import figures as thesis_figures
 from thesislib import reproduced as thesis_reproduced
 from thesislib import results as thesis_results
+from thesislib import site as thesis_site
 from thesislib import tables as thesis_tables
 from thesislib.models import registry as thesis_models
 
@@ -37,7 +38,7 @@ SIM_MODELS = thesis_models.models()  # model name -> ModelSpec (chapter, multith
 SIMULATIONS = [
     str(thesis_results.result_path(spec.chapter, model, run, relative=True))
     for model, spec in SIM_MODELS.items()
-    for run in (config.get(spec.chapter, {}).get("simulations", {}).get("runs", {}) or {})
+    for run in (config.get(spec.chapter, {}).get(spec.section, {}).get("runs", {}) or {})
 ]
 RESULT_SUFFIX = thesis_results.SUFFIX
 # at the grid2x and paper resolutions the workflow also writes the small committed summaries
@@ -49,9 +50,16 @@ SUMMARIES = (
     else []
 )
 
+# the movie of the 2-D cone run q37 (thesislib.figures.ch04_beyond.write_movie), when the config defines it
+CONE2D_MOVIES = [
+    f"figures/ch04/cone2d_movie_{r}.gif"
+    for r in (config.get("ch04", {}).get("simulations_cone2d", {}).get("runs", {}) or {})
+    if r == "q37"
+]
+
 
 wildcard_constraints:
-    chapter="ch0[2-5]",
+    chapter="ch0[2-5]|summary",  # summary: the master reproduction table (tables/summary/)
     model="|".join(SIM_MODELS),
     run="[A-Za-z0-9_]+",
     name="[A-Za-z0-9_.-]+",
@@ -61,6 +69,19 @@ wildcard_constraints:
 def figure_inputs(wildcards):
     spec = thesis_figures.get(wildcards.chapter, wildcards.name)
     return spec.inputs(config)
+
+
+# the Snakemake report: the workflow's description, a category per chapter, captions in RST
+report: "report/workflow.rst"
+
+
+def report_category(wildcards):
+    return thesis_site.chapter_title(wildcards.chapter)
+
+
+def rst_escape(text):
+    """A caption as literal reStructuredText (``*``, ``_``, backquotes and ``|`` are markup there)."""
+    return thesis_site.rst_escape(text)
 
 
 def table_inputs(wildcards):
@@ -77,6 +98,8 @@ rule all:
         expand("build/chapters/{nb}.html", nb=NOTEBOOKS),
         SUMMARIES,
         "build/paper/reproduction.pdf",
+        "build/site",
+        CONE2D_MOVIES,
 
 
 rule warm_numba:
@@ -125,16 +148,21 @@ rule figure:
         warm="build/numba_warm.stamp",
         data=figure_inputs,
     output:
-        pdf="figures/{chapter}/{name}.pdf",
-        png="figures/{chapter}/{name}.png",
+        # in the Snakemake report (snakemake --report build/report.html): one caption template,
+        # report/figure.rst, reading the registered caption from params; a category per chapter
+        pdf=report("figures/{chapter}/{name}.pdf", caption="report/figure.rst", category=report_category,
+                   labels=lambda w: {"figure": w.name, "format": "PDF"}),
+        png=report("figures/{chapter}/{name}.png", caption="report/figure.rst", category=report_category,
+                   labels=lambda w: {"figure": w.name, "format": "PNG"}),
     params:
         configs=CONFIG_ARGS,
+        caption=lambda w: rst_escape(thesis_figures.get(w.chapter, w.name).caption),
     log:
         "build/logs/figures/{chapter}/{name}.log",
     conda:
         "envs/thesislib.yaml"
     shell:
-        "thesislib figure {wildcards.chapter} {wildcards.name} --config {params.configs} "
+        "thesislib figure {wildcards.chapter} {wildcards.name} --config {params.configs} --rule figure "
         "--out {output.pdf} {output.png} > {log} 2>&1"
 
 
@@ -152,7 +180,7 @@ rule table:
     conda:
         "envs/thesislib.yaml"
     shell:
-        "thesislib table {wildcards.chapter} {wildcards.name} --config {params.configs} "
+        "thesislib table {wildcards.chapter} {wildcards.name} --config {params.configs} --rule table "
         "--out {output.csv} {output.tex} > {log} 2>&1"
 
 
@@ -232,3 +260,47 @@ rule paper:
         "envs/thesislib.yaml"
     shell:
         "thesislib paper --root . --out {output} > {log} 2>&1"
+
+# ---------------------------------------------------------------- the static site (thesislib.site)
+# build/site/: front page, the executed chapters (with their MathJax), the figure gallery, the
+# tables and the manuscript PDF; relative links only, so that a copy reads offline. The PDF is an
+# input as soon as a rule of the workflow makes it (the manuscript rule).
+PAPER_PDF = "build/paper/reproduction.pdf"
+
+
+def site_pdf(wildcards):
+    made = any(str(f) == PAPER_PDF for r in workflow.rules for f in r.output)
+    return [PAPER_PDF] if made else []
+
+
+rule site:
+    input:
+        figures=expand("figures/{fig}.{ext}", fig=FIGURES, ext=["pdf", "png"]),
+        tables=expand("tables/{tab}.{ext}", tab=TABLES, ext=["csv", "tex"]),
+        chapters=expand("build/chapters/{nb}.html", nb=NOTEBOOKS),
+        mathjax="build/chapters/mathjax",
+        pdf=site_pdf,
+    output:
+        directory("build/site"),
+    params:
+        configs=CONFIG_ARGS,
+    log:
+        "build/logs/site.log",
+    conda:
+        "envs/thesislib.yaml"
+    shell:
+        "thesislib site --out {output} --config {params.configs} --pdf {input.pdf} > {log} 2>&1"
+
+# ---------------------------------------------------------------- ch04 beyond the thesis: movie of a 2-D cone run
+rule cone2d_movie:
+    input:
+        "results/ch04/cone2d/{run}" + RESULT_SUFFIX,
+    output:
+        "figures/ch04/cone2d_movie_{run}.gif",
+    log:
+        "build/logs/figures/ch04/cone2d_movie_{run}.log",
+    conda:
+        "envs/thesislib.yaml"
+    shell:
+        "python -c 'import sys; from thesislib.figures import ch04_beyond as f; f.write_movie(sys.argv[1], sys.argv[2])' "
+        "{input} {output} > {log} 2>&1"

@@ -10,7 +10,8 @@
 # steps (the time step scales with the smallest cell: 4x the default grid's steps for the 2-D
 # thesis grid, 10x for the 1-D one), with a factor 2 margin:
 #   avalanche2d 1000 x 300: qm85 ~1 h, flux_change ~1.6 h, qm16 ~1.8 h, mangeney2007 ~0.5 h on 2 cores;
-#   rollwaves1d 50 000 cells: 0.8-2 h on one core;  cone nr = 2000: under 10 s;  dambreak: seconds.
+#   rollwaves1d 50 000 cells: 0.7-1.1 h on one core (docs/performance.md);  cone nr = 2000: under 10 s;
+#   cone2d 508 x 768: ~20x the default 212 x 256 run's 2 CPU minutes, ~40 min;  dambreak: seconds.
 # The wall time of every run made is recorded in its result file (info: wall_s_total, summed over
 # checkpoint restarts) and in the headers of the committed summaries reproduced/paper/*.csv: set
 # the runtimes from those once they exist.  Memory: the 2-D runs keep their output frames
@@ -30,6 +31,7 @@ set-threads:
   simulate_avalanche2d: 4
   simulate_rollwaves1d: 1
   simulate_cone: 1
+  simulate_cone2d: 1
   simulate_dambreak: 1
 set-resources:
   simulate_avalanche2d:
@@ -43,6 +45,10 @@ set-resources:
   simulate_cone:
     runtime: 15
     mem_mb: 1000
+    cpus_per_task: 1
+  simulate_cone2d:
+    runtime: 180
+    mem_mb: 4000
     cpus_per_task: 1
   simulate_dambreak:
     runtime: 5

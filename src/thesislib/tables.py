@@ -24,6 +24,7 @@ from . import reproduced
 from .analysis import ch03 as an3
 from .analysis import ch04 as an4
 from .analysis import ch05 as an5
+from .analysis import digitised as an_dig
 from .materials import CH5_TABLE1, GLASS_CONE, GLASS_FELIX2004, SAND_TAKAGI2011, Material, rad
 
 
@@ -104,17 +105,33 @@ def check_formats(paths) -> None:
             raise ValueError(f"unknown table format {Path(p).suffix!r} of {str(p)!r}; valid: {list(TABLE_FORMATS)}")
 
 
-def write(df: pd.DataFrame, paths, caption: str, label: str) -> None:
+def write(df: pd.DataFrame, paths, caption: str, label: str, provenance=None) -> None:
     """Write ``df`` to each path, CSV or LaTeX from the suffix (checked first: nothing is written
-    when one suffix is unknown)."""
+    when one suffix is unknown); ``provenance`` (a :class:`thesislib.provenance.Record`) heads
+    the file as comment lines, ``#`` in CSV, ``%`` in LaTeX."""
+    from .provenance import comment_lines
+
     check_formats(paths)
     for p in [paths] if isinstance(paths, (str, Path)) else paths:
         p = Path(p)
         p.parent.mkdir(parents=True, exist_ok=True)
         if p.suffix == ".csv":
-            df.to_csv(p, index=False, float_format="%.6g", lineterminator="\n")
+            body = df.to_csv(index=False, float_format="%.6g", lineterminator="\n")
+            p.write_text(comment_lines(provenance, "#") + body, encoding="utf-8")
         else:
-            p.write_text(to_latex(df, caption, label))
+            p.write_text(comment_lines(provenance, "%") + to_latex(df, caption, label), encoding="utf-8")
+
+
+def read_csv(path, **kwargs) -> pd.DataFrame:
+    """Read a table written by :func:`write`: the leading ``#`` provenance lines skipped (only
+    those: a ``#`` inside a value is kept, as pandas' ``comment="#"`` would not)."""
+    with Path(path).open(encoding="utf-8") as fh:
+        skip = 0
+        for line in fh:
+            if not line.startswith("#"):
+                break
+            skip += 1
+    return pd.read_csv(path, skiprows=skip, **kwargs)
 
 
 # ------------------------------------------------------------ parameter tables
@@ -208,10 +225,17 @@ def table_derived(config=None) -> pd.DataFrame:
                 "Chapter 3 section 4: computed values of the 2-D runs (grid in the 'grid' column) against the steady "
                 "theory (thesislib.channel), the thesis's statements and the quoted data.")
 def table_simulation_comparison(config=None) -> pd.DataFrame:
-    return reproduced.thesis_grid_column("ch03", comparison("ch03", config), config)
+    # a row per user-digitised point of figs 3.10 and 3.12 (data/digitised/, when present)
+    rows = comparison("ch03", config)
+    digitised = an_dig.comparison_rows(CH03_DIGITISED, config)
+    if digitised:
+        rows = pd.concat([rows, pd.DataFrame(digitised)], ignore_index=True)
+    return reproduced.thesis_grid_column("ch03", rows, config)
 
 
-table_simulation_comparison.inputs = lambda config: comparison_inputs("ch03", config) + summary_inputs("ch03")
+CH03_DIGITISED = ("fig3_10_sand_thickness_width", "fig3_12_glass")
+table_simulation_comparison.inputs = lambda config: (comparison_inputs("ch03", config)
+                                                     + an_dig.inputs(*CH03_DIGITISED)(config) + summary_inputs("ch03"))
 
 
 @register_table("ch04", "cone_geometry",
@@ -295,3 +319,92 @@ table_ch05_convergence = _register_convergence("ch05", "Chapter 5 section 6: wav
                 "table 1.")
 def table_inviscid_glass(config=None) -> pd.DataFrame:
     return an3.inviscid_glass_rows()
+
+# ------------------------------------------------------------ the master reproduction table (chapter "summary")
+from .analysis import summary as _summary  # noqa: E402  (one block, appended)
+from .paths import repo_root as _repo_root  # noqa: E402
+
+
+def chapter_tables(config=None, keys=None) -> dict:
+    """{(chapter, name): DataFrame} of the registered chapter tables ``keys`` (default: those the master
+    table reads, :func:`thesislib.analysis.summary.needed_tables`), each made by its own table function."""
+    keys = keys or _summary.needed_tables()
+    # the tables that read results first: a missing result is reported before any theory is computed
+    order = sorted(keys, key=lambda k: getattr(get(*k).func, "inputs", None) is None)
+    return {key: get(*key).func(config) for key in order}
+
+
+def thesis_grid_tables(root=None) -> dict:
+    """{chapter: DataFrame} of ``reproduced/paper/<chapter>_comparison.csv`` (the thesis-resolution
+    summaries, :mod:`thesislib.reproduced`; a chapter whose file is missing has not been run at the
+    thesis resolution yet).  ``root``: another repository root (tests)."""
+    out = {}
+    for chapter in _summary.COMPARISON_TABLES:
+        p = reproduced.summary_path("paper", chapter, relative=True)
+        p = (Path(root) if root is not None else _repo_root()) / p
+        if p.is_file():
+            out[chapter] = reproduced.read_summary(p)[0]
+    return out
+
+
+@register_table("summary", "reproduction",
+                "Every number the thesis states (data/thesis_numbers.csv) beside the value reproduced on the default "
+                "grid and on the thesis grid (reproduced/paper/), the relative difference and why they differ.")
+def table_reproduction(config=None) -> pd.DataFrame:
+    return _summary.reproduction_rows(_summary.read_numbers(), chapter_tables(config), thesis_grid_tables())
+
+
+def summary_inputs_paper() -> list[str]:
+    """The committed thesis-resolution summaries that exist (inputs of the master table)."""
+    return [str(reproduced.summary_path("paper", c, relative=True)) for c in thesis_grid_tables()]
+
+
+def _reproduction_inputs(config) -> list[str]:
+    out = [f"data/{_summary.NUMBERS_FILE}"]
+    for key in _summary.needed_tables():
+        inputs = getattr(get(*key).func, "inputs", None)
+        out += [p for p in (inputs(config) if inputs else []) if p not in out]
+    out += summary_inputs_paper()
+    return out
+
+
+table_reproduction.inputs = _reproduction_inputs
+
+# ------------------------------------------------------------------ ch04 beyond the thesis: steady onset
+from .analysis import ch04_steady as an4s  # noqa: E402
+
+
+@register_table("ch04", "steady_onset",
+                "Beyond the thesis (ch. 4 section 5): steady axisymmetric onset radius r* (Fr first falls to beta*; "
+                "inviscid and viscous, gate state 4.3) and its flow-rule limit, against the time-dependent r_Fr_min "
+                "and r_crit (grid in the 'nr' column) and the measured r_crit.")
+def table_steady_onset(config=None) -> pd.DataFrame:
+    return an4s.table_rows(an4s.comparison(config))
+
+
+table_steady_onset.inputs = an4s.inputs
+
+
+@register_table("ch04", "steady_onset_fits",
+                "Linear fits r = slope Q + intercept of the steady onset, the time-dependent radii and the two "
+                "measured critical radii (the r_crit(Q) offset decomposed).")
+def table_steady_onset_fits(config=None) -> pd.DataFrame:
+    return an4s.fits(an4s.comparison(config))
+
+
+table_steady_onset_fits.inputs = an4s.inputs
+
+
+# ------------------------------------------------------------------ ch04 beyond the thesis: the 2-D cone
+from .analysis import ch04_cone2d as an4c  # noqa: E402
+
+
+@register_table("ch04", "cone2d_fingers",
+                "Beyond the thesis: the 2-D developed-cone runs (grid and gate perturbation in their columns): "
+                "break-up time and radius (mean front when the first material stops, as measured), fingers reaching "
+                "the bottom, their width and spacing, against the axisymmetric r_crit and (4.4)-(4.6).")
+def table_cone2d_fingers(config=None) -> pd.DataFrame:
+    return an4c.table_rows(an4c.comparison(config))
+
+
+table_cone2d_fingers.inputs = lambda config: an4c.inputs(config) + an4.inputs_sweep(config)
