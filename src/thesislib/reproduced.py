@@ -113,7 +113,8 @@ def read_summary(path) -> tuple[pd.DataFrame, dict]:
                 break
             key, _, val = line[1:].strip().partition(": ")
             meta[key] = json.loads(val)
-    return pd.read_csv(path, comment="#"), meta
+    # only the header lines are skipped (``comment="#"`` would also cut a value holding a #)
+    return pd.read_csv(path, skiprows=len(meta)), meta
 
 
 def load_summary(resolution: str, chapter: str):
