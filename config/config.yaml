@@ -138,7 +138,7 @@ ch05:
     runs:
       # periodic inflow, f = 2 Hz: fig 5.12 at t = 20 s; tracer region / surface particles from
       # t = 20 s (fig 5.13), 5 cm long and ending 1 cm behind the first wave front past x = 2.5 m
-      a01:
+      a01: &a01
         A: 0.1
         t_end: 22.0
         output_times: [20.0, 20.6, 21.2, 21.8]
@@ -148,7 +148,7 @@ ch05:
         spacetime_start: 18.0
         spacetime_every: 0.02
         spacetime_x: [3.5, 5.0]
-      a05:
+      a05: &a05
         A: 0.5
         t_end: 22.0
         output_times: [20.0, 20.6, 21.2, 21.8]
@@ -159,7 +159,7 @@ ch05:
         spacetime_every: 0.02
         spacetime_x: [3.5, 5.0]
       # pseudo-random inflow, A = 0.1 (figs 5.14, 5.15): tracer region 0.2 < x < 0.4 m from t = 20 s
-      random_phi08:
+      random_phi08: &random_phi08
         phi0: 0.8
         perturbation: random
         t_end: 32.0
@@ -170,7 +170,7 @@ ch05:
         spacetime_every: 0.05
         spacetime_x: [1.0, 3.5]
         probes: [3.25]
-      random_phi04:
+      random_phi04: &random_phi04
         phi0: 0.4
         perturbation: random
         t_end: 42.0
@@ -181,3 +181,10 @@ ch05:
         spacetime_every: 0.05
         spacetime_x: [1.0, 3.5]
         probes: [3.25]
+      # beyond the thesis (issue 14): the same four runs with the friction and flow-rule parameters
+      # (3.14)-(3.17) of the local concentration phi(x, t) instead of phi0 ("fully coupled", ch. 5
+      # section 7); the four above are the thesis's effectively monodisperse model (coupling: effective)
+      a01_local: {<<: *a01, coupling: local}
+      a05_local: {<<: *a05, coupling: local}
+      random_phi08_local: {<<: *random_phi08, coupling: local}
+      random_phi04_local: {<<: *random_phi04, coupling: local}

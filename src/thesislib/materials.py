@@ -295,6 +295,27 @@ class BidisperseConstituents:
 CH5_TABLE1 = BidisperseConstituents()
 
 
+# The weighted parameters of (3.14)-(3.17), in this order: zeta1, zeta2 (whose tangents are mu1, mu2),
+# beta, L.  The weighting is written once, in mixture_weight; bidisperse_mixture applies it to a
+# scalar phi0, and the "local" coupling of thesislib.models.rollwaves1d compiles the same function
+# with numba and applies it cell by cell to the local concentration phi(x, t).
+MIXTURE_PARAMETERS = ("zeta1", "zeta2", "beta", "L")
+
+
+def mixture_weight(phi, small, large):
+    """The concentration weighting of (3.14)-(3.17): phi small + (1 - phi) large.
+
+    Plain arithmetic, so that the same source serves Python floats (here) and numba kernels."""
+    return phi * small + (1.0 - phi) * large
+
+
+def constituent_table(constituents: BidisperseConstituents = CH5_TABLE1) -> np.ndarray:
+    """(small, large) values of :data:`MIXTURE_PARAMETERS`, one row each (angles in rad, L in m)."""
+    c = constituents
+    return np.array([[c.zeta1_S, c.zeta1_L], [c.zeta2_S, c.zeta2_L], [c.beta_S, c.beta_L], [c.L_S, c.L_L]],
+                    dtype=np.float64)
+
+
 def bidisperse_mixture(phi0: float, constituents: BidisperseConstituents = CH5_TABLE1) -> Material:
     """Chapter 5 mixture with small-particle concentration ``phi0`` in [0, 1].
 
@@ -310,19 +331,15 @@ def bidisperse_mixture(phi0: float, constituents: BidisperseConstituents = CH5_T
     if not (0.0 <= phi0 <= 1.0) or not np.isfinite(phi0):
         raise ValueError(f"phi0 (small-particle concentration) must lie in [0, 1], got {phi0!r}")
     c = constituents
-
-    def w(s, l):
-        return phi0 * s + (1.0 - phi0) * l
-
-    beta = w(c.beta_S, c.beta_L)
+    zeta1, zeta2, beta, L = (mixture_weight(phi0, s, l) for s, l in constituent_table(c).tolist())
     return Material(
         name=f"bidisperse mixture phi0 = {phi0:g}",
         zeta=c.zeta,
-        zeta1=w(c.zeta1_S, c.zeta1_L),
-        zeta2=w(c.zeta2_S, c.zeta2_L),
+        zeta1=zeta1,
+        zeta2=zeta2,
         zeta3=None,
         beta=beta,
-        L=w(c.L_S, c.L_L),
+        L=L,
         Gamma=0.0,
         beta_star_given=beta,
         kappa=1.0,

@@ -61,11 +61,12 @@ import math
 import os
 from dataclasses import dataclass
 
+import numba as nb
 import numpy as np
 
 from .. import friction as fr
 from .. import results
-from ..materials import bidisperse_mixture
+from ..materials import bidisperse_mixture, constituent_table, mixture_weight
 from ..numerics import CFL_THESIS, H_DRY, KT1D, THETA_THESIS
 from ..numerics import kt1d as _kt1d
 from ..numerics import kt1d_scalars as ks
@@ -77,6 +78,7 @@ FORMAT = "thesislib.rollwaves1d/1"
 NU_THESIS = 1e-3  # m^1.5/s, section 6
 MIN_CELLS_PER_WAVELENGTH = 20  # the shortest inflow perturbation wavelength u0/f must span this many cells
 PERTURBATIONS = ("sine", "random", "none")
+COUPLINGS = ("effective", "local")  # friction mixture from phi0 (the thesis) or from the local phi(x, t)
 
 
 @dataclass(frozen=True)
@@ -89,6 +91,7 @@ class RollWaves1DParams(ModelParams):
     phi0: float = 0.8  # inflow small-particle concentration (and the friction mixture, 3.14-3.17)
     A: float = 0.1  # shear parameter of the linear profile (3.5), in [0, 1]
     flux: str = "quadratic"  # segregation flux G: "quadratic" (3.8) or "bagnold"
+    coupling: str = "effective"  # "effective": (3.14)-(3.17) of phi0 everywhere; "local": of phi(x, t), cell by cell
     h0: float = 2e-3
     nu: float | None = NU_THESIS  # None: the mixture's (3.19)
     zeta_deg: float | None = None  # None: table 5.1 (29 deg)
@@ -159,6 +162,11 @@ class RollWaves1DParams(ModelParams):
         """Raise ValueError naming the parameter and its valid range."""
         if not (math.isfinite(self.phi0) and 0.0 <= self.phi0 <= 1.0):
             raise ValueError(f"phi0 (inflow small-particle concentration) must lie in [0, 1], got {self.phi0!r}")
+        if self.coupling not in COUPLINGS:
+            raise ValueError(f"coupling must be one of {COUPLINGS}, got {self.coupling!r}")
+        if self.coupling == "local" and self.nu is None:
+            raise ValueError("nu must be a number (m^1.5/s) with coupling 'local': the mixture viscosity (3.19) "
+                             "is that of phi0 only, got nu = None")
         if self.flux not in ks.FLUXES:
             raise ValueError(f"flux must be one of {sorted(ks.FLUXES)}, got {self.flux!r}")
         if not (math.isfinite(self.A) and 0.0 <= self.A <= 1.0):
@@ -185,6 +193,11 @@ class RollWaves1DParams(ModelParams):
                 raise ValueError(f"random_modes must be an integer >= 1, got {self.random_modes!r}")
         m = self.material  # slope and mixture
         fr.check_slope(m, None, "the chapter-5 model (nu > 0, steady uniform inflow)")
+        if self.coupling == "local":  # every local mixture: (3.14)-(3.17) are monotone in phi, so the two ends
+            for ph in (0.0, 1.0):
+                me = bidisperse_mixture(ph)
+                fr.check_slope(me if self.zeta_deg is None else me.at_slope(float(self.zeta_deg)), None,
+                               f"coupling 'local' (the pure phase phi = {ph:g})")
         # the inflow must be a steady uniform flow of the dynamic law: h0 >= h* (u_steady raises otherwise)
         u0 = self.u0()
         lam = u0 * self.shortest_period()
@@ -262,6 +275,10 @@ class RollWaveSolver(KT1D):
         self.A = float(p.A)
         self.ratio = p.surface_ratio()
         P = self.nx + 4
+        self.local = p.coupling == "local"
+        if self.local:  # one packed friction row per padded cell, refilled from phi at every stage
+            self._mix_tab = constituent_table()
+            self.p = np.ascontiguousarray(np.broadcast_to(self.p, (P, self.p.size)))
         self.phi = np.zeros(P)
         self.phiR = np.ones(P)
         self._phi1 = np.zeros(P)
@@ -347,6 +364,8 @@ class RollWaveSolver(KT1D):
         w, ws = self.w, self.ws
         self._face_fluxes(U)
         Fh = w["Fh"]
+        if self.local:  # the friction of (3.14)-(3.17) at the stage's local concentration
+            local_friction_params(phi, self._mix_tab, self.p)
         ks.scalar_fluxes(phi, Fh, self.theta, self.kind, self.A, ws["Fp"])
         self.clipped += ks.scalar_update(h0, phi0, h, phi, Fh, ws["Fp"], a0, a1, dt, self.dx, self.h_dry, pho)
         b = (float(Fh[0]), float(Fh[-1]), float(ws["Fp"][0]), float(ws["Fp"][-1]), 0.0, 0.0)
@@ -405,6 +424,25 @@ class RollWaveSolver(KT1D):
 
 
 # ---------------------------------------------------------------------------
+_mix_k = nb.njit(cache=True, inline="always")(mixture_weight)  # the weighting of materials, compiled
+
+
+@nb.njit(cache=True, error_model="numpy", boundscheck=False)
+def local_friction_params(phi, tab, P):
+    """Coupling "local": row i of the packed dynamic-law parameters P (:func:`thesislib.friction.friction_params`
+    order) from the concentration phi[i] of padded cell i, by the mixture rules (3.14)-(3.17)
+    (:func:`thesislib.materials.mixture_weight` of the rows of :func:`thesislib.materials.constituent_table`:
+    zeta1, zeta2, beta, L; mu = tan(zeta), beta* = beta).  mu3 (NaN), Gamma (0) and kappa (1) stay as packed."""
+    for i in range(phi.shape[0]):
+        ph = phi[i]
+        P[i, fr.P_MU1] = math.tan(_mix_k(ph, tab[0, 0], tab[0, 1]))
+        P[i, fr.P_MU2] = math.tan(_mix_k(ph, tab[1, 0], tab[1, 1]))
+        b = _mix_k(ph, tab[2, 0], tab[2, 1])
+        P[i, fr.P_BETA] = b
+        P[i, fr.P_BETA_STAR] = b
+        P[i, fr.P_L] = _mix_k(ph, tab[3, 0], tab[3, 1])
+
+
 def find_fronts(x: np.ndarray, h: np.ndarray, level: float | None = None) -> np.ndarray:
     """Wave fronts: downward crossings of h through ``level`` (default: the mean of h), with
     linear interpolation between cell centres.  Roll-wave fronts are steep drops from the
@@ -666,6 +704,7 @@ def wave_speed_from_frames(x, t, h_frames, x_window):
 def warm() -> None:
     """Compile (or load from the numba cache) the kernels of this model on a tiny grid, both fluxes."""
     for flux in ks.FLUXES:
-        s = RollWaveSolver(RollWaves1DParams(nx=16, Lx=0.2, perturbation="none", flux=flux))
-        s.start_tracer(0.05, 0.1)
-        s.step()
+        for coupling in COUPLINGS:
+            s = RollWaveSolver(RollWaves1DParams(nx=16, Lx=0.2, perturbation="none", flux=flux, coupling=coupling))
+            s.start_tracer(0.05, 0.1)
+            s.step()

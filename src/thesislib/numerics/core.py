@@ -235,6 +235,21 @@ def ssp_combine(a0, q0, a1, q, dt, rate):
     return a0 * q0 + a1 * (q + dt * rate)
 
 
+def cell_params(p, i):
+    """The friction parameters of cell ``i``: ``p`` itself when it is one packed row (the same for
+    every cell), row ``p[i]`` when it holds one row per padded cell (a 2-D array; e.g. the "local"
+    mixture coupling of :mod:`thesislib.models.rollwaves1d`).  Chosen at compile time (numba
+    overload below), so the 1-D case compiles to the very code that passes ``p`` directly."""
+    return p if p.ndim == 1 else p[i]
+
+
+@nb.extending.overload(cell_params, inline="always")
+def _cell_params_ol(p, i):
+    if p.ndim == 1:
+        return lambda p, i: p
+    return lambda p, i: p[i]
+
+
 @nb.njit(inline="always", cache=True)
 def project_cell(law, p, tau_gc, h_dry, hn, mq, nq, qn, speed, c, at_rest):
     """The last operation on every cell of a stage: wet/dry threshold and friction projection.

@@ -14,7 +14,7 @@ import math
 import numba as nb
 import numpy as np
 
-from .core import face_coef, face_speeds, kt_flux, limited_slope, project_cell, rest_flag, ssp_combine
+from .core import cell_params, face_coef, face_speeds, kt_flux, limited_slope, project_cell, rest_flag, ssp_combine
 
 G = 2
 _opts = dict(cache=True, error_model="numpy", boundscheck=False)
@@ -93,7 +93,8 @@ def face_fluxes(h, u, c, h15, st, fr_slow, theta, half_gc, nu, dx, Fh, Fm):
 @nb.njit(**_opts)
 def update(h0, m0, h, m, u, c, Fh, Fm, src, qsrc, a0, a1, dt, dx, g_sin, gc, h_dry, law, p, ho, mo):
     """One SSP-RK2 stage (see :func:`thesislib.numerics.kt2d.update`): :func:`.core.ssp_combine` of the
-    flux divergence plus gravity and the source, then :func:`.core.project_cell`."""
+    flux divergence plus gravity and the source, then :func:`.core.project_cell`.  ``p``: one packed
+    friction row, or one row per padded cell (2-D; :func:`.core.cell_params`)."""
     NX = h.shape[0]
     nx = NX - 2 * G
     idx = 1.0 / dx
@@ -105,7 +106,8 @@ def update(h0, m0, h, m, u, c, Fh, Fm, src, qsrc, a0, a1, dt, dx, g_sin, gc, h_d
         hn = ssp_combine(a0, h0[i], a1, h[i], dt, rh)
         mq = ssp_combine(a0, m0[i], a1, m[i], dt, rm)
         uu = u[i]
-        mq, _nq = project_cell(law, p, tau_gc, h_dry, hn, mq, 0.0, math.sqrt(mq * mq), math.sqrt(uu * uu), c[i],
+        pi = cell_params(p, i)
+        mq, _nq = project_cell(law, pi, tau_gc, h_dry, hn, mq, 0.0, math.sqrt(mq * mq), math.sqrt(uu * uu), c[i],
                                m[i] == 0.0)
         ho[i] = hn
         mo[i] = mq
