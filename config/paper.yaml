@@ -37,3 +37,5 @@ ch05:
     # the thesis grid: 50 000 cells on 5 m (dx = 0.1 mm); space-time frames every 10th cell, probes
     # every 1 ms (about 27 steps)
     defaults: {nx: 50000, spacetime_stride: 10, probe_every: 0.001}
+    # (the runs themselves, the four of the thesis and their `_local` twins of issue 14, are those of
+    # config/config.yaml at this grid)

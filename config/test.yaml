@@ -57,13 +57,18 @@ ch05:
                perturbation: sine, frequency: 2.0, random_modes: 16, random_fmin: 0.5, random_fmax: 1.5,
                random_seed: 1}
     runs:
-      a01: {A: 0.1, t_end: 20.6, output_times: [20.0, 20.3, 20.6], tracer_t: 20.0, tracer_front_x: 2.5,
+      a01: &a01 {A: 0.1, t_end: 20.6, output_times: [20.0, 20.3, 20.6], tracer_t: 20.0, tracer_front_x: 2.5,
             tracer_x: [-0.06, -0.01], spacetime_start: 19.0, spacetime_every: 0.02, spacetime_x: [3.5, 5.0]}
-      a05: {A: 0.5, t_end: 20.6, output_times: [20.0, 20.3, 20.6], tracer_t: 20.0, tracer_front_x: 2.5,
+      a05: &a05 {A: 0.5, t_end: 20.6, output_times: [20.0, 20.3, 20.6], tracer_t: 20.0, tracer_front_x: 2.5,
             tracer_x: [-0.06, -0.01], spacetime_start: 19.0, spacetime_every: 0.02, spacetime_x: [3.5, 5.0]}
-      random_phi08: {phi0: 0.8, perturbation: random, t_end: 24.0, output_times: [20.0, 24.0], tracer_t: 20.0,
+      random_phi08: &random_phi08 {phi0: 0.8, perturbation: random, t_end: 24.0, output_times: [20.0, 24.0], tracer_t: 20.0,
                      tracer_x: [0.2, 0.4], spacetime_start: 20.0, spacetime_every: 0.05, spacetime_x: [1.0, 3.5],
                      probes: [3.25]}
-      random_phi04: {phi0: 0.4, perturbation: random, t_end: 24.0, output_times: [20.0, 24.0], tracer_t: 20.0,
+      random_phi04: &random_phi04 {phi0: 0.4, perturbation: random, t_end: 24.0, output_times: [20.0, 24.0], tracer_t: 20.0,
                      tracer_x: [0.2, 0.4], spacetime_start: 20.0, spacetime_every: 0.05, spacetime_x: [1.0, 3.5],
                      probes: [3.25]}
+      # the local-coupling twins (issue 14; config/config.yaml)
+      a01_local: {<<: *a01, coupling: local}
+      a05_local: {<<: *a05, coupling: local}
+      random_phi08_local: {<<: *random_phi08, coupling: local}
+      random_phi04_local: {<<: *random_phi04, coupling: local}

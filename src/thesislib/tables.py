@@ -238,3 +238,20 @@ def table_pde_wave_comparison(config=None) -> pd.DataFrame:
 
 
 table_pde_wave_comparison.inputs = an5.sim_inputs(*an5.PDE_RUNS)
+
+
+@register_table("ch05", "coupling_comparison",
+                "Beyond the thesis (issue 14): the section-6 runs with the effectively monodisperse friction of phi0 "
+                "(the thesis's model) and with the friction of the local concentration phi(x, t), beside the inviscid "
+                "travelling wave of phi0 and the measured speeds, wavelength and amplitudes; 10 000-cell columns "
+                "when the config/ch05_grid2.yaml runs are present.")
+def table_coupling_comparison(config=None) -> pd.DataFrame:
+    runs = {r: an5.load_sim(r) for pair in an5.COUPLED_RUNS.items() for r in pair}
+    for r in list(runs):
+        d = an5.load_optional(r + an5.GRID2_SUFFIX)
+        if d is not None:
+            runs[r + an5.GRID2_SUFFIX] = d
+    return an5.coupling_comparison(runs)
+
+
+table_coupling_comparison.inputs = an5.sim_inputs(*(r for pair in an5.COUPLED_RUNS.items() for r in pair))

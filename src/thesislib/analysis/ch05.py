@@ -104,14 +104,20 @@ def random_run_speeds(d: dict, min_points: int = 10) -> np.ndarray:
     return rw1.track_speeds(tracks, min_points)
 
 
-def probe_wave_amplitudes(t, h) -> np.ndarray:
-    """Crest-to-trough amplitude of each wave passing a probe: the series is cut where h rises
-    through its mean (a front arriving); each complete piece gives max - min [m]."""
-    t = np.asarray(t, dtype=np.float64)
+def probe_wave_pieces(t, h):
+    """Index ranges (a, b) of the complete waves passing a probe: the series cut where h rises
+    through its mean (a front arriving); used by :func:`probe_wave_amplitudes`."""
     h = np.asarray(h, dtype=np.float64)
     lev = float(h.mean())
     cut = np.nonzero((h[:-1] < lev) & (h[1:] >= lev))[0] + 1
-    return np.array([h[a:b].max() - h[a:b].min() for a, b in zip(cut[:-1], cut[1:]) if b > a])
+    return [(a, b) for a, b in zip(cut[:-1], cut[1:]) if b > a]
+
+
+def probe_wave_amplitudes(t, h) -> np.ndarray:
+    """Crest-to-trough amplitude of each wave passing a probe: the series is cut where h rises
+    through its mean (a front arriving); each complete piece gives max - min [m]."""
+    h = np.asarray(h, dtype=np.float64)
+    return np.array([h[a:b].max() - h[a:b].min() for a, b in probe_wave_pieces(t, h)])
 
 
 def random_run_wavelength(d: dict) -> float:
@@ -191,4 +197,159 @@ def pde_comparison(runs: dict) -> pd.DataFrame:
         ea = exp_a.get(p.phi0)
         row(r, "median amplitude at x = 3.25 m [mm]", f"{np.median(amp) * MM:.2f}" if amp.size else "",
             f"{w.amplitude * MM:.2f}", f"~{ea * MM:g}" if ea else "")
+    return pd.DataFrame(rows)
+
+
+# ------------------------------------------------------------------ beyond the thesis: the local coupling
+# Issue 14 (ch. 5 section 7): the four runs above ("effective": friction and flow rule (3.14)-(3.17)
+# of the inflow phi0) against their twins `<run>_local` (the same rules applied to the local
+# concentration phi(x, t), cell by cell).  A second grid, `<run>_nx10000` (config/ch05_grid2.yaml,
+# not part of the default workflow), is read when its result files are present.
+COUPLED_RUNS = {r: f"{r}_local" for r in PDE_RUNS}
+GRID2_SUFFIX = "_nx10000"
+
+
+def load_optional(run: str):
+    """:func:`load_sim` of ``run``, or None when its result file is absent (the grid-2 runs)."""
+    try:
+        return load_sim(run)
+    except results.MissingResultError:
+        return None
+
+
+def crest_concentrations(x, h, phi) -> np.ndarray:
+    """phi at the crest (the cell of largest h) of every complete wave of a profile, the waves
+    lying between consecutive fronts (:func:`thesislib.models.rollwaves1d.find_fronts`)."""
+    x = np.asarray(x, dtype=np.float64)
+    h = np.asarray(h, dtype=np.float64)
+    phi = np.asarray(phi, dtype=np.float64)
+    f = rw1.find_fronts(x, h)
+    out = []
+    for a, b in zip(f[:-1], f[1:]):
+        sel = np.nonzero((x > a) & (x < b))[0]
+        if sel.size:
+            out.append(phi[sel[np.argmax(h[sel])]])
+    return np.array(out)
+
+
+def surface_particle_motion(d: dict, wave_speed: float) -> dict:
+    """The two surface particles (6.5) released at the edges x0 < x1 of the tracer region, over the
+    space-time frames while both are in the domain: their mean speed (least squares of x(t), mean
+    of the two) against the wave speed, and the range of their separation s(t) = x1 - x0 relative
+    to the initial one (the concertina effect: s shrinks as a front passes and grows along the
+    wave's back; particles trapped at a front travel at the wave speed)."""
+    P = np.asarray(d["st_particles"], dtype=np.float64)[:, :2]
+    t = np.asarray(d["st_t"], dtype=np.float64)
+    ok = np.all(np.isfinite(P), axis=1)
+    if ok.sum() < 3:
+        return {"speed": float("nan"), "speed_ratio": float("nan"), "s_min": float("nan"),
+                "s_max": float("nan"), "duration": 0.0}
+    t, P = t[ok], P[ok]
+    v = float(np.mean([np.polyfit(t, P[:, j], 1)[0] for j in range(2)]))
+    s = (P[:, 1] - P[:, 0]) / (P[0, 1] - P[0, 0])
+    return {"speed": v, "speed_ratio": v / wave_speed, "s_min": float(s.min()), "s_max": float(s.max()),
+            "duration": float(t[-1] - t[0])}
+
+
+def coupling_measures(d: dict) -> dict:
+    """The measurements of one run for the coupling comparison (SI units).
+
+    Periodic runs (``perturbation: sine``): the last wave at the tracer time
+    (:func:`last_wave_comparison`: front speed from the space-time frames, wavelength, crest
+    and trough), phi at its crest, and the mean and extreme phi over it.  Random runs: the
+    tracked front speeds (:func:`random_run_speeds`, mean and spread), the median front spacing
+    (:func:`random_run_wavelength`), and the median crest-to-trough amplitude and median phi at
+    the crest of the waves passing the probe.  Both: :func:`surface_particle_motion`."""
+    p = sim_params(d)
+    out = {"coupling": p.coupling, "phi0": p.phi0, "A": p.A, "nx": p.nx, "grid": sim_grid_label(d)}
+    if p.perturbation == "sine":
+        c = last_wave_comparison(d)
+        k = frame_index(d, p.tracer_t)
+        x = d["x"]
+        h = d["frames"][k, 0].astype(np.float64)
+        phi = d["frames"][k, 2].astype(np.float64)
+        sel = (x > c["x_back"]) & (x < c["x_front"])
+        out.update(speed=c["speed"], speed_std=c["speed_std"], n_waves=None, wavelength=c["wavelength"],
+                   amplitude=c["h_max"] - c["h_min"], h_max=c["h_max"], h_min=c["h_min"],
+                   crest_phi=float(phi[sel][np.argmax(h[sel])]), mean_phi=c["mean_phi"],
+                   max_phi=float(phi[sel].max()), theory_speed=c["theory_speed"],
+                   theory_wavelength=c["theory_wavelength"],
+                   theory_amplitude=c["theory_h_max"] - c["theory_h_min"], theory_kind=c["theory_kind"])
+    else:
+        v = random_run_speeds(d)
+        lam = random_run_wavelength(d)
+        t = d["probe_t"]
+        sel = t >= (p.spacetime_start or 0.0)
+        hp = d["probe_v"][sel, 0, 0].astype(np.float64)
+        php = d["probe_v"][sel, 0, 2].astype(np.float64)
+        pieces = probe_wave_pieces(t[sel], hp)
+        amp = np.array([hp[a:b].max() - hp[a:b].min() for a, b in pieces])
+        crest = np.array([php[a + int(np.argmax(hp[a:b]))] for a, b in pieces])
+        out.update(speed=float(v.mean()), speed_std=float(v.std()), n_waves=int(v.size), wavelength=lam,
+                   amplitude=float(np.median(amp)) if amp.size else float("nan"),
+                   crest_phi=float(np.median(crest)) if crest.size else float("nan"),
+                   mean_phi=float(np.sum(hp * php) / np.sum(hp)), max_phi=float(php.max()))
+    out["particles"] = surface_particle_motion(d, out["speed"])
+    return out
+
+
+def _fmt_speed(m: dict) -> str:
+    if m["n_waves"] is None:
+        return f"{m['speed']:.4f}"
+    return f"{m['speed']:.3f} +- {m['speed_std']:.3f} ({m['n_waves']} waves)"
+
+
+def coupling_comparison(runs: dict) -> pd.DataFrame:
+    """Effective against local coupling, beside the travelling-wave theory and the experiments.
+
+    ``runs``: loaded result dicts by run name (the four of :data:`PDE_RUNS`, their
+    :data:`COUPLED_RUNS` twins, and optionally the ``<run>_nx10000`` grid-2 runs; a pair with a
+    missing default-grid run is skipped, missing grid-2 runs leave their columns empty).  The
+    travelling wave is the inviscid one of the inflow mixture phi0 (effective friction): flux and
+    forcing frequency (periodic runs) or the effective run's median front spacing (random runs)."""
+    exp_v = experiment_speeds()
+    exp_a = experiment_amplitudes()
+    rows = []
+    for r, rl in COUPLED_RUNS.items():
+        if r not in runs or rl not in runs:
+            continue
+        me, ml = coupling_measures(runs[r]), coupling_measures(runs[rl])
+        g2 = [runs.get(n + GRID2_SUFFIX) for n in (r, rl)]
+        g2 = [coupling_measures(d) if d is not None else None for d in g2]
+        p = sim_params(runs[r])
+        periodic = p.perturbation == "sine"
+        if periodic:
+            th = {"speed": f"{me['theory_speed']:.4f}", "wavelength": f"{me['theory_wavelength']:.4f}",
+                  "amplitude": f"{me['theory_amplitude'] * MM:.3f}"}
+        else:
+            w = rw.wave_at_wavelength(p.material, p.h0, me["wavelength"])
+            th = {"speed": f"{w.speed:.3f}", "wavelength": "(input)", "amplitude": f"{w.amplitude * MM:.2f}"}
+        e = exp_v.get(p.phi0)
+        ea = exp_a.get(p.phi0)
+        ex = {"speed": f"{e[0]:.2f} +- {e[1]:.3f}" if e and not periodic else "",
+              "wavelength": "~0.2" if not periodic else "", "amplitude": f"~{ea * MM:g}" if ea and not periodic else ""}
+        where = "last wave at t = 20 s" if periodic else f"median over the waves at x = {runs[r]['probe_x'][0]:.3g} m"
+        spec = [
+            ("wave speed [m/s]", _fmt_speed, "speed", ""),
+            ("wavelength [m]" if periodic else "median front spacing [m]",
+             (lambda m: f"{m['wavelength']:.4f}") if periodic else (lambda m: f"{m['wavelength']:.3f}"),
+             "wavelength", ""),
+            ("amplitude crest - trough [mm]", lambda m: f"{m['amplitude'] * MM:.3f}", "amplitude", where),
+            ("phi at the crest", lambda m: f"{m['crest_phi']:.4f}", None, where),
+            ("mean phi (h-weighted)", lambda m: f"{m['mean_phi']:.4f}", None,
+             "over the last wave" if periodic else "at the probe"),
+            ("max phi", lambda m: f"{m['max_phi']:.4f}", None, "1: a pure small-grain region (internal shock)"),
+            ("surface-particle speed / wave speed", lambda m: f"{m['particles']['speed_ratio']:.3f}", None,
+             "< 1: the waves overtake the particles; 1: carried with a front"),
+            ("particle separation min-max / initial",
+             lambda m: f"{m['particles']['s_min']:.2f}-{m['particles']['s_max']:.2f}", None,
+             f"concertina, over {me['particles']['duration']:.3g} s"),
+        ]
+        for q, fmt, key, note in spec:
+            rows.append({"run": r, "quantity": q, "effective": fmt(me), "local": fmt(ml),
+                         "effective (10 000 cells)": fmt(g2[0]) if g2[0] else "",
+                         "local (10 000 cells)": fmt(g2[1]) if g2[1] else "",
+                         "inviscid travelling wave (effective)": th.get(key, "") if key else "",
+                         "experiment": ex.get(key, "") if key else "",
+                         "note": (f"{me['grid']}; " if q.startswith("wave speed") else "") + note})
     return pd.DataFrame(rows)

@@ -526,3 +526,200 @@ def plot_fig5_15(d08: dict, d04: dict):
                   "phi0 = 0.4.")
 def fig5_15(config=None):
     return plot_fig5_15(load_sim("random_phi08"), load_sim("random_phi04"))
+
+
+# ---------------------------------------------------------------------------
+# Beyond the thesis (issue 14): the "local" coupling, friction and flow rule (3.14)-(3.17) of the
+# local concentration phi(x, t), against the thesis's effectively monodisperse model.
+LOCAL_COLOUR = "tab:blue"
+
+
+def _coupled():
+    from ..analysis import ch05 as an5
+
+    return an5
+
+
+def _coupled_pairs(names=None):
+    an5 = _coupled()
+    names = names or an5.PDE_RUNS
+    return {r: (load_sim(r), load_sim(an5.COUPLED_RUNS[r])) for r in names}
+
+
+def plot_coupled_periodic(pairs: dict):
+    """Last wave at the tracer time of the periodic runs, effective (black) and local (blue), each
+    aligned at its own front; thin lines: the interface eta = h phi; red dashed: the inviscid
+    travelling wave of the inflow mixture with the forcing frequency."""
+    runs = [r for r in ("a01", "a05") if r in pairs]
+    fig, axes = new_figure(len(runs), 2, width=3.4, height=1.9)
+    axes = np.atleast_2d(axes).reshape(2, len(runs))
+    for col, r in enumerate(runs):
+        for d, colour, lab in zip(pairs[r], ("k", LOCAL_COLOUR), ("effective", "local")):
+            p = sim_params(d)
+            c = last_wave_comparison(d)
+            k = frame_index(d, p.tracer_t)
+            x = d["x"]
+            h = d["frames"][k, 0].astype(np.float64)
+            phi = d["frames"][k, 2].astype(np.float64)
+            sel = (x > c["x_back"] - 0.05) & (x < c["x_front"] + 0.03)
+            xi = x[sel] - c["x_front"]
+            axes[0][col].plot(xi, h[sel] * MM, color=colour, lw=1.2,
+                              label=f"{lab}: u_w {c['speed']:.3f} m/s, lambda {c['wavelength']:.3f} m")
+            axes[0][col].plot(xi, h[sel] * phi[sel] * MM, color=colour, lw=0.6)
+            axes[1][col].plot(xi, phi[sel], color=colour, lw=1.0, label=lab)
+        w, sol = flux_matched_wave(pairs[r][0])
+        axes[0][col].plot(w.xi - w.wavelength, w.h * MM, "r--", lw=0.9,
+                          label=f"inviscid wave (phi0): u_w {w.speed:.3f} m/s")
+        p = sim_params(pairs[r][0])
+        axes[0][col].set_title(f"A = {p.A:g}, phi0 = {p.phi0:g}, t = {p.tracer_t:g} s", fontsize=8)
+        axes[0][col].set_ylabel("h, eta = h phi [mm]")
+        axes[0][col].set_ylim(0, None)
+        axes[0][col].legend(fontsize=5.5, loc="upper left", bbox_to_anchor=(0.0, 0.93))
+        axes[1][col].set_ylabel("phi")
+        axes[1][col].set_xlabel("x - x_front [m]")
+        axes[1][col].legend(fontsize=6, loc="lower left")
+        for row in (0, 1):
+            panel_label(axes[row][col], "abcd"[2 * row + col])
+    fig.suptitle(sim_grid_label(pairs[runs[0]][0]), fontsize=7)
+    return fig
+
+
+@register("ch05", "coupled_periodic_waves",
+          inputs=lambda config: sim_inputs("a01", "a05", "a01_local", "a05_local")(config),
+          caption="Beyond the thesis: the last wave at t = 20 s of the periodic runs of fig. 5.12 (2 Hz, phi0 = 0.8) "
+                  "with the effectively monodisperse friction of phi0 (black) and with the friction of the local "
+                  "concentration phi(x, t) (blue), each aligned at its front: (a, b) thickness h and interface "
+                  "eta = h phi (thin), with the inviscid travelling wave of the phi0 mixture (red dashed); (c, d) phi. "
+                  "Legends: front speeds and wavelengths.")
+def coupled_periodic_waves(config=None):
+    return plot_coupled_periodic(_coupled_pairs(("a01", "a05")))
+
+
+def plot_coupled_speeds(pairs: dict, grid2: dict | None = None):
+    """Tracked front speeds of the random runs (boxes: effective, local) beside the measured speeds
+    (grey band: mean +- uncertainty) and the inviscid travelling wave of the phi0 mixture at the
+    effective run's front spacing (red); periodic runs: the last wave's front speed (points)."""
+    from .. import rollwaves as rw_
+
+    an5 = _coupled()
+    exp = experiment_speeds()
+    fig, ax = new_figure(1, 1, width=5.0, height=2.8)
+    pos, labels = [], []
+    i = 0
+    for r in ("random_phi08", "random_phi04"):
+        if r not in pairs:
+            continue
+        p = sim_params(pairs[r][0])
+        e = exp.get(p.phi0)
+        if e:
+            ax.axhspan(e[0] - e[1], e[0] + e[1], xmin=(i + 0.05) / 6, xmax=(i + 1.95) / 6, color="0.85", lw=0)
+            ax.plot([i - 0.45, i + 1.45], [e[0]] * 2, color="0.5", lw=1.0)
+        lam = an5.random_run_wavelength(pairs[r][0])
+        w = rw_.wave_at_wavelength(p.material, p.h0, lam)
+        ax.plot([i - 0.45, i + 1.45], [w.speed] * 2, "r--", lw=0.9)
+        for j, (d, colour, lab) in enumerate(zip(pairs[r], ("k", LOCAL_COLOUR), ("effective", "local"))):
+            v = random_run_speeds(d)
+            b = ax.boxplot(v, positions=[i + j], widths=0.5, patch_artist=True, showfliers=True,
+                           flierprops={"ms": 2})
+            for patch in b["boxes"]:
+                patch.set_facecolor("white")
+                patch.set_edgecolor(colour)
+            ax.plot(i + j, v.mean(), "D", color=colour, ms=4)
+            g = (grid2 or {}).get(d["info"]["params"]["name"])
+            if g is not None:
+                vg = random_run_speeds(g)
+                ax.plot(i + j + 0.32, vg.mean(), "s", mfc="none", mec=colour, ms=4)
+            pos.append(i + j)
+            labels.append(f"phi0 = {p.phi0:g}\n{lab}")
+        i += 2
+    for r in ("a01", "a05"):
+        if r not in pairs:
+            continue
+        for j, (d, colour, lab) in enumerate(zip(pairs[r], ("k", LOCAL_COLOUR), ("effective", "local"))):
+            c = last_wave_comparison(d)
+            ax.plot(i + j, c["speed"], "o", color=colour, ms=4)
+            pos.append(i + j)
+            labels.append(f"2 Hz, A = {sim_params(d).A:g}\n{lab}")
+        w, _ = flux_matched_wave(pairs[r][0])
+        ax.plot([i - 0.45, i + 1.45], [w.speed] * 2, "r--", lw=0.9)
+        i += 2
+    ax.set_xticks(pos)
+    ax.set_xticklabels(labels, fontsize=6)
+    ax.set_xlim(-0.6, i - 0.4)
+    ax.set_ylabel("wave speed u_w [m/s]")
+    d0 = next(iter(pairs.values()))[0]
+    ax.set_title("boxes: tracked fronts; diamonds: mean; open squares: 10 000 cells; grey: measured; "
+                 f"red dashed: inviscid wave of phi0\n{sim_grid_label(d0)}", fontsize=6.5)
+    return fig
+
+
+def _grid2_runs() -> dict:
+    an5 = _coupled()
+    out = {}
+    for r in tuple(an5.COUPLED_RUNS) + tuple(an5.COUPLED_RUNS.values()):
+        d = an5.load_optional(r + an5.GRID2_SUFFIX)
+        if d is not None:
+            out[r] = d
+    return out
+
+
+@register("ch05", "coupled_wave_speeds",
+          inputs=lambda config: sim_inputs(*_coupled().COUPLED_RUNS, *_coupled().COUPLED_RUNS.values())(config),
+          caption="Beyond the thesis: wave speeds with the effectively monodisperse friction of phi0 (black) and the "
+                  "friction of the local concentration (blue). Random inflow (fig. 5.14), phi0 = 0.8 and 0.4: "
+                  "speeds of the tracked fronts (boxes, means as diamonds), the measured speeds of the 80/20 and 40/60 "
+                  "mixtures (grey band, Viroulet et al. 2018 as quoted in ch. 5 section 2) and the inviscid travelling "
+                  "wave of the phi0 mixture at the effective run's front spacing (red dashed); periodic 2 Hz runs "
+                  "(fig. 5.12): the last wave's front speed. Open squares: the 10 000-cell runs when present.")
+def coupled_wave_speeds(config=None):
+    return plot_coupled_speeds(_coupled_pairs(), _grid2_runs())
+
+
+def plot_coupled_particles(pairs: dict):
+    """Surface particles (6.5) released at the edges of the tracer region: their separation
+    relative to the initial one against the time since release (the concertina effect);
+    effective (black), local (blue)."""
+    an5 = _coupled()
+    names = [r for r in an5.PDE_RUNS if r in pairs]
+    fig, axes = new_figure(len(names), 1, width=2.1, height=2.0)
+    axes = np.atleast_1d(axes)
+    for col, r in enumerate(names):
+        ax = axes[col]
+        for d, colour, lab in zip(pairs[r], ("k", LOCAL_COLOUR), ("effective", "local")):
+            p = sim_params(d)
+            P = np.asarray(d["st_particles"], dtype=np.float64)[:, :2]
+            t = np.asarray(d["st_t"], dtype=np.float64)
+            ok = np.all(np.isfinite(P), axis=1)
+            s = (P[ok, 1] - P[ok, 0]) / (P[ok][0, 1] - P[ok][0, 0])
+            m = an5.coupling_measures(d)["particles"]
+            ax.plot(t[ok] - p.tracer_t, s, color=colour, lw=1.0,
+                    label=f"{lab}: u_p/u_w = {m['speed_ratio']:.2f}")
+        ax.set_title(f"{r}: phi0 = {p.phi0:g}, A = {p.A:g}", fontsize=7)
+        ax.set_xlabel(f"t - {p.tracer_t:g} s [s]")
+        ax.set_ylim(0, None)
+        if col == 0:
+            ax.set_ylabel("separation x1 - x0 / initial")
+        ax.legend(fontsize=5.5, loc="upper right")
+        panel_label(ax, "abcd"[col])
+    fig.suptitle(f"surface particles released at the tracer edges; {sim_grid_label(pairs[names[0]][0])}", fontsize=7)
+    return fig
+
+
+@register("ch05", "coupled_surface_particles",
+          inputs=lambda config: sim_inputs(*_coupled().COUPLED_RUNS, *_coupled().COUPLED_RUNS.values())(config),
+          caption="Beyond the thesis: the surface particles (6.5) released at the two edges of the tracer region "
+                  "(figs 5.13, 5.14): their separation, relative to the initial one, against the time since release, "
+                  "with the friction of phi0 (black) and of the local concentration (blue). Oscillations: the "
+                  "concertina effect (compression as a front passes, dilation along the wave's back); a separation "
+                  "falling to zero: both particles carried at a front (A = 0.5). Legends: mean particle speed over "
+                  "the wave speed.")
+def coupled_surface_particles(config=None):
+    return plot_coupled_particles(_coupled_pairs())
+
+
+@register("ch05", "coupled_random_spacetime",
+          inputs=lambda config: sim_inputs("random_phi08_local", "random_phi04_local")(config),
+          caption="Beyond the thesis: fig. 5.14 (aerial space-time plots, random inflow, A = 0.1; (a) phi0 = 0.8, "
+                  "(b) phi0 = 0.4) with the friction of the local concentration phi(x, t).")
+def coupled_random_spacetime(config=None):
+    return plot_fig5_14(load_sim("random_phi08_local"), load_sim("random_phi04_local"))
