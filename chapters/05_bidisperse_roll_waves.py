@@ -552,3 +552,81 @@ pde_table
 # | amplitude at $x$ = 3.25 m | smaller for $\bar\phi_0 = 0.4$, both larger than the experiments | 3.4 and 2.2 mm (medians) vs ~1 and ~0.5 mm | agrees with the thesis's remark |
 # | numerical method | WENO + RKC, 50 000 cells | KT minmod + SSP-RK2, 5000 cells (paper config: 50 000) | grid study above |
 # | random perturbation | "random sum of Fourier modes" | 16 seeded sines, 0.5–3 Hz, $\lvert h_1\rvert \le 1$ | the thesis's modes are not stated |
+
+# %% [markdown]
+# ## 9. Beyond the thesis: friction set by the local concentration
+#
+# The model of section 3 is *effectively monodisperse*: the friction and flow-rule
+# parameters $\mu_1, \mu_2, \beta, L$ are the mixture values (3.14)–(3.17) of the inflow
+# concentration $\bar\phi_0$, everywhere and at all times, so the bulk (3.9)–(3.10) does
+# not feel the segregation. The thesis says this "does not correspond to reality, where
+# local accumulation of a given species affects the granular rheology locally", and
+# proposes time-dependent simulations of the fully coupled system, with the basal
+# friction a function of the local concentration (chapter 5 section 7; the paper's
+# conclusions: "using the local depth-averaged concentration $\bar\phi(x, t)$ in our
+# friction law").
+#
+# `RollWaves1DParams(coupling="local")` does this: at every stage the parameters
+# (3.14)–(3.17) are computed cell by cell from the local $\bar\phi(x, t)$, by the same
+# weighting as `thesislib.materials.bidisperse_mixture` (`materials.mixture_weight`,
+# compiled by numba for the cells). The viscosity stays $\nu = 10^{-3}$ m$^{3/2}$/s as in
+# the thesis's runs; the inflow is the steady uniform flow of the $\bar\phi_0$ mixture in
+# both models. Large grains have the higher friction angles and the longer $L$ (table 5.1),
+# so a wave front, where the large grains gather, brakes harder than under the
+# effective model, and the small-grain-rich tail less.
+#
+# The runs `<run>_local` of the configuration are the four runs of section 8 with this
+# option. They are loaded when present, otherwise computed here with the active
+# configuration. The 10 000-cell runs of `config/ch05_grid2.yaml` (`<run>_nx10000`) are
+# added to the table when their result files exist.
+
+# %%
+coupled = dict(pde)
+for r in an5.COUPLED_RUNS.values():
+    try:
+        if os.environ.get("THESISLIB_CH05_SMALL") == "1":
+            raise FileNotFoundError(r)
+        coupled[r] = an5.load_sim(r)
+    except FileNotFoundError:
+        coupled[r] = rw1.run(rw1.RollWaves1DParams.from_dict(run_params(config, "rollwaves1d", r)), progress=False)
+        print("computed here:", r, an5.sim_grid_label(coupled[r]))
+for r in list(coupled):
+    g2 = an5.load_optional(r + an5.GRID2_SUFFIX) if os.environ.get("THESISLIB_CH05_SMALL") != "1" else None
+    if g2 is not None:
+        coupled[r + an5.GRID2_SUFFIX] = g2
+coupling_table = an5.coupling_comparison(coupled)
+coupling_table
+
+# %% [markdown]
+# The answer, computed from the runs above: the change of the wave speed, wavelength and
+# amplitude under the local coupling, and where the wave speeds of the random runs lie
+# relative to the measured ones (in units of the quoted uncertainty).
+
+# %%
+exp_v = an5.experiment_speeds()
+for r, rl in an5.COUPLED_RUNS.items():
+    me, ml = an5.coupling_measures(coupled[r]), an5.coupling_measures(coupled[rl])
+    line = (f"{r}: wave speed {me['speed']:.3f} -> {ml['speed']:.3f} m/s ({100 * (ml['speed'] / me['speed'] - 1):+.1f} %), "
+            f"wavelength {100 * (ml['wavelength'] / me['wavelength'] - 1):+.1f} %, "
+            f"amplitude {100 * (ml['amplitude'] / me['amplitude'] - 1):+.1f} %, "
+            f"phi at the crest {me['crest_phi']:.3f} -> {ml['crest_phi']:.3f}, "
+            f"particle speed / wave speed {me['particles']['speed_ratio']:.2f} -> {ml['particles']['speed_ratio']:.2f}")
+    e = exp_v.get(me["phi0"]) if r.startswith("random") else None
+    if e:
+        line += (f"; measured {e[0]:.2f} +- {e[1]:.3f} m/s: effective {(me['speed'] - e[0]) / e[1]:+.1f}, "
+                 f"local {(ml['speed'] - e[0]) / e[1]:+.1f} uncertainties away")
+    print(line)
+
+# %%
+show(ch05.plot_coupled_periodic({r: (coupled[r], coupled[r + "_local"]) for r in ("a01", "a05")}))
+
+# %%
+show(ch05.plot_coupled_speeds({r: (coupled[r], coupled[rl]) for r, rl in an5.COUPLED_RUNS.items()},
+                              {r: coupled[r + an5.GRID2_SUFFIX] for r in list(an5.COUPLED_RUNS) + list(an5.COUPLED_RUNS.values())
+                               if r + an5.GRID2_SUFFIX in coupled}))
+
+# %%
+show(ch05.plot_coupled_particles({r: (coupled[r], coupled[rl]) for r, rl in an5.COUPLED_RUNS.items()}))
+
+# %%
+show(ch05.plot_fig5_14(coupled["random_phi08_local"], coupled["random_phi04_local"]))
