@@ -2,7 +2,8 @@
 # config/config.yaml (a01, a05, random_phi08, random_phi04 and their `_local` twins) on 10 000
 # cells (dx = 0.5 mm), named <run>_nx10000.  Not part of the default workflow (about 4x the cost
 # of the default-grid runs); make them with
-#   snakemake --cores 1 --configfile config/ch05_grid2.yaml results/ch05/rollwaves1d/a01_nx10000.nc ...
+#   snakemake --cores 2 results/ch05/rollwaves1d/a01_nx10000.nc ... --configfile config/ch05_grid2.yaml
+# (targets before --configfile, which takes every path after it)
 # The comparison table (tables/ch05/coupling_comparison) adds their numbers as a convergence
 # column when the result files are present.  Each run equals its config/config.yaml twin except
 # for nx and its name (tests/models/test_rollwaves1d_coupling.py checks this).

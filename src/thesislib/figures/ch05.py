@@ -612,7 +612,7 @@ def plot_coupled_speeds(pairs: dict, grid2: dict | None = None):
         p = sim_params(pairs[r][0])
         e = exp.get(p.phi0)
         if e:
-            ax.axhspan(e[0] - e[1], e[0] + e[1], xmin=(i + 0.05) / 6, xmax=(i + 1.95) / 6, color="0.85", lw=0)
+            ax.fill_between([i - 0.45, i + 1.45], e[0] - e[1], e[0] + e[1], color="0.85", lw=0)
             ax.plot([i - 0.45, i + 1.45], [e[0]] * 2, color="0.5", lw=1.0)
         lam = an5.random_run_wavelength(pairs[r][0])
         w = rw_.wave_at_wavelength(p.material, p.h0, lam)
@@ -620,7 +620,7 @@ def plot_coupled_speeds(pairs: dict, grid2: dict | None = None):
         for j, (d, colour, lab) in enumerate(zip(pairs[r], ("k", LOCAL_COLOUR), ("effective", "local"))):
             v = random_run_speeds(d)
             b = ax.boxplot(v, positions=[i + j], widths=0.5, patch_artist=True, showfliers=True,
-                           flierprops={"ms": 2})
+                           flierprops={"ms": 2}, medianprops={"color": colour})
             for patch in b["boxes"]:
                 patch.set_facecolor("white")
                 patch.set_edgecolor(colour)
@@ -648,8 +648,8 @@ def plot_coupled_speeds(pairs: dict, grid2: dict | None = None):
     ax.set_xlim(-0.6, i - 0.4)
     ax.set_ylabel("wave speed u_w [m/s]")
     d0 = next(iter(pairs.values()))[0]
-    ax.set_title("boxes: tracked fronts; diamonds: mean; open squares: 10 000 cells; grey: measured; "
-                 f"red dashed: inviscid wave of phi0\n{sim_grid_label(d0)}", fontsize=6.5)
+    ax.set_title("boxes: tracked fronts, diamonds: their mean, open squares: 10 000 cells;\ngrey: measured, "
+                 f"red dashed: inviscid wave of phi0, points: periodic runs\n{sim_grid_label(d0)}", fontsize=6)
     return fig
 
 
@@ -701,7 +701,7 @@ def plot_coupled_particles(pairs: dict):
             ax.set_ylabel("separation x1 - x0 / initial")
         ax.legend(fontsize=5.5, loc="upper right")
         panel_label(ax, "abcd"[col])
-    fig.suptitle(f"surface particles released at the tracer edges; {sim_grid_label(pairs[names[0]][0])}", fontsize=7)
+    fig.suptitle(sim_grid_label(pairs[names[0]][0]), fontsize=7)
     return fig
 
 
