@@ -462,14 +462,21 @@ from thesislib.simulate import run_params
 
 PDE_RUNS = ("a01", "a05", "random_phi08", "random_phi04")
 pde, computed_here = {}, []
-for r in PDE_RUNS:
+
+
+def load_or_run(r):
+    """The result of run r when present (unless THESISLIB_CH05_SMALL=1), else computed here."""
     try:
         if os.environ.get("THESISLIB_CH05_SMALL") == "1":
             raise FileNotFoundError(r)
-        pde[r] = an5.load_sim(r)
+        return an5.load_sim(r)
     except FileNotFoundError:
-        pde[r] = rw1.run(rw1.RollWaves1DParams.from_dict(run_params(config, "rollwaves1d", r)), progress=False)
         computed_here.append(r)
+        return rw1.run(rw1.RollWaves1DParams.from_dict(run_params(config, "rollwaves1d", r)), progress=False)
+
+
+for r in PDE_RUNS:
+    pde[r] = load_or_run(r)
 if computed_here:
     print("results not found, computed here with the active configuration:", computed_here)
 for r, d in pde.items():
@@ -583,12 +590,8 @@ pde_table
 # %%
 coupled = dict(pde)
 for r in an5.COUPLED_RUNS.values():
-    try:
-        if os.environ.get("THESISLIB_CH05_SMALL") == "1":
-            raise FileNotFoundError(r)
-        coupled[r] = an5.load_sim(r)
-    except FileNotFoundError:
-        coupled[r] = rw1.run(rw1.RollWaves1DParams.from_dict(run_params(config, "rollwaves1d", r)), progress=False)
+    coupled[r] = load_or_run(r)
+    if r in computed_here:
         print("computed here:", r, an5.sim_grid_label(coupled[r]))
 for r in list(coupled):
     g2 = an5.load_optional(r + an5.GRID2_SUFFIX) if os.environ.get("THESISLIB_CH05_SMALL") != "1" else None

@@ -21,6 +21,9 @@ from thesislib.materials import CH5_TABLE1, bidisperse_mixture, constituent_tabl
 from thesislib.models import rollwaves1d as rw1
 from thesislib.simulate import run_params
 
+# the budget checks of the effective model's test module (tests/models is on sys.path under pytest)
+from test_rollwaves1d import test_mass_small_large_red_volumes_conserved as _budgets_close
+
 ROOT = Path(__file__).resolve().parents[2]
 
 
@@ -74,22 +77,9 @@ def local_run():
 
 def test_local_budgets_close(local_run):
     """Bulk, small-, large- and red-particle volumes under "local": final = initial + inflow -
-    outflow to round-off (relative to the volume that passed through)."""
-    p, r = local_run
-    i = r["info"]
-    v0, v, b = i["initial_volumes"], i["final_volumes"], i["budget"]
-    scale = b["in_h"]
-    assert scale > v0["h"]
-    assert abs(v["h"] - (v0["h"] + b["in_h"] - b["out_h"])) < 1e-13 * scale
-    assert abs(v["small"] - (v0["small"] + b["in_s"] - b["out_s"])) < 1e-13 * scale
-    large0 = v0["h"] - v0["small"]
-    assert abs(v["large"] - (large0 + (b["in_h"] - b["in_s"]) - (b["out_h"] - b["out_s"]))) < 1e-13 * scale
-    F = r["frames"]
-    k = int(np.argmin(np.abs(r["t"] - p.tracer_t)))
-    red0 = float(np.sum(F[k, 0] * (1 - F[k, 3]))) * p.dx
-    assert red0 > 0 and b["in_r"] == 0.0
-    assert abs(v["red"] - (red0 - b["out_r"])) < 1e-13 * scale
-    assert i["phi_clipped_cells"] == 0
+    outflow to round-off (the checks of the effective model's budget test, on this run)."""
+    _budgets_close(local_run)
+    assert local_run[1]["info"]["phi_clipped_cells"] == 0
 
 
 def test_local_differs_for_a_mixture(local_run):

@@ -540,6 +540,10 @@ def _coupled():
     return an5
 
 
+# the Snakemake inputs of the coupling figures: the four runs and their local twins
+_COUPLED_INPUTS = sim_inputs(*_coupled().COUPLED_RUNS, *_coupled().COUPLED_RUNS.values())
+
+
 def _coupled_pairs(names=None):
     an5 = _coupled()
     names = names or an5.PDE_RUNS
@@ -585,7 +589,7 @@ def plot_coupled_periodic(pairs: dict):
 
 
 @register("ch05", "coupled_periodic_waves",
-          inputs=lambda config: sim_inputs("a01", "a05", "a01_local", "a05_local")(config),
+          inputs=sim_inputs("a01", "a05", "a01_local", "a05_local"),
           caption="Beyond the thesis: the last wave at t = 20 s of the periodic runs of fig. 5.12 (2 Hz, phi0 = 0.8) "
                   "with the effectively monodisperse friction of phi0 (black) and with the friction of the local "
                   "concentration phi(x, t) (blue), each aligned at its front: (a, b) thickness h and interface "
@@ -664,7 +668,7 @@ def _grid2_runs() -> dict:
 
 
 @register("ch05", "coupled_wave_speeds",
-          inputs=lambda config: sim_inputs(*_coupled().COUPLED_RUNS, *_coupled().COUPLED_RUNS.values())(config),
+          inputs=_COUPLED_INPUTS,
           caption="Beyond the thesis: wave speeds with the effectively monodisperse friction of phi0 (black) and the "
                   "friction of the local concentration (blue). Random inflow (fig. 5.14), phi0 = 0.8 and 0.4: "
                   "speeds of the tracked fronts (boxes, means as diamonds), the measured speeds of the 80/20 and 40/60 "
@@ -706,7 +710,7 @@ def plot_coupled_particles(pairs: dict):
 
 
 @register("ch05", "coupled_surface_particles",
-          inputs=lambda config: sim_inputs(*_coupled().COUPLED_RUNS, *_coupled().COUPLED_RUNS.values())(config),
+          inputs=_COUPLED_INPUTS,
           caption="Beyond the thesis: the surface particles (6.5) released at the two edges of the tracer region "
                   "(figs 5.13, 5.14): their separation, relative to the initial one, against the time since release, "
                   "with the friction of phi0 (black) and of the local concentration (blue). Oscillations: the "
@@ -718,7 +722,7 @@ def coupled_surface_particles(config=None):
 
 
 @register("ch05", "coupled_random_spacetime",
-          inputs=lambda config: sim_inputs("random_phi08_local", "random_phi04_local")(config),
+          inputs=sim_inputs("random_phi08_local", "random_phi04_local"),
           caption="Beyond the thesis: fig. 5.14 (aerial space-time plots, random inflow, A = 0.1; (a) phi0 = 0.8, "
                   "(b) phi0 = 0.4) with the friction of the local concentration phi(x, t).")
 def coupled_random_spacetime(config=None):

@@ -11,7 +11,17 @@ concentration phi0 (:func:`thesislib.materials.bidisperse_mixture`; friction
 from :func:`thesislib.friction.mu_dynamic_k` through law ``"dynamic"`` of
 :mod:`thesislib.numerics`).  phi is the depth-averaged concentration of
 *small* particles; the interface between the small (below) and large (above)
-grains lies at eta = h phi (3.6).  The bulk does not depend on phi.
+grains lies at eta = h phi (3.6).  The bulk does not depend on phi (``coupling="effective"``,
+the thesis's model).
+
+Beyond the thesis (ch. 5 section 7: "the basal friction law is then a function of the local
+concentration"): with ``coupling="local"`` the parameters mu1, mu2, beta (= beta*) and L of
+(3.14)-(3.17) are computed at every stage in every cell from the stage's local phi
+(:func:`local_friction_params`, the weighting :func:`thesislib.materials.mixture_weight` of
+``bidisperse_mixture`` compiled for the cells) and passed to the friction projection as one
+packed row per cell (:func:`thesislib.numerics.core.cell_params`).  The viscosity nu (given),
+the inflow state (the phi0 mixture's steady flow) and the segregation flux are those of the
+effective model; a monodisperse inflow gives the effective model to round-off (tested).
 
 The thesis's runs (section 6): 0 <= x <= 5 m on 50 000 cells, steady uniform
 initial state (6.1) h0 = 2 mm, u0 from the flow rule (:func:`thesislib.friction.u_steady`),
