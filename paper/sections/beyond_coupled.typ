@@ -17,17 +17,16 @@
 // the leading number of a cell ("0.493 +- 0.032 (39 waves)" -> 0.493) and its spread (0.032)
 #let lead(s) = float(s.trim().split(" ").at(0))
 #let spread(s) = float(s.split("+-").at(1).trim().split(" ").at(0))
-// change local / effective - 1 in percent, one decimal
+// change local / effective - 1 in percent, one decimal, from the rounded cells (wavelength, amplitude)
 #let pct(run, q) = {
   let x = calc.round(100 * (lead(cv(run, q, "local")) / lead(cv(run, q, "effective")) - 1), digits: 1)
   if x > 0 { "+" + str(x) } else { str(x) }
 }
-// distance of a simulated speed from the measured one, in units of the quoted uncertainty
-#let zexp(run, col) = {
-  let e = cv(run, "wave speed [m/s]", "experiment")
-  calc.round((lead(cv(run, "wave speed [m/s]", col)) - lead(e)) / spread(e), digits: 1)
-}
-#let closer(run) = calc.abs(zexp(run, "local")) < calc.abs(zexp(run, "effective"))
+// the wave-speed change (full precision, a row of the table) and the distance from the measured speed
+#let dv(run) = cv(run, "wave speed change, local / effective - 1 [%]", "local")
+#let zexp(run, col) = cv(run, "(wave speed - measured) / uncertainty", col)
+#let closer(run) = calc.abs(float(zexp(run, "local"))) < calc.abs(float(zexp(run, "effective")))
+#let within(run) = calc.abs(float(zexp(run, "local"))) <= 1.0
 #let V = "wave speed [m/s]"
 
 == Beyond the thesis: fully coupled bidisperse roll waves
@@ -85,44 +84,57 @@ $phi_0 = 0.8$ with $A$ = 0.1 and 0.5, and the pseudo-random perturbation for $ph
   (`figures/ch05/coupled_surface_particles`).])
 
 === The answer
-*Wave speeds.* With the local coupling the waves of the 80/20 mixture ($phi_0$ = 0.8, random
-inflow) travel at #cv("random_phi08", V, "local") m/s instead of
-#cv("random_phi08", V, "effective") m/s (#pct("random_phi08", V) % in the mean); the measured
-speed is #cv("random_phi08", V, "experiment") m/s, so the mean moves from
-#zexp("random_phi08", "effective") to #zexp("random_phi08", "local") quoted uncertainties
-from it, #if closer("random_phi08") [closer to] else [farther from] the experiment. For the 40/60
-mixture ($phi_0$ = 0.4) the speed goes from #cv("random_phi04", V, "effective") to
-#cv("random_phi04", V, "local") m/s (#pct("random_phi04", V) %) against the measured
-#cv("random_phi04", V, "experiment") m/s: #zexp("random_phi04", "effective") and
-#zexp("random_phi04", "local") uncertainties, #if closer("random_phi04") [closer to] else [farther from] it.
-The periodic waves slow down by #pct("a01", V) % ($A$ = 0.1) and #pct("a05", V) % ($A$ = 0.5),
-their wavelength changes by #pct("a01", "wavelength [m]") % and #pct("a05", "wavelength [m]") %
-and their crest-to-trough amplitude by #pct("a01", "amplitude crest - trough [mm]") % and
-#pct("a05", "amplitude crest - trough [mm]") %. The random runs' median front spacing changes
-by #pct("random_phi08", "median front spacing [m]") % ($phi_0$ = 0.8) and
-#pct("random_phi04", "median front spacing [m]") % ($phi_0$ = 0.4), against the measured
-$tilde.op$0.2 m, and their median amplitude at $x$ = 3.25 m by
+*Wave speeds.* The local coupling slows every wave down: the large grains gather at the fronts
+and raise the friction there. For the 80/20 mixture ($phi_0$ = 0.8, random inflow) the tracked
+fronts travel at #cv("random_phi08", V, "local") m/s instead of #cv("random_phi08", V, "effective")
+m/s (#dv("random_phi08") % in the mean); the measured speed is #cv("random_phi08", V, "experiment")
+m/s, so the mean moves from #zexp("random_phi08", "effective") to #zexp("random_phi08", "local")
+quoted uncertainties from it: #if closer("random_phi08") [closer to] else [farther from] the
+experiment, #if within("random_phi08") [and within its uncertainty.] else [but still outside its
+uncertainty.] For the 40/60 mixture ($phi_0$ = 0.4) the speed goes from
+#cv("random_phi04", V, "effective") to #cv("random_phi04", V, "local") m/s (#dv("random_phi04") %)
+against the measured #cv("random_phi04", V, "experiment") m/s, from #zexp("random_phi04", "effective")
+to #zexp("random_phi04", "local") uncertainties: #if closer("random_phi04") [closer to] else [farther
+from] it. The changes of the mean are smaller than the spread of the front speeds within one run
+(the $plus.minus$ of @tab-coupled), so the local coupling moves the speeds of both mixtures the same
+way and does not close the gap between the model and the two measurements, which lie on opposite
+sides of the simulated speeds. The effect is larger for the periodic waves: their speed changes by
+#dv("a01") % for $A$ = 0.1 and #dv("a05") % for $A$ = 0.5, whose fronts are the most large-rich,
+with the wavelength ($u_w \/ f$) changing by #pct("a01", "wavelength [m]") % and
+#pct("a05", "wavelength [m]") % and the crest-to-trough amplitude by
+#pct("a01", "amplitude crest - trough [mm]") % and #pct("a05", "amplitude crest - trough [mm]") %.
+The random runs' median front spacing changes by #pct("random_phi08", "median front spacing [m]") %
+($phi_0$ = 0.8) and #pct("random_phi04", "median front spacing [m]") % ($phi_0$ = 0.4), against the
+measured $tilde.op$0.2 m, and their median amplitude at $x$ = 3.25 m by
 #pct("random_phi08", "amplitude crest - trough [mm]") % and
-#pct("random_phi04", "amplitude crest - trough [mm]") % (measured $tilde.op$1 and
-$tilde.op$0.5 mm).
+#pct("random_phi04", "amplitude crest - trough [mm]") %: the waves remain larger than the measured
+$tilde.op$1 and $tilde.op$0.5 mm.
 
 *Flow regime and concertina effect.* The concentration at the crest of the last periodic wave is
 #cv("a01", "phi at the crest", "effective") (effective) and #cv("a01", "phi at the crest", "local")
 (local) for $A$ = 0.1, and #cv("a05", "phi at the crest", "effective") and
 #cv("a05", "phi at the crest", "local") for $A$ = 0.5, where the maximum concentration over the
-wave is #cv("a05", "max phi", "effective") and #cv("a05", "max phi", "local"): the regime of
-each wave (continuous for $A$ = 0.1, full internal shock with a pure small-grain tail for
-$A$ = 0.5) is the one of the effective model. The surface particles move at
+wave is #cv("a05", "max phi", "effective") and #cv("a05", "max phi", "local") (for $A$ = 0.1:
+#cv("a01", "max phi", "effective") and #cv("a01", "max phi", "local")). The class of each wave,
+continuous for $A$ = 0.1 and a full internal shock with a pure small-grain tail for $A$ = 0.5, is
+the one of the effective model. The surface particles move at
 #cv("a01", "surface-particle speed / wave speed", "effective") (effective) and
 #cv("a01", "surface-particle speed / wave speed", "local") (local) of the wave speed for
-$A$ = 0.1, with their separation oscillating between
-#cv("a01", "particle separation min-max / initial", "effective") and
-#cv("a01", "particle separation min-max / initial", "local") times the initial one, and at
-#cv("a05", "surface-particle speed / wave speed", "effective") and
-#cv("a05", "surface-particle speed / wave speed", "local") for $A$ = 0.5 (carried with a
-front). In the random runs the ratio is #cv("random_phi08", "surface-particle speed / wave speed", "effective")
+$A$ = 0.1, their separation ranging over #cv("a01", "particle separation min-max / initial", "effective")
+and #cv("a01", "particle separation min-max / initial", "local") times the initial one in 2 s,
+and at #cv("a05", "surface-particle speed / wave speed", "effective") and
+#cv("a05", "surface-particle speed / wave speed", "local") for $A$ = 0.5, where both particles
+are carried onto the front (separation #cv("a05", "particle separation min-max / initial", "local")).
+In the random runs the ratio is #cv("random_phi08", "surface-particle speed / wave speed", "effective")
 and #cv("random_phi08", "surface-particle speed / wave speed", "local") ($phi_0$ = 0.8),
 #cv("random_phi04", "surface-particle speed / wave speed", "effective") and
-#cv("random_phi04", "surface-particle speed / wave speed", "local") ($phi_0$ = 0.4): the
-waves overtake the surface grains, with the concertina compression and dilation, under both
-couplings.
+#cv("random_phi04", "surface-particle speed / wave speed", "local") ($phi_0$ = 0.4), with the
+separation compressed and dilated as the waves overtake the particles
+(#cv("random_phi08", "particle separation min-max / initial", "effective") against
+#cv("random_phi08", "particle separation min-max / initial", "local") for $phi_0$ = 0.8). The local
+coupling changes neither the flow regime nor the concertina effect; it changes the speed, and
+with it the wavelength, by #dv("random_phi04") % to #dv("a05") %, most where the fronts are most
+large-rich. This
+supports the thesis's reading that the feedback of the local composition on the friction "is
+not central to the formation of roll waves", and suggests that the remaining differences from the
+experiments lie elsewhere (the inflow, the friction parameters and the forcing, ch. 5 section 6.2).

@@ -345,11 +345,25 @@ def coupling_comparison(runs: dict) -> pd.DataFrame:
              lambda m: f"{m['particles']['s_min']:.2f}-{m['particles']['s_max']:.2f}", None,
              f"concertina, over {me['particles']['duration']:.3g} s"),
         ]
+        def change(m0, m1):
+            return f"{100.0 * (m1['speed'] / m0['speed'] - 1.0):+.2f}" if m0 and m1 else ""
+
         for q, fmt, key, note in spec:
             rows.append({"run": r, "quantity": q, "effective": fmt(me), "local": fmt(ml),
                          "effective (10 000 cells)": fmt(g2[0]) if g2[0] else "",
                          "local (10 000 cells)": fmt(g2[1]) if g2[1] else "",
                          "inviscid travelling wave (effective)": th.get(key, "") if key else "",
                          "experiment": ex.get(key, "") if key else "",
-                         "note": (f"{me['grid']}; " if q.startswith("wave speed") else "") + note})
+                         "note": "; ".join(n for n in (me["grid"] if q.startswith("wave speed") else "", note) if n)})
+            if q.startswith("wave speed"):
+                rows.append({"run": r, "quantity": "wave speed change, local / effective - 1 [%]", "effective": "",
+                             "local": change(me, ml), "effective (10 000 cells)": "",
+                             "local (10 000 cells)": change(*g2), "inviscid travelling wave (effective)": "",
+                             "experiment": "", "note": "mean speeds at full precision"})
+                if e and not periodic:
+                    z = [f"{(m['speed'] - e[0]) / e[1]:+.2f}" if m else "" for m in (me, ml, *g2)]
+                    rows.append({"run": r, "quantity": "(wave speed - measured) / uncertainty", "effective": z[0],
+                                 "local": z[1], "effective (10 000 cells)": z[2], "local (10 000 cells)": z[3],
+                                 "inviscid travelling wave (effective)": "", "experiment": "",
+                                 "note": "mean speed against the measured mean and its quoted uncertainty"})
     return pd.DataFrame(rows)

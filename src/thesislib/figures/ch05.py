@@ -577,8 +577,8 @@ def plot_coupled_periodic(pairs: dict):
         p = sim_params(pairs[r][0])
         axes[0][col].set_title(f"A = {p.A:g}, phi0 = {p.phi0:g}, t = {p.tracer_t:g} s", fontsize=8)
         axes[0][col].set_ylabel("h, eta = h phi [mm]")
-        axes[0][col].set_ylim(0, None)
-        axes[0][col].legend(fontsize=5.5, loc="upper left", bbox_to_anchor=(0.0, 0.93))
+        axes[0][col].set_ylim(0, 1.5 * axes[0][col].get_ylim()[1])
+        axes[0][col].legend(fontsize=5.5, loc="upper right")
         axes[1][col].set_ylabel("phi")
         axes[1][col].set_xlabel("x - x_front [m]")
         axes[1][col].legend(fontsize=6, loc="lower left")
@@ -607,7 +607,7 @@ def plot_coupled_speeds(pairs: dict, grid2: dict | None = None):
 
     an5 = _coupled()
     exp = experiment_speeds()
-    fig, ax = new_figure(1, 1, width=5.0, height=2.8)
+    fig, ax = new_figure(1, 1, width=6.0, height=3.0)
     pos, labels = [], []
     i = 0
     for r in ("random_phi08", "random_phi04"):
@@ -643,7 +643,7 @@ def plot_coupled_speeds(pairs: dict, grid2: dict | None = None):
             c = last_wave_comparison(d)
             ax.plot(i + j, c["speed"], "o", color=colour, ms=4)
             pos.append(i + j)
-            labels.append(f"2 Hz, A = {sim_params(d).A:g}\n{lab}")
+            labels.append(f"2 Hz\nA = {sim_params(d).A:g}\n{lab}")
         w, _ = flux_matched_wave(pairs[r][0])
         ax.plot([i - 0.45, i + 1.45], [w.speed] * 2, "r--", lw=0.9)
         i += 2
@@ -703,6 +703,7 @@ def plot_coupled_particles(pairs: dict):
         ax.set_ylim(0, None)
         if col == 0:
             ax.set_ylabel("separation x1 - x0 / initial")
+        ax.set_ylim(0, 1.3 * ax.get_ylim()[1])
         ax.legend(fontsize=5.5, loc="upper right")
         panel_label(ax, "abcd"[col])
     fig.suptitle(sim_grid_label(pairs[names[0]][0]), fontsize=7)
