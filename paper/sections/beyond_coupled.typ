@@ -4,8 +4,12 @@
 #import "/paper/lib.typ": *
 
 #let _cc = gencsv("/tables/ch05/coupling_comparison.csv")
+// a stand-in table without the columns of this one (the paper's compile test, which makes no
+// simulation): the numbers read "n/a"; with the real table a missing row or column is an error
+#let _standin = not rows(_cc).at(0).contains("local")
 // the cell of row (run, quantity), column `col`, as written in the CSV
 #let cv(run, q, col) = {
+  if _standin { return "n/a" }
   let all = rows(_cc)
   let head = all.at(0)
   let j = head.position(h => h == col)
@@ -19,14 +23,15 @@
 #let spread(s) = float(s.split("+-").at(1).trim().split(" ").at(0))
 // change local / effective - 1 in percent, one decimal, from the rounded cells (wavelength, amplitude)
 #let pct(run, q) = {
+  if _standin { return "n/a" }
   let x = calc.round(100 * (lead(cv(run, q, "local")) / lead(cv(run, q, "effective")) - 1), digits: 1)
   if x > 0 { "+" + str(x) } else { str(x) }
 }
 // the wave-speed change (full precision, a row of the table) and the distance from the measured speed
 #let dv(run) = cv(run, "wave speed change, local / effective - 1 [%]", "local")
 #let zexp(run, col) = cv(run, "(wave speed - measured) / uncertainty", col)
-#let closer(run) = calc.abs(float(zexp(run, "local"))) < calc.abs(float(zexp(run, "effective")))
-#let within(run) = calc.abs(float(zexp(run, "local"))) <= 1.0
+#let closer(run) = not _standin and calc.abs(float(zexp(run, "local"))) < calc.abs(float(zexp(run, "effective")))
+#let within(run) = not _standin and calc.abs(float(zexp(run, "local"))) <= 1.0
 #let V = "wave speed [m/s]"
 
 == Beyond the thesis: fully coupled bidisperse roll waves
@@ -64,8 +69,8 @@ $phi_0 = 0.8$ with $A$ = 0.1 and 0.5, and the pseudo-random perturbation for $ph
 
 === Results
 #figure(gentable(_cc, keep: ("run", "quantity", "effective", "local", "effective (10 000 cells)",
-    "local (10 000 cells)", "inviscid travelling wave (effective)", "experiment"), size: 6pt,
-    widths: (0.9fr, 1.7fr, 1.3fr, 1.3fr, 1.1fr, 1.1fr, 0.9fr, 0.9fr)),
+    "local (10 000 cells)", "inviscid travelling wave (effective)", "experiment"), size: 6pt, lenient: true,
+    widths: if _standin { none } else { (0.9fr, 1.7fr, 1.3fr, 1.3fr, 1.1fr, 1.1fr, 0.9fr, 0.9fr) }),
   caption: [Effective against local coupling, beside the inviscid travelling wave of the $phi_0$
   mixture and the experiments (`tables/ch05/coupling_comparison.csv`; the note column of the CSV
   gives the grids and how each quantity is measured).]) <tab-coupled>
