@@ -11,7 +11,17 @@ concentration phi0 (:func:`thesislib.materials.bidisperse_mixture`; friction
 from :func:`thesislib.friction.mu_dynamic_k` through law ``"dynamic"`` of
 :mod:`thesislib.numerics`).  phi is the depth-averaged concentration of
 *small* particles; the interface between the small (below) and large (above)
-grains lies at eta = h phi (3.6).  The bulk does not depend on phi.
+grains lies at eta = h phi (3.6).  The bulk does not depend on phi (``coupling="effective"``,
+the thesis's model).
+
+Beyond the thesis (ch. 5 section 7: "the basal friction law is then a function of the local
+concentration"): with ``coupling="local"`` the parameters mu1, mu2, beta (= beta*) and L of
+(3.14)-(3.17) are computed at every stage in every cell from the stage's local phi
+(:func:`local_friction_params`, the weighting :func:`thesislib.materials.mixture_weight` of
+``bidisperse_mixture`` compiled for the cells) and passed to the friction projection as one
+packed row per cell (:func:`thesislib.numerics.core.cell_params`).  The viscosity nu (given),
+the inflow state (the phi0 mixture's steady flow) and the segregation flux are those of the
+effective model; a monodisperse inflow gives the effective model to round-off (tested).
 
 The thesis's runs (section 6): 0 <= x <= 5 m on 50 000 cells, steady uniform
 initial state (6.1) h0 = 2 mm, u0 from the flow rule (:func:`thesislib.friction.u_steady`),
@@ -62,11 +72,12 @@ import os
 from dataclasses import dataclass
 
 import numba
+import numba as nb
 import numpy as np
 
 from .. import friction as fr
 from .. import results
-from ..materials import bidisperse_mixture
+from ..materials import bidisperse_mixture, constituent_table, mixture_weight
 from ..numerics import CFL_THESIS, H_DRY, KT1D, THETA_THESIS
 from ..numerics import kt1d as _kt1d
 from ..numerics import kt1d_scalars as ks
@@ -79,6 +90,7 @@ FORMAT = "thesislib.rollwaves1d/1"
 NU_THESIS = 1e-3  # m^1.5/s, section 6
 MIN_CELLS_PER_WAVELENGTH = 20  # the shortest inflow perturbation wavelength u0/f must span this many cells
 PERTURBATIONS = ("sine", "random", "none")
+COUPLINGS = ("effective", "local")  # friction mixture from phi0 (the thesis) or from the local phi(x, t)
 
 
 @dataclass(frozen=True)
@@ -91,6 +103,7 @@ class RollWaves1DParams(ModelParams, FaceRules):
     phi0: float = 0.8  # inflow small-particle concentration (and the friction mixture, 3.14-3.17)
     A: float = 0.1  # shear parameter of the linear profile (3.5), in [0, 1]
     flux: str = "quadratic"  # segregation flux G: "quadratic" (3.8) or "bagnold"
+    coupling: str = "effective"  # "effective": (3.14)-(3.17) of phi0 everywhere; "local": of phi(x, t), cell by cell
     h0: float = 2e-3
     nu: float | None = NU_THESIS  # None: the mixture's (3.19)
     zeta_deg: float | None = None  # None: table 5.1 (29 deg)
@@ -161,6 +174,11 @@ class RollWaves1DParams(ModelParams, FaceRules):
         """Raise ValueError naming the parameter and its valid range."""
         if not (math.isfinite(self.phi0) and 0.0 <= self.phi0 <= 1.0):
             raise ValueError(f"phi0 (inflow small-particle concentration) must lie in [0, 1], got {self.phi0!r}")
+        if self.coupling not in COUPLINGS:
+            raise ValueError(f"coupling must be one of {COUPLINGS}, got {self.coupling!r}")
+        if self.coupling == "local" and self.nu is None:
+            raise ValueError("nu must be a number (m^1.5/s) with coupling 'local': the mixture viscosity (3.19) "
+                             "is that of phi0 only, got nu = None")
         if self.flux not in ks.FLUXES:
             raise ValueError(f"flux must be one of {sorted(ks.FLUXES)}, got {self.flux!r}")
         if not (math.isfinite(self.A) and 0.0 <= self.A <= 1.0):
@@ -187,6 +205,11 @@ class RollWaves1DParams(ModelParams, FaceRules):
                 raise ValueError(f"random_modes must be an integer >= 1, got {self.random_modes!r}")
         m = self.material  # slope and mixture
         fr.check_slope(m, None, "the chapter-5 model (nu > 0, steady uniform inflow)")
+        if self.coupling == "local":  # every local mixture: (3.14)-(3.17) are monotone in phi, so the two ends
+            for ph in (0.0, 1.0):
+                me = bidisperse_mixture(ph)
+                fr.check_slope(me if self.zeta_deg is None else me.at_slope(float(self.zeta_deg)), None,
+                               f"coupling 'local' (the pure phase phi = {ph:g})")
         # the inflow must be a steady uniform flow of the dynamic law: h0 >= h* (u_steady raises otherwise)
         u0 = self.u0()
         lam = u0 * self.shortest_period()
@@ -265,6 +288,10 @@ class RollWaveSolver(KT1D):
         self.A = float(p.A)
         self.ratio = p.surface_ratio()
         P = self.nx + 4
+        self.local = p.coupling == "local"
+        if self.local:  # one packed friction row per padded cell, refilled from phi at every stage
+            self._mix_tab = constituent_table()
+            self.p = np.ascontiguousarray(np.broadcast_to(self.p, (P, self.p.size)))
         self.phi = np.zeros(P)
         self.phiR = np.ones(P)
         self._phi1 = np.zeros(P)
@@ -357,6 +384,8 @@ class RollWaveSolver(KT1D):
         """Fluxes of the stage state (h, m, phi, phiR), then the scalar and bulk updates (no mass source).
 
         Returns (0, net outflow rate of h, the six boundary rates of :attr:`budget`)."""
+        if self.local:  # the friction of (3.14)-(3.17) at the stage's local concentration
+            local_friction_params(U[2], self._mix_tab, self.p)
         bnd = self.ws["bnd"]
         # one pass in blocks: bulk primitives and face fluxes, the concentration fluxes and updates
         # of phi (and phi_R), then the bulk update (kt1d_scalars.stage_block)
@@ -419,6 +448,25 @@ class RollWaveSolver(KT1D):
 
 
 # ---------------------------------------------------------------------------
+_mix_k = nb.njit(cache=True, inline="always")(mixture_weight)  # the weighting of materials, compiled
+
+
+@nb.njit(cache=True, error_model="numpy", boundscheck=False)
+def local_friction_params(phi, tab, P):
+    """Coupling "local": row i of the packed dynamic-law parameters P (:func:`thesislib.friction.friction_params`
+    order) from the concentration phi[i] of padded cell i, by the mixture rules (3.14)-(3.17)
+    (:func:`thesislib.materials.mixture_weight` of the rows of :func:`thesislib.materials.constituent_table`:
+    zeta1, zeta2, beta, L; mu = tan(zeta), beta* = beta).  mu3 (NaN), Gamma (0) and kappa (1) stay as packed."""
+    for i in range(phi.shape[0]):
+        ph = phi[i]
+        P[i, fr.P_MU1] = math.tan(_mix_k(ph, tab[0, 0], tab[0, 1]))
+        P[i, fr.P_MU2] = math.tan(_mix_k(ph, tab[1, 0], tab[1, 1]))
+        b = _mix_k(ph, tab[2, 0], tab[2, 1])
+        P[i, fr.P_BETA] = b
+        P[i, fr.P_BETA_STAR] = b
+        P[i, fr.P_L] = _mix_k(ph, tab[3, 0], tab[3, 1])
+
+
 def find_fronts(x: np.ndarray, h: np.ndarray, level: float | None = None) -> np.ndarray:
     """Wave fronts: downward crossings of h through ``level`` (default: the mean of h), with
     linear interpolation between cell centres.  Roll-wave fronts are steep drops from the
@@ -680,8 +728,9 @@ def wave_speed_from_frames(x, t, h_frames, x_window):
 def warm() -> None:
     """Compile (or load from the numba cache) the kernels of this model on a tiny grid, both fluxes."""
     for flux in ks.FLUXES:
-        for par in (False, True):  # the serial and the parallel kernels (nx >= PARALLEL_MIN_CELLS)
-            s = RollWaveSolver(RollWaves1DParams(nx=16, Lx=0.2, perturbation="none", flux=flux))
-            s.parallel = par
-            s.start_tracer(0.05, 0.1)
-            s.step()
+        for coupling in COUPLINGS:
+            for par in (False, True):  # the serial and the parallel kernels (nx >= PARALLEL_MIN_CELLS)
+                s = RollWaveSolver(RollWaves1DParams(nx=16, Lx=0.2, perturbation="none", flux=flux, coupling=coupling))
+                s.parallel = par
+                s.start_tracer(0.05, 0.1)
+                s.step()

@@ -14,7 +14,7 @@ import math
 import numba as nb
 import numpy as np
 
-from .core import face_coef, face_speeds, kt_flux, limited_slope, project_cell, rest_flag, ssp_combine
+from .core import cell_params, face_coef, face_speeds, kt_flux, limited_slope, project_cell, rest_flag, ssp_combine
 
 G = 2
 _opts = dict(cache=True, error_model="numpy", boundscheck=False)
@@ -181,7 +181,8 @@ def update_cell(h0i, m0i, hi, mi, ui, ci, FhL, FhR, FmL, FmR, sq, a0, a1, dt, id
 @nb.njit(**_opts)
 def update(h0, m0, h, m, u, c, Fh, Fm, src, qsrc, a0, a1, dt, dx, g_sin, gc, h_dry, law, p, ho, mo):
     """One SSP-RK2 stage (see :func:`thesislib.numerics.kt2d.update`): :func:`.core.ssp_combine` of the
-    flux divergence plus gravity and the source, then :func:`.core.project_cell` (:func:`update_cell`)."""
+    flux divergence plus gravity and the source, then :func:`.core.project_cell` (:func:`update_cell`).
+    ``p``: one packed friction row, or one row per padded cell (2-D; :func:`.core.cell_params`)."""
     NX = h.shape[0]
     nx = NX - 2 * G
     idx = 1.0 / dx
@@ -189,7 +190,7 @@ def update(h0, m0, h, m, u, c, Fh, Fm, src, qsrc, a0, a1, dt, dx, g_sin, gc, h_d
     for i in range(G, nx + G):
         k = i - G  # interior index
         hn, mq = update_cell(h0[i], m0[i], h[i], m[i], u[i], c[i], Fh[i - 2], Fh[i - 1], Fm[i - 2], Fm[i - 1],
-                             qsrc * src[k], a0, a1, dt, idx, g_sin, tau_gc, h_dry, law, p)
+                             qsrc * src[k], a0, a1, dt, idx, g_sin, tau_gc, h_dry, law, cell_params(p, i))
         ho[i] = hn
         mo[i] = mq
 

@@ -46,7 +46,7 @@ import numba as nb
 import numpy as np
 
 from ..profiles import G_bagnold_k, G_quadratic_k
-from .core import limited_slope
+from .core import cell_params, limited_slope
 from .kt1d import face_fluxes_range, primitives_range, update_cell
 
 G = 2  # ghost cells per side, as in .kt1d
@@ -188,7 +188,7 @@ def stage_block(i0, i1, h0, m0, phi0, phiR0, h, m, phi, phiR, rules, theta, half
             phRo[i] = v
             ql = qr
         hn, mq = update_cell(h0i, m0[i], hi, m[i], su[k + G], sc[k + G], fl, fr, sFm[k], sFm[k + 1], 0.0, a0, a1, dt,
-                             idx, g_sin, tau_gc, h_dry, law, p)
+                             idx, g_sin, tau_gc, h_dry, law, cell_params(p, i))
         ho[i] = hn
         mo[i] = mq
         fl = fr
