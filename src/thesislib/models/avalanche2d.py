@@ -106,6 +106,8 @@ class Avalanche2DParams(ModelParams):
     dt_max: float | None = None  # the thesis's cap is 1e-4 s; None: CFL alone
     viscous: bool = True
     probes: tuple = ()  # (x, y) points whose h, hu, hv are recorded every step
+    active_set: bool | None = None  # skip provably unchanged tiles (numerics.driver; bit-identical either
+    # way); None: KT2D's default, on for grids of at least numerics.solver.ACTIVE_MIN_CELLS cells
     output_dtype: str = "float32"
     name: str = ""
 
@@ -186,7 +188,7 @@ def make_solver(p: Avalanche2DParams) -> KT2D:
     m = p.material
     return KT2D(p.nx, p.ny, p.dx, p.dy, g=m.g, zeta=m.zeta, nu=p.nu(), law="basal",
                 params=fr.friction_params(m), theta=p.theta, cfl=p.cfl, h_dry=p.h_dry,
-                dt_max=p.dt_max, src=inflow_shape(x, y, p.x0, p.R))
+                dt_max=p.dt_max, src=inflow_shape(x, y, p.x0, p.R), active_set=p.active_set)
 
 
 def _events(p: Avalanche2DParams) -> np.ndarray:

@@ -112,6 +112,7 @@ _TYPES = {
     "float | None": (lambda v: v is None or _is_real(v), "a number or null"),
     "int": (_is_int, "an integer"),
     "bool": (lambda v: isinstance(v, (bool, np.bool_)), "true or false"),
+    "bool | None": (lambda v: v is None or isinstance(v, (bool, np.bool_)), "true, false or null"),
     "str": (lambda v: isinstance(v, str), "a string"),
     "tuple": (lambda v: isinstance(v, tuple), "a list"),
     "Material": (lambda v: isinstance(v, Material), "a material preset name or a dict of Material fields"),

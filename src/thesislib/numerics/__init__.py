@@ -66,7 +66,9 @@ def warm() -> None:
         s2.set_state(h, 0.01 * h)
         for par in (False, True):
             s2.parallel = par
-            s2.step(dt_limit=1e-4)
+            for active in (False, True):  # the full-domain and the active-set kernels
+                s2.active_set = active
+                s2.step(dt_limit=1e-4)
         s1 = KT1D(4, 1e-2, zeta=SAND_TAKAGI2011.zeta, nu=nu, law=law, params=par)
         s1.set_state(h[:, 0], 0.01 * h[:, 0])
         s1.step(dt_limit=1e-4)

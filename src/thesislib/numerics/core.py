@@ -252,3 +252,51 @@ def project_cell(law, p, tau_gc, h_dry, hn, mq, nq, qn, speed, c, at_rest):
         f = friction_factor(law, p, tau_gc, hn, qn, at_rest, Fr)
         return mq * f, nq * f
     return 0.0, 0.0
+
+
+# ---- the active set (numerics.driver): cells that a stage provably leaves as they are
+HELD_MARGIN = 1e-9  # relative margin of the static-friction test below (rounding is ~1e-15)
+_RATE_MIN = 1e-150  # a non-zero rate below this (or above 1/_RATE_MIN) is not trusted to scale with dt
+_H_NORMAL = 2.0 ** -1021  # h at least this: h/2 is a normal number, so h/2 + h/2 == h exactly
+
+
+@nb.njit(inline="always", cache=True)
+def same_bits(a, b):
+    """a and b are the same float64, bit for bit (== plus the sign of zero; a NaN is never the same)."""
+    return a == b and math.copysign(1.0, a) == math.copysign(1.0, b)
+
+
+@nb.njit(inline="always", cache=True)
+def rest_is_fixed(law, p, gc, h_dry, h, m, n, rh, rm, rn):
+    """True when the stage update of a cell at rest gives a result that depends on neither dt nor
+    the stage weights (a0, a1), given the cell's state U = (h, m, n) at the start of the stage, the
+    same state U0 at the start of the step, no mass source in the cell, and the explicit rates
+    (rh, rm, rn) of L(U) (flux divergence and gravity; functions of the stencil's state alone).
+
+    The conditions (the update is ``ssp_combine`` then :func:`project_cell`):
+      * at rest, m = n = 0 (either sign), and rh = 0: hn = a0 h + a1 (h + dt rh) = h exactly,
+        for h = +0 or h >= 2^-1021 (h/2 + h/2 == h);
+      * dry (h <= h_dry): the momentum stored is the literal (0, 0);
+      * wet with rm = rn = 0: q* is a signed zero whose sign follows from the signs of m and
+        the rates alone, for either stage;
+      * wet and held: |(rm, rn)| <= (1 - HELD_MARGIN) mu_start(h) g cos(zeta) h (the factor of
+        :func:`friction_factor` is 0 for every tau = a1 dt: the rounding of q* = a1 dt (rm, rn)
+        and of tau mu g cos h is ~1e-15 relative, far inside the margin, and the ratio of the two
+        does not depend on a1 dt); the stored momentum is then a zero with the sign of the rate,
+        |rm|, |rn| zero or in [1e-150, 1e150] so that dt rm is a normal number for dt > 1e-150 s.
+    A cell that is also left unchanged (bit for bit) by one stage is then a fixed point of every
+    later stage whose stencil inputs are the same."""
+    if not (m == 0.0 and n == 0.0 and rh == 0.0):
+        return False
+    if not (h >= _H_NORMAL or (h == 0.0 and math.copysign(1.0, h) > 0.0)):
+        return False
+    if h <= h_dry or (rm == 0.0 and rn == 0.0):
+        return True
+    for r in (rm, rn):
+        a = abs(r)
+        if a != 0.0 and not (_RATE_MIN <= a <= 1.0 / _RATE_MIN):
+            return False
+    if law == LAW_NONE:
+        return False
+    bound = gc * friction_mu(law, p, h, 0.0, True) * h
+    return math.sqrt(rm * rm + rn * rn) <= (1.0 - HELD_MARGIN) * bound

@@ -77,6 +77,27 @@ result bit for bit (the reference runs, the thesis's h_dry = 1e-5 m); only steps
 h < 0 change.
 :attr:`Solver.binding` counts which one set each step, :attr:`Solver.last_reason` the last.
 
+Active set (``active_set``; solvers with tiled kernels, today :class:`.solver.KT2D`).  The grid
+is cut into tiles (``_init_active``; KT2D: 16 x 2 cells, each at least 2 cells wide, so that the
+stencil of a tile, 2 cells, lies within the tile and its neighbours).  A stage computes only the
+tiles that are not *fixed*: a tile is fixed at stage s when its computation at s left every cell
+unchanged bit for bit, with U0 = U on the tile, no mass source, and :func:`.core.rest_is_fixed`
+true for every cell (at rest, zero mass rate, h = +0 or normal, and either dry, or free of force,
+or held by the static friction with a relative margin of 1e-9, far above the ~1e-15 rounding of
+a1 dt and of the friction impulse); it stays fixed while no tile of its neighbourhood (itself and
+its 8 neighbours) has changed since s.  Why it is exact: the update of a cell is a function of the
+state on its stencil, of dt and of the stage weights; for a cell that passes these tests it
+depends on neither dt nor the stage (h + dt 0 = h, 0.5 h + 0.5 h = h, the held momentum is a zero
+whose sign is that of the rate), so an unchanged stencil gives the same, unchanged, cell.  A
+skipped tile keeps its state in U^n (stage 2 writes in place) and in the buffer of U^(1) (which
+holds it since the previous step's stage 1, the tile having not changed since), and its faces
+keep their fluxes (the same inputs gave them), so the boundary outflow, the volume budget, the
+primitives and the time step (computed on the whole grid, as are the ghost cells) are those of
+full-domain stepping.  The record (``_stable_at``, ``_changed_at`` per tile) is not saved in a
+checkpoint: :meth:`reset_active` forgets it on ``set_state``, :meth:`load_state_dict`, a step
+redone by the positivity check and a switch of ``active_set``, and the next stage computes every
+tile.  A subclass that overrides :meth:`_stage` (fields of its own) cannot use it.
+
 The split follows the usual one of conservation-law frameworks: Basilisk's
 ``conservation.h`` (the user supplies the fluxes) on ``predictor-corrector.h``
 (the stepping), with friction applied after each stage like an event; PyClaw's
@@ -126,6 +147,21 @@ def _admissible(fields):
     return True
 
 
+class _ActiveTiles:
+    """The tiles computed in one stage, for the kernels: ``comp`` (uint8 grid of tiles, 1 where
+    computed), ``runs`` (int64 (R, 2 d): interior index ranges, lo/hi per axis, of the maximal runs
+    of computed tiles along the last axis), and the flags the kernels write per tile, ``chg`` (1:
+    changed) and ``fix`` (1 on entry; 0: not a fixed point)."""
+
+    __slots__ = ("comp", "runs", "chg", "fix")
+
+    def __init__(self, comp, runs):
+        self.comp = comp
+        self.runs = runs
+        self.chg = np.zeros_like(comp)
+        self.fix = np.ones_like(comp)
+
+
 class Solver:
     """SSP-RK2 template around the KT kernels: time step, stages, volume budget (module doc)."""
 
@@ -134,6 +170,10 @@ class Solver:
     _field_names: tuple = ("h", "hu", "hv")
     #: attributes that a stage changes besides the fields (counters); restored when a step is redone
     _retry_attrs: tuple = ()
+    #: the tiles of the active set (module doc), set by :meth:`_init_active`; None: no active set
+    _tiles = None
+    _act = None  # the tiles to compute in the current stage (an _ActiveTiles), else None: every cell
+    _active_set = False
 
     def _init_common(self, g, zeta, nu, law, params, theta, cfl, h_dry, dt_max):
         """Validate and store the physical and numerical options; zero the clock and budget."""
@@ -168,6 +208,124 @@ class Solver:
         self._cell = cell
         self._inv_d2 = sum(1.0 / d**2 for d in spacings)
         self._inv_d = sum(1.0 / d for d in spacings)
+
+    def _init_active(self, active_set: bool, tile: tuple) -> None:
+        """Tiles of the active set (module doc): blocks of ``tile`` cells (per direction of
+        ``shape``; a remainder of one cell is merged into the last block, so that every tile is at
+        least 2 cells wide and the stencil of a tile lies within it and its neighbour tiles)."""
+        edges = []
+        for n, t in zip(self.shape, tile):
+            if int(t) < 2:
+                raise ValueError(f"active-set tiles must be at least 2 cells wide, got {tile!r}")
+            e = list(range(0, n, int(t))) + [n]
+            if len(e) > 2 and e[-1] - e[-2] < 2:
+                del e[-2]
+            edges.append(np.array(e, dtype=np.int64))
+        grid = tuple(len(e) - 1 for e in edges)
+        idx = np.indices(grid).reshape(len(grid), -1).T
+        bounds = np.empty((idx.shape[0], 2 * len(grid)), dtype=np.int64)
+        for a, e in enumerate(edges):
+            bounds[:, 2 * a] = e[idx[:, a]]
+            bounds[:, 2 * a + 1] = e[idx[:, a] + 1]
+        self._tiles = bounds
+        self._tile_grid = grid
+        self._tile_ncells = np.prod(bounds[:, 1::2] - bounds[:, 0::2], axis=1).reshape(grid)
+        self._tile_edges = edges  # per axis: the first cell of every tile, and n
+        # per axis: the tile of every cell
+        self._tile_of = [np.repeat(np.arange(len(e) - 1, dtype=np.int64), np.diff(e)) for e in edges]
+        self._kstage = 0
+        self.active_cells = 0  # cell-stages computed / possible since the solver was made (diagnostic)
+        self.active_total = 0
+        self.active_set = active_set
+
+    @property
+    def active_set(self) -> bool:
+        """Active-set stepping on (module doc; bit-identical to full-domain stepping)."""
+        return self._active_set
+
+    @active_set.setter
+    def active_set(self, on: bool) -> None:
+        on = bool(on)
+        if on and self._tiles is None:
+            raise ValueError(f"active_set: {type(self).__name__} has no active-set kernels (use active_set=False)")
+        if on and type(self)._stage is not Solver._stage:
+            raise ValueError(f"active_set: {type(self).__name__} overrides _stage (fields the active set does not "
+                             "track); use active_set=False")
+        self._active_set = on
+        self.reset_active()
+
+    def reset_active(self) -> None:
+        """Forget what the active set knows: the next stage computes every cell.  Called by
+        ``set_state``, :meth:`load_state_dict` and a redone step; call it after writing into the
+        state arrays directly."""
+        if self._tiles is not None:
+            self._stable_at = np.full(self._tile_grid, -1, dtype=np.int64)
+            self._changed_at = np.full(self._tile_grid, self._kstage - 1, dtype=np.int64)
+
+    def active_fraction(self) -> float:
+        """Cells computed over cells stepped, over every stage since the solver was made (1 without
+        the active set)."""
+        return self.active_cells / self.active_total if self.active_total else 1.0
+
+    def _active_begin(self) -> None:
+        """The tiles to compute in this stage: all but those that are fixed (their last computation,
+        at stage s, left them unchanged and :func:`.core.rest_is_fixed` held for every cell) and
+        whose neighbourhood (the tile and its neighbours) has not changed since stage s."""
+        if not self._active_set:
+            self._act = None
+            return
+        st = self._stable_at
+        near = self._changed_at.copy()  # max of changed_at over each tile's neighbourhood
+        for ax in range(near.ndim):
+            m = near.copy()
+            lo = [slice(None)] * near.ndim
+            hi = [slice(None)] * near.ndim
+            lo[ax], hi[ax] = slice(None, -1), slice(1, None)
+            np.maximum(m[tuple(lo)], near[tuple(hi)], out=m[tuple(lo)])
+            np.maximum(m[tuple(hi)], near[tuple(lo)], out=m[tuple(hi)])
+            near = m
+        comp = ~((st >= 0) & (near < st))
+        # maximal runs of computed tiles along the last axis
+        c = comp.reshape(-1, comp.shape[-1]).astype(np.int8)
+        d = np.diff(np.pad(c, ((0, 0), (1, 1))), axis=1)
+        row, start = np.nonzero(d == 1)
+        stop = np.nonzero(d == -1)[1]  # same order: row by row, left to right
+        lead = np.unravel_index(row, comp.shape[:-1]) if comp.ndim > 1 else ()
+        runs = np.empty((row.size, 2 * comp.ndim), dtype=np.int64)
+        for ax, bi in enumerate(lead):
+            e = self._tile_edges[ax]
+            runs[:, 2 * ax] = e[bi]
+            runs[:, 2 * ax + 1] = e[bi + 1]
+        e = self._tile_edges[-1]
+        runs[:, -2] = e[start]
+        runs[:, -1] = e[stop]
+        self._act = _ActiveTiles(comp.astype(np.uint8), runs)
+
+    def _active_end(self) -> None:
+        a = self._act
+        if a is not None:
+            k = self._kstage
+            comp = a.comp != 0
+            self._changed_at[comp & (a.chg != 0)] = k
+            self._stable_at[comp] = np.where(a.fix[comp] != 0, k, -1)
+            self.active_cells += int(self._tile_ncells[comp].sum())
+            self.active_total += int(self._tile_ncells.sum())
+            self._act = None
+        self._kstage += 1
+
+    def _run_stage(self, U0, U, a0, a1, dt, qsrc, Uout):
+        """:meth:`_stage` on the active set of this stage (every cell without it)."""
+        if self._tiles is None:
+            return self._stage(U0, U, a0, a1, dt, qsrc, Uout)
+        self._active_begin()
+        try:
+            rates = self._stage(U0, U, a0, a1, dt, qsrc, Uout)
+        except BaseException:
+            self._act = None
+            self.reset_active()
+            raise
+        self._active_end()
+        return rates
 
     # ------------------------------------------------------------- hooks (module doc)
     def _fields(self):
@@ -234,14 +392,14 @@ class Solver:
         kept = {k: getattr(self, k) for k in self._retry_attrs}
         for _ in range(MAX_RETRIES + 1):
             self._begin_step(dt)
-            s0 = self._stage(U0, U0, 0.0, 1.0, dt, qsrc, U1)
+            s0 = self._run_stage(U0, U0, 0.0, 1.0, dt, qsrc, U1)
             self._fill(U1, t + dt)
             a_dx1 = self._speeds()[0]
             # stage 2 is proven to keep h >= 0 only within the bound; beyond it, keep U^n to redo the step
             # (a NaN speed is left to the caller's state check)
             guarded = dt * a_dx1 > POSITIVITY_BOUND
             saved = [a.copy() for a in U0] if guarded else None
-            s1 = self._stage(U0, U1, 0.5, 0.5, dt, qsrc, U0)
+            s1 = self._run_stage(U0, U1, 0.5, 0.5, dt, qsrc, U0)
             if not guarded or not (float(self._interior(U0[0]).min()) < 0.0):
                 break
             # h < 0: back to U^n, redo the step with a shorter dt (it converges to the bound)
@@ -249,6 +407,7 @@ class Solver:
                 a[...] = b
             for k, v in kept.items():
                 setattr(self, k, v)
+            self.reset_active()  # the state went back: the active set's record no longer applies
             self._fill(U0, t)  # the primitives of U^n again (the work arrays hold those of U^(1))
             dt = min(0.5 * dt, self.cfl / a_dx1) if a_dx1 < math.inf else 0.5 * dt
             reason = "positivity"
@@ -322,6 +481,9 @@ class Solver:
         }
 
     def load_state_dict(self, d: dict) -> None:
+        """The clock and budget of :meth:`state_dict`; the active set starts afresh (it is rebuilt
+        by the first stage, which computes every cell)."""
+        self.reset_active()
         self.t = float(d["t"])
         self.nsteps = int(d["nsteps"])
         self.inflow_volume = float(d["inflow_volume"])

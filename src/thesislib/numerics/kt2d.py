@@ -32,7 +32,8 @@ import math
 import numba as nb
 import numpy as np
 
-from .core import face_coef, face_speeds, kt_flux, limited_slope, project_cell, rest_flag, ssp_combine
+from .core import (face_coef, face_speeds, kt_flux, limited_slope, project_cell, rest_flag, rest_is_fixed, same_bits,
+                   ssp_combine)
 
 G = 2  # ghost cells per side
 
@@ -93,17 +94,19 @@ def _prims_row(i, h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, rowmax):
 
 
 @nb.njit(**_opts)
-def _flux_row(i, h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn):
+def _flux_row(i, jlo, jhi, ylo, yhi, h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx, dy,
+              FXh, FXm, FXn, FYh, FYm, FYn):
+    """Faces of padded row i: the x-faces to row i + 1 in the columns jlo <= j < jhi and, in an
+    interior row, the y-faces between columns j and j + 1 for ylo <= j < yhi."""
     NX, NY = h.shape
     nx = NX - 2 * G
-    ny = NY - 2 * G
     visc = nu > 0.0
     idx = 1.0 / dx
     idy = 1.0 / dy
     q4dx = 0.25 / dx
     q4dy = 0.25 / dy
     # ---- x-faces between rows i and i + 1
-    for j in range(G, ny + G):
+    for j in range(jlo, jhi):
         h0 = h[i, j]
         h1 = h[i + 1, j]
         u0 = u[i, j]
@@ -134,7 +137,7 @@ def _flux_row(i, h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx, dy, FXh, 
         FXn[i - 1, j - G] = fn
     # ---- y-faces within row i
     if i >= G and i < nx + G:
-        for j in range(1, ny + G):
+        for j in range(ylo, yhi):
             h0 = h[i, j]
             h1 = h[i, j + 1]
             u0 = u[i, j]
@@ -167,15 +170,17 @@ def _flux_row(i, h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx, dy, FXh, 
 
 
 @nb.njit(**_opts)
-def _update_row(i, h0, m0, n0, h, m, n, u, v, c, FXh, FXm, FXn, FYh, FYm, FYn,
+def _update_row(i, jlo, jhi, track, tcol, bi, chg, fix, h0, m0, n0, h, m, n, u, v, c, FXh, FXm, FXn, FYh, FYm, FYn,
                 src, qsrc, a0, a1, dt, dx, dy, g_sin, gc, h_dry, law, p, ho, mo, no):
-    NX, NY = h.shape
-    ny = NY - 2 * G
+    """The cells jlo <= j < jhi of padded interior row i.  With ``track`` (the active set,
+    :func:`update_tiles`), the tile (bi, tcol[j - G]) of a cell is marked changed (``chg`` = 1)
+    when its output differs from its stage input, and not fixed (``fix`` = 0) unless it is a
+    fixed point of every later stage with the same stencil inputs."""
     idx = 1.0 / dx
     idy = 1.0 / dy
     tau_gc = a1 * dt * gc
     ii = i - G  # interior row
-    for j in range(G, ny + G):
+    for j in range(jlo, jhi):
         J = j - G
         rh = -(FXh[i - 1, J] - FXh[i - 2, J]) * idx - (FYh[ii, j - 1] - FYh[ii, j - 2]) * idy + qsrc * src[ii, J]
         rm = -(FXm[i - 1, J] - FXm[i - 2, J]) * idx - (FYm[ii, j - 1] - FYm[ii, j - 2]) * idy + g_sin * h[i, j]
@@ -187,6 +192,20 @@ def _update_row(i, h0, m0, n0, h, m, n, u, v, c, FXh, FXm, FXn, FYh, FYm, FYn,
         vv = v[i, j]
         mq, nq = project_cell(law, p, tau_gc, h_dry, hn, mq, nq, math.sqrt(mq * mq + nq * nq),
                               math.sqrt(uu * uu + vv * vv), c[i, j], m[i, j] == 0.0 and n[i, j] == 0.0)
+        if track:
+            hs = h[i, j]
+            ms = m[i, j]
+            ns = n[i, j]
+            bj = tcol[J]
+            if not (same_bits(hn, hs) and same_bits(mq, ms) and same_bits(nq, ns)):
+                chg[bi, bj] = 1
+                fix[bi, bj] = 0
+            elif fix[bi, bj] and not (
+                    # the stage left the cell as it was; it does so in every later stage with the same
+                    # stencil (core.rest_is_fixed), given U0 = U on the cell (stage 2) and no source
+                    same_bits(h0[i, j], hs) and same_bits(m0[i, j], ms) and same_bits(n0[i, j], ns)
+                    and src[ii, J] == 0.0 and rest_is_fixed(law, p, gc, h_dry, hs, ms, ns, rh, rm, rn)):
+                fix[bi, bj] = 0
         ho[i, j] = hn
         mo[i, j] = mq
         no[i, j] = nq
@@ -220,13 +239,15 @@ def face_fluxes(h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx, dy, FXh, F
     and (i + 1, j), i = 1 .. nx + 1; FY*[i - G, j - 1] the flux between (i, j)
     and (i, j + 1), j = 1 .. ny + 1."""
     for i in nb.prange(1, h.shape[0] - 2):
-        _flux_row(i, h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn)
+        _flux_row(i, G, h.shape[1] - G, 1, h.shape[1] - G, h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx, dy,
+                  FXh, FXm, FXn, FYh, FYm, FYn)
 
 
 @nb.njit(**_opts)
 def face_fluxes_serial(h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn):
     for i in range(1, h.shape[0] - 2):
-        _flux_row(i, h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn)
+        _flux_row(i, G, h.shape[1] - G, 1, h.shape[1] - G, h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx, dy,
+                  FXh, FXm, FXn, FYh, FYm, FYn)
 
 
 @nb.njit(parallel=True, **_opts)
@@ -238,17 +259,91 @@ def update(h0, m0, n0, h, m, n, u, v, c, FXh, FXm, FXn, FYh, FYm, FYn,
     inflow ``qsrc * src`` (mass only).  Friction acts over tau = a1 dt with the
     coefficient from the stage-start state (U): mu_start(h) for a cell at rest,
     mu_b(h, Fr) otherwise (see :mod:`.core`).  Interior cells only."""
+    notc = np.zeros(1, dtype=np.int64)  # the active-set arguments of _update_row, unused here
+    nofl = np.zeros((1, 1), dtype=np.uint8)
     for i in nb.prange(G, h.shape[0] - G):
-        _update_row(i, h0, m0, n0, h, m, n, u, v, c, FXh, FXm, FXn, FYh, FYm, FYn,
-                    src, qsrc, a0, a1, dt, dx, dy, g_sin, gc, h_dry, law, p, ho, mo, no)
+        _update_row(i, G, h.shape[1] - G, False, notc, 0, nofl, nofl, h0, m0, n0, h, m, n, u, v, c,
+                    FXh, FXm, FXn, FYh, FYm, FYn, src, qsrc, a0, a1, dt, dx, dy, g_sin, gc, h_dry, law, p, ho, mo, no)
 
 
 @nb.njit(**_opts)
 def update_serial(h0, m0, n0, h, m, n, u, v, c, FXh, FXm, FXn, FYh, FYm, FYn,
                   src, qsrc, a0, a1, dt, dx, dy, g_sin, gc, h_dry, law, p, ho, mo, no):
+    notc = np.zeros(1, dtype=np.int64)
+    nofl = np.zeros((1, 1), dtype=np.uint8)
     for i in range(G, h.shape[0] - G):
-        _update_row(i, h0, m0, n0, h, m, n, u, v, c, FXh, FXm, FXn, FYh, FYm, FYn,
-                    src, qsrc, a0, a1, dt, dx, dy, g_sin, gc, h_dry, law, p, ho, mo, no)
+        _update_row(i, G, h.shape[1] - G, False, notc, 0, nofl, nofl, h0, m0, n0, h, m, n, u, v, c,
+                    FXh, FXm, FXn, FYh, FYm, FYn, src, qsrc, a0, a1, dt, dx, dy, g_sin, gc, h_dry, law, p, ho, mo, no)
+
+
+# ---------------------------------------------------------------------------
+# the active set (numerics.driver, "Active set"): the same row kernels on runs of tiles.
+# ``runs[r]`` = (i0, i1, j0, j1): the interior cells i0 <= i < i1, j0 <= j < j1 of a run of
+# consecutive computed tiles of one tile row (maximal: the tile left of it is not computed);
+# ``cedge``: the first column of every tile column (and ny); ``trow``/``tcol``: the tile row of
+# each row and the tile column of each column; ``comp[bi, bj]``: tile (bi, bj) is computed.
+@nb.njit(**_opts)
+def _flux_run(r, runs, cedge, trow, tcol, comp, h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx, dy,
+              FXh, FXm, FXn, FYh, FYm, FYn):
+    """The faces that the cells of run r need, each face computed by exactly one run: below each
+    of its rows and right of each of its columns (the faces its tiles own), left of its first
+    column (the tile there is not computed), and above its first row where the tile above is
+    not computed."""
+    i0 = runs[r, 0] + G
+    i1 = runs[r, 1] + G
+    j0 = runs[r, 2] + G
+    j1 = runs[r, 3] + G
+    bi = trow[runs[r, 0]]
+    for bj in range(tcol[runs[r, 2]], tcol[runs[r, 3] - 1] + 1):
+        if bi == 0 or comp[bi - 1, bj] == 0:
+            _flux_row(i0 - 1, cedge[bj] + G, cedge[bj + 1] + G, j0, j0, h, u, v, c, h15, st, fr_slow, theta,
+                      half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn)
+    for i in range(i0, i1):
+        _flux_row(i, j0, j1, j0 - 1, j1, h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx, dy,
+                  FXh, FXm, FXn, FYh, FYm, FYn)
+
+
+@nb.njit(parallel=True, **_opts)
+def face_fluxes_tiles(runs, cedge, trow, tcol, comp, h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx, dy,
+                      FXh, FXm, FXn, FYh, FYm, FYn):
+    """:func:`face_fluxes` on the faces that the runs of computed tiles need (:func:`_flux_run`);
+    the other faces keep their values."""
+    for r in nb.prange(runs.shape[0]):
+        _flux_run(r, runs, cedge, trow, tcol, comp, h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx, dy,
+                  FXh, FXm, FXn, FYh, FYm, FYn)
+
+
+@nb.njit(**_opts)
+def face_fluxes_tiles_serial(runs, cedge, trow, tcol, comp, h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx,
+                             dy, FXh, FXm, FXn, FYh, FYm, FYn):
+    for r in range(runs.shape[0]):
+        _flux_run(r, runs, cedge, trow, tcol, comp, h, u, v, c, h15, st, fr_slow, theta, half_gc, nu, dx, dy,
+                  FXh, FXm, FXn, FYh, FYm, FYn)
+
+
+@nb.njit(parallel=True, **_opts)
+def update_tiles(runs, trow, tcol, chg, fix, h0, m0, n0, h, m, n, u, v, c, FXh, FXm, FXn, FYh, FYm, FYn,
+                 src, qsrc, a0, a1, dt, dx, dy, g_sin, gc, h_dry, law, p, ho, mo, no):
+    """:func:`update` on the cells of the runs of computed tiles, with the tiles' flags (``chg``:
+    some cell's output differs from its stage input, bit for bit; ``fix``, to be 1 on entry:
+    every cell is a fixed point of every later stage with the same stencil inputs)."""
+    for r in nb.prange(runs.shape[0]):
+        bi = trow[runs[r, 0]]
+        for i in range(runs[r, 0] + G, runs[r, 1] + G):
+            _update_row(i, runs[r, 2] + G, runs[r, 3] + G, True, tcol, bi, chg, fix, h0, m0, n0, h, m, n, u, v, c,
+                        FXh, FXm, FXn, FYh, FYm, FYn, src, qsrc, a0, a1, dt, dx, dy, g_sin, gc, h_dry, law, p,
+                        ho, mo, no)
+
+
+@nb.njit(**_opts)
+def update_tiles_serial(runs, trow, tcol, chg, fix, h0, m0, n0, h, m, n, u, v, c, FXh, FXm, FXn, FYh, FYm, FYn,
+                        src, qsrc, a0, a1, dt, dx, dy, g_sin, gc, h_dry, law, p, ho, mo, no):
+    for r in range(runs.shape[0]):
+        bi = trow[runs[r, 0]]
+        for i in range(runs[r, 0] + G, runs[r, 1] + G):
+            _update_row(i, runs[r, 2] + G, runs[r, 3] + G, True, tcol, bi, chg, fix, h0, m0, n0, h, m, n, u, v, c,
+                        FXh, FXm, FXn, FYh, FYm, FYn, src, qsrc, a0, a1, dt, dx, dy, g_sin, gc, h_dry, law, p,
+                        ho, mo, no)
 
 
 def alloc(nx: int, ny: int) -> dict:

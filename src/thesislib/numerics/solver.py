@@ -22,18 +22,31 @@ from . import kt1d, kt2d
 from .core import CFL_THESIS, H_DRY, THETA_THESIS
 from .driver import REASONS, Solver
 
-__all__ = ["KT1D", "KT2D", "REASONS", "PARALLEL_MIN_CELLS"]
+__all__ = ["KT1D", "KT2D", "REASONS", "PARALLEL_MIN_CELLS", "ACTIVE_MIN_CELLS"]
 
 # below this many cells the serial variants of the 2-D kernels are used (same results):
 # on small grids the start-up of the thread pool costs more than the work
 PARALLEL_MIN_CELLS = 20_000
+# from this many cells KT2D uses the active set by default (same results): measured on run qm85
+# at t = 80 s (2 threads, loaded machine), full-domain over active-set time 0.87 on 250 x 75 and
+# 1.53 on 1000 x 300 (active fraction 0.65 and 0.54): on small grids the bookkeeping costs more
+ACTIVE_MIN_CELLS = 100_000
 
 
 class KT2D(Solver):
-    """The 2-D KT solver on an nx x ny grid of cells dx x dy (x downslope)."""
+    """The 2-D KT solver on an nx x ny grid of cells dx x dy (x downslope).
+
+    ``active_set``: skip the tiles of :attr:`ACTIVE_TILE` cells that are provably left unchanged
+    (dry or held at rest, in an unchanged neighbourhood; :mod:`.driver`, "Active set"); the
+    results are bit-identical to full-domain stepping (False).  None (default): on for grids of
+    at least :data:`ACTIVE_MIN_CELLS` cells, where it pays (``thesislib bench --only
+    avalanche2d_active``)."""
+
+    #: cells per active-set tile, (rows along x, columns along y)
+    ACTIVE_TILE = (16, 2)
 
     def __init__(self, nx, ny, dx, dy, *, g=9.81, zeta=0.0, nu=0.0, law="none", params=None,
-                 theta=THETA_THESIS, cfl=CFL_THESIS, h_dry=H_DRY, dt_max=None, src=None):
+                 theta=THETA_THESIS, cfl=CFL_THESIS, h_dry=H_DRY, dt_max=None, src=None, active_set=None):
         if int(nx) < 2 or int(ny) < 2:
             raise ValueError(f"nx and ny must be >= 2, got {nx}, {ny}")
         if not (dx > 0 and dy > 0):
@@ -47,6 +60,9 @@ class KT2D(Solver):
         self.parallel = None  # None: parallel kernels when nx * ny >= PARALLEL_MIN_CELLS
         self._init_grid((self.dx, self.dy), self.dx * self.dy)
         self.set_source(src)
+        if active_set is None:
+            active_set = self.nx * self.ny >= ACTIVE_MIN_CELLS
+        self._init_active(active_set, self.ACTIVE_TILE)
 
     @property
     def shape(self):
@@ -68,6 +84,7 @@ class KT2D(Solver):
         self._interior(self.h)[...] = h
         self._interior(self.m)[...] = np.where(dry, 0.0, hu)
         self._interior(self.n)[...] = np.where(dry, 0.0, hv)
+        self.reset_active()
 
     def get_state(self):
         return (self._interior(self.h).copy(), self._interior(self.m).copy(), self._interior(self.n).copy())
@@ -99,20 +116,32 @@ class KT2D(Solver):
         return ax / self.dx + ay / self.dy, hmax
 
     def _face_fluxes(self, U):
-        """Fluxes on every face; returns (0, net outflow rate through the four sides [m^3/s])."""
+        """Fluxes on every face (on the faces of the active tiles when the driver gives them; the
+        others keep their values, which are those of the current state); returns (0, net outflow
+        rate through the four sides [m^3/s])."""
         w = self.w
-        (kt2d.face_fluxes if self._par() else kt2d.face_fluxes_serial)(
-            U[0], w["u"], w["v"], w["c"], w["h15"], w["st"], self.fr_slow, self.theta, self.half_gc, self.nu,
-            self.dx, self.dy, w["FXh"], w["FXm"], w["FXn"], w["FYh"], w["FYm"], w["FYn"])
+        args = (U[0], w["u"], w["v"], w["c"], w["h15"], w["st"], self.fr_slow, self.theta, self.half_gc, self.nu,
+                self.dx, self.dy, w["FXh"], w["FXm"], w["FXn"], w["FYh"], w["FYm"], w["FYn"])
+        act = self._act
+        if act is None:
+            (kt2d.face_fluxes if self._par() else kt2d.face_fluxes_serial)(*args)
+        elif act.runs.size:
+            (kt2d.face_fluxes_tiles if self._par() else kt2d.face_fluxes_tiles_serial)(
+                act.runs, self._tile_edges[1], self._tile_of[0], self._tile_of[1], act.comp, *args)
         FXh, FYh = w["FXh"], w["FYh"]
         return 0.0, ((float(np.sum(FXh[-1])) - float(np.sum(FXh[0]))) * self.dy +
                      (float(np.sum(FYh[:, -1])) - float(np.sum(FYh[:, 0]))) * self.dx)
 
     def _stage_update(self, U0, U, a0, a1, dt, qsrc, Uout):
         w = self.w
-        (kt2d.update if self._par() else kt2d.update_serial)(
-            *U0, *U, w["u"], w["v"], w["c"], w["FXh"], w["FXm"], w["FXn"], w["FYh"], w["FYm"], w["FYn"], self.src,
-            qsrc, a0, a1, dt, self.dx, self.dy, self.g_sin, self.gc, self.h_dry, self.law, self.p, *Uout)
+        args = (*U0, *U, w["u"], w["v"], w["c"], w["FXh"], w["FXm"], w["FXn"], w["FYh"], w["FYm"], w["FYn"], self.src,
+                qsrc, a0, a1, dt, self.dx, self.dy, self.g_sin, self.gc, self.h_dry, self.law, self.p, *Uout)
+        act = self._act
+        if act is None:
+            (kt2d.update if self._par() else kt2d.update_serial)(*args)
+        elif act.runs.size:
+            (kt2d.update_tiles if self._par() else kt2d.update_tiles_serial)(
+                act.runs, self._tile_of[0], self._tile_of[1], act.chg, act.fix, *args)
 
     def max_speeds(self):
         """(max |u| + c, max |v| + c, max h) of the current state."""
