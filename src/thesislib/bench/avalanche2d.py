@@ -34,7 +34,8 @@ def developed_channel_state(p: Avalanche2DParams, QM: float | None = None):
 
 @register_bench("avalanche2d")
 def bench_avalanche2d(quick: bool) -> dict:
-    """Cell-updates/s (one cell, one full SSP-RK2 step) on a developed channel."""
+    """Cell-updates/s (one cell, one full SSP-RK2 step) on a developed channel; the active-set
+    speedup (:func:`bench_active_set`)."""
     if quick:
         p = Avalanche2DParams(nx=400, ny=120)
         nsteps = 10
@@ -76,6 +77,7 @@ def bench_avalanche2d(quick: bool) -> dict:
         out["avalanche2d_fig3_14_run_wall_s"] = time.perf_counter() - t0
         out["avalanche2d_fig3_14_run_grid"] = f"{pq.nx}x{pq.ny}"
         out["avalanche2d_fig3_14_run_steps"] = r["info"]["nsteps"]
+    out.update(bench_active_set(quick))
     return out
 
 
@@ -111,8 +113,7 @@ def channel_state_qm85(p: Avalanche2DParams, t: float = 80.0):
     return h, np.where(h > p.h_dry, hu, 0.0), np.where(h > p.h_dry, hv, 0.0)
 
 
-@register_bench("avalanche2d_active")
-def bench_avalanche2d_active(quick: bool) -> dict:
+def bench_active_set(quick: bool) -> dict:
     """Full-domain time over active-set time of the same steps from the same state (bit-identical
     results, checked): run qm85 at t = 80 s (:func:`channel_state_qm85`) on the thesis grid
     1000 x 300 (``quick``: the default grid 250 x 75), stepped at 85 g/s until the levees are held

@@ -40,7 +40,7 @@ class KT2D(Solver):
     (dry or held at rest, in an unchanged neighbourhood; :mod:`.driver`, "Active set"); the
     results are bit-identical to full-domain stepping (False).  None (default): on for grids of
     at least :data:`ACTIVE_MIN_CELLS` cells, where it pays (``thesislib bench --only
-    avalanche2d_active``)."""
+    avalanche2d``, key ``avalanche2d_active_speedup``)."""
 
     #: cells per active-set tile, (rows along x, columns along y)
     ACTIVE_TILE = (16, 2)
