@@ -115,6 +115,16 @@ def test_static_pile_is_skipped_and_stays_exact():
         assert np.array_equal(x, y) and np.array_equal(np.signbit(x), np.signbit(y))
     assert np.all(b.get_state()[1] == 0)  # held (the check is about a static state)
     assert a.active_fraction() < 0.2  # 2 full stages of 40, then the rims only while they settle
+    # a source switched on over the skipped pile (set_source forgets the record): still exact
+    src = np.zeros((48, 24))
+    src[20:24, 10:14] = 1.0 / (16 * 4e-6)
+    for s in (a, b):
+        s.set_source(src)
+        for _ in range(10):
+            s.step(qsrc=1e-5, dt_limit=1e-4)
+    for x, y in zip(a.get_state(), b.get_state()):
+        assert np.array_equal(x, y) and np.array_equal(np.signbit(x), np.signbit(y))
+    assert b.get_state()[0][21, 11] > 2e-3
 
 
 def test_positivity_retry_with_the_active_set_is_exact():

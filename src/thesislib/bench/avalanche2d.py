@@ -122,6 +122,7 @@ def bench_active_set(quick: bool) -> dict:
     nsteps = 100 if quick else 20
     qsrc = p.qm_at(0.0) / p.material.rho
     s = make_solver(p)
+    s.active_set = True  # to settle (the default is off on small grids)
     s.set_state(*channel_state_qm85(p))
     block = 200 if quick else 100
     frac = []

@@ -96,7 +96,9 @@ primitives and the time step (computed on the whole grid, as are the ghost cells
 full-domain stepping.  The record (``_stable_at``, ``_changed_at`` per tile) is not saved in a
 checkpoint: :meth:`reset_active` forgets it on ``set_state``, :meth:`load_state_dict`, a step
 redone by the positivity check and a switch of ``active_set``, and the next stage computes every
-tile.  A subclass that overrides :meth:`_stage` (fields of its own) cannot use it.
+tile.  A subclass that overrides :meth:`_stage` (fields of its own) cannot use it, and one whose
+``_fill`` makes ghost cells that are not functions of the interior state (time-dependent
+boundary values) must not.
 
 The split follows the usual one of conservation-law frameworks: Basilisk's
 ``conservation.h`` (the user supplies the fluxes) on ``predictor-corrector.h``
@@ -256,8 +258,8 @@ class Solver:
 
     def reset_active(self) -> None:
         """Forget what the active set knows: the next stage computes every cell.  Called by
-        ``set_state``, :meth:`load_state_dict` and a redone step; call it after writing into the
-        state arrays directly."""
+        ``set_state``, :meth:`set_source`, :meth:`load_state_dict` and a redone step; call it after
+        writing into the state arrays directly or changing a physical or numerical parameter."""
         if self._tiles is not None:
             self._stable_at = np.full(self._tile_grid, -1, dtype=np.int64)
             self._changed_at = np.full(self._tile_grid, self._kstage - 1, dtype=np.int64)
@@ -447,6 +449,7 @@ class Solver:
         self.src = src
         self._src_max = float(src.max())
         self._src_integral = float(np.sum(src)) * self._cell
+        self.reset_active()  # a fixed tile has no source
 
     def invalid_cell(self):
         """None when the state is admissible, else ``(variable, cell, value)`` of the first
