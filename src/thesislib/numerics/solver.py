@@ -29,7 +29,7 @@ __all__ = ["KT1D", "KT2D", "REASONS", "PARALLEL_MIN_CELLS", "ACTIVE_MIN_CELLS"]
 PARALLEL_MIN_CELLS = 20_000
 # from this many cells KT2D uses the active set by default (same results): measured on run qm85
 # at t = 80 s (2 threads, loaded machine), full-domain over active-set time 0.80-0.87 on 250 x 75
-# and 1.53 on 1000 x 300 (active fraction 0.65 and 0.54): on small grids the bookkeeping costs more
+# and 1.14-1.53 on 1000 x 300 (active fraction 0.65 and 0.54): on small grids the bookkeeping costs more
 ACTIVE_MIN_CELLS = 100_000
 
 
