@@ -1,15 +1,20 @@
 // Chapter 4, beyond the thesis: steady axisymmetric solutions and the 2-D "pac-man" cone model.
 // Every number below is read from the generated tables (tables/ch04/*.csv; comment rows dropped).
-#let rows(path) = csv(path).filter(r => r.len() > 0 and not r.at(0).starts-with("#"))
+#import "/paper/lib.typ": gencsv
+#let rows(path) = gencsv(path).filter(r => r.len() > 0)
 #let num(x, d: 1) = str(calc.round(x, digits: d))
 #let fmt(x, d: 1) = if x.match(regex("^-?[0-9]+([.][0-9]+)?([eE][-+]?[0-9]+)?$")) != none { num(float(x), d: d) } else { x }
 #let fits = rows("/tables/ch04/steady_onset_fits.csv")
-#let fit(name, col) = float(fits.find(r => r.at(0) == name).at(col))
+// (a table made without results, e.g. the test's stand-in, lacks the rows: NaN / n/a, never an error)
+#let fit(name, col) = {
+  let r = fits.find(r => r.at(0) == name)
+  if r == none or r.len() <= col { float.nan } else { float(r.at(col)) }
+}
 #let onset = rows("/tables/ch04/steady_onset.csv")
 #let col(tab, name) = tab.at(0).position(h => h == name)
 #let pick(tab, names) = {
   let idx = names.map(n => col(tab, n))
-  tab.slice(1).map(r => idx.map(i => fmt(r.at(i))))
+  tab.slice(1).map(r => idx.map(i => if i == none or r.len() <= i { "n/a" } else { fmt(r.at(i)) }))
 }
 
 == Steady axisymmetric solutions and the offset of $r_"crit"(Q)$
@@ -33,7 +38,7 @@ Fitting $r = a Q + b$ over the sweep (#(onset.len() - 1) runs, $Q$ in cm³/s, $r
 #table(
   columns: 3,
   [], [slope $a$ \[mm per cm³/s\]], [intercept $b$ \[mm\]],
-  ..fits.slice(1).map(r => (r.at(0), fmt(r.at(1), d: 2), fmt(r.at(2), d: 1))).flatten(),
+  ..fits.slice(1).filter(r => r.len() >= 3).map(r => (r.at(0), fmt(r.at(1), d: 2), fmt(r.at(2), d: 1))).flatten(),
 )
 
 The steady onset radius $r_*$ (viscous and inviscid agree to well under a grain diameter) has slope
@@ -84,7 +89,8 @@ bit.
               "finger width at the bottom [mm]")).flatten(),
 )
 
-#let cq = c2.slice(1).filter(r => float(r.at(col(c2, "Q [cm3/s]"))) == 37.0)
+#let qcol = col(c2, "Q [cm3/s]")
+#let cq = if qcol == none { () } else { c2.slice(1).filter(r => float(r.at(qcol)) == 37.0) }
 #if cq.len() > 0 {
   let r = cq.at(0)
   let v(name) = r.at(col(c2, name))
