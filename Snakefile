@@ -171,3 +171,18 @@ rule notebook:
     shell:
         "thesislib render-notebook {input.source} --root . --config {params.configs} --timeout 1800 "
         "--ipynb {output.ipynb} --html {output.html} > {log} 2>&1"
+
+
+# ---- the face-rule scheme study (ch03: scheme_study: in the config; table ch03/scheme_study):
+# the runs ss_<base>_<scheme>_<grid> are ordinary avalanche2d runs (rule simulate), enumerated here
+from thesislib.config import scheme_study_runs as _scheme_study_runs
+
+SCHEME_STUDY = [
+    str(thesis_results.result_path("ch03", "avalanche2d", run, relative=True)) for run in _scheme_study_runs(config)
+]
+
+
+rule scheme_study:
+    input:
+        SCHEME_STUDY,
+        "tables/ch03/scheme_study.csv",

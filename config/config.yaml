@@ -79,6 +79,26 @@ ch03:
         t_end: 145.0
         output_times: [60, 100, 145]
         probes: [[1.5, 0.0]]
+  # The face-rule scheme study (numerics.core.face_speeds; chapter-3 notebook, scheme study): run
+  # ss_<base>_<scheme>_<grid> is the base run above with the overrides of `base:`, the switches of
+  # the scheme and the grid of `grid_sizes:` (results/ch03/avalanche2d/ss_*.nc, table
+  # ch03/scheme_study).  `grids:` lists what the workflow runs: the default grid here (8 runs,
+  # 3-6 min each on 2 cores); config/scheme_study_2x.yaml adds 500 x 150 (30-60 min each),
+  # config/scheme_study_thesis.yaml the thesis grid 1000 x 300 (hours each, not yet run).
+  scheme_study:
+    schemes:
+      rules: {held_face: true, slow_face: true}      # both rules: the default scheme
+      slowoff: {held_face: true, slow_face: false}   # held-face rule only
+      heldoff: {held_face: false, slow_face: true}   # slow-face rule only
+      kt: {held_face: false, slow_face: false}       # the standard KT local speeds (the thesis's scheme)
+    base:
+      qm16: {t_end: 200.0, output_times: [100, 150, 200]}    # period, deposit, crest over 100-200 s
+      qm85: {output_times: [91, 100, 105, 110]}              # channel at 91 s, deposit and creep at 110 s
+    grid_sizes: {default: [250, 75], 2x: [500, 150], thesis: [1000, 300]}
+    grids:
+      default: {qm16: [rules, slowoff, heldoff, kt], qm85: [rules, slowoff, heldoff, kt]}
+    # the 1-D analogue of qm16 (table ch03/face_rules_1d): every scheme on each dx [mm] (~25 min on one core)
+    line_dx_mm: [2.5, 1.25, 0.625]
 
 # Chapter 4 axisymmetric cone runs (figs 4.7, 4.8): one Snakemake job each,
 # results/ch04/cone/<run>.nc.  Any field of thesislib.models.cone.ConeParams may

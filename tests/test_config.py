@@ -121,3 +121,27 @@ def test_unknown_figure_options_and_chapters_are_refused():
 @pytest.mark.parametrize("path", CONFIGS, ids=lambda p: p.name)
 def test_the_repository_figure_options_are_all_known(path):
     figures.check_options(load_config([str(ROOT / "config/config.yaml"), str(path)]))
+
+
+def test_scheme_study_runs_are_the_base_runs_with_the_switches_and_grid():
+    """ch03: scheme_study: of config/config.yaml expands to runs ss_<base>_<scheme>_<grid> that
+    thesislib simulate finds: the base run's entry, the overrides, the scheme's switches, the grid."""
+    from thesislib.config import scheme_study_jobs
+
+    cfg = load_config([str(ROOT / "config" / "config.yaml")])
+    jobs = scheme_study_jobs(cfg)
+    assert {n for n, j in jobs.items() if j[2] == "default"} == {
+        f"ss_{b}_{s}_default" for b in ("qm16", "qm85") for s in ("rules", "slowoff", "heldoff", "kt")}
+    d = run_params(cfg, "avalanche2d", "ss_qm16_kt_default")
+    base = run_params(cfg, "avalanche2d", "qm16")
+    assert d["schedule_gs"] == base["schedule_gs"] and d["probes"] == base["probes"]
+    assert (d["held_face"], d["slow_face"], d["nx"], d["ny"], d["t_end"]) == (False, False, 250, 75, 200.0)
+    p = Avalanche2DParams.from_dict(run_params(cfg, "avalanche2d", "ss_qm16_slowoff_default"))
+    assert (p.held_face, p.slow_face) == (True, False)
+    assert "ss_qm85_heldoff_default" in run_names(cfg, "avalanche2d")
+    cfg2 = load_config([str(ROOT / "config" / "config.yaml"), str(ROOT / "config" / "scheme_study_2x.yaml")])
+    assert run_params(cfg2, "avalanche2d", "ss_qm16_rules_2x")["nx"] == 500
+    bad = {"ch03": {**cfg["ch03"], "scheme_study": {**cfg["ch03"]["scheme_study"],
+                                                    "grids": {"default": {"qm16": ["nope"]}}}}}
+    with pytest.raises(ConfigError, match="unknown scheme 'nope'"):
+        scheme_study_jobs(bad)

@@ -121,3 +121,50 @@ def load_config(paths: list[str] | None) -> dict:
             raise ConfigError(f"config file {p} cannot be read: {exc}") from None
         cfg = merge(cfg, check_shape(loads(text, str(p)), f"config file {p}"))
     return cfg
+
+
+# ------------------------------------------------------------------ the face-rule scheme study
+SCHEME_STUDY_KEYS = ("schemes", "base", "grid_sizes", "grids", "line_dx_mm")
+
+
+def scheme_study_runs(cfg: dict, chapter: str = "ch03") -> dict:
+    """Run name -> entry of the runs of ``<chapter>: scheme_study:`` (:func:`scheme_study_jobs`)."""
+    return {name: job[3] for name, job in scheme_study_jobs(cfg, chapter).items()}
+
+
+def scheme_study_jobs(cfg: dict, chapter: str = "ch03") -> dict:
+    """The runs of ``<chapter>: scheme_study:`` (config/config.yaml): run name
+    ``ss_<base>_<scheme>_<grid>`` -> (base, scheme, grid, entry), the entry being the base run's entry under
+    ``<chapter>: simulations: runs:`` updated by ``base: <base>:`` (overrides), the scheme's switches
+    (``schemes: <scheme>:``, e.g. ``{held_face: false, slow_face: false}``) and ``nx``, ``ny`` of
+    ``grid_sizes: <grid>:``, for every base and scheme listed under ``grids: <grid>: <base>:``.
+    An empty dict when the block is absent; :class:`ConfigError` (one line) for a reference to an
+    undefined scheme, base run or grid."""
+    sec = (cfg or {}).get(chapter) or {}
+    st = sec.get("scheme_study")
+    if not st:
+        return {}
+    where = f"{chapter}: scheme_study:"
+    if not isinstance(st, dict) or set(st) - set(SCHEME_STUDY_KEYS):
+        raise ConfigError(f"{where} must be a mapping with keys {list(SCHEME_STUDY_KEYS)}, got {st!r}")
+    schemes = st.get("schemes") or {}
+    base = st.get("base") or {}
+    sizes = st.get("grid_sizes") or {}
+    runs = ((sec.get("simulations") or {}).get("runs") or {})
+    out = {}
+    for grid, jobs in (st.get("grids") or {}).items():
+        if grid not in sizes:
+            raise ConfigError(f"{where} grids: {grid}: no such grid in grid_sizes (defined: {sorted(sizes)})")
+        size = sizes[grid]
+        if not (isinstance(size, (list, tuple)) and len(size) == 2):
+            raise ConfigError(f"{where} grid_sizes: {grid}: must be [nx, ny], got {size!r}")
+        for b, names in (jobs or {}).items():
+            if b not in runs or b not in base:
+                raise ConfigError(f"{where} grids: {grid}: {b}: base runs must be defined under "
+                                  f"{chapter}: simulations: runs: and {where} base: (defined: {sorted(base)})")
+            for s in names or []:
+                if s not in schemes:
+                    raise ConfigError(f"{where} grids: {grid}: {b}: unknown scheme {s!r} (defined: {sorted(schemes)})")
+                out[f"ss_{b}_{s}_{grid}"] = (b, s, grid, {**(runs[b] or {}), **(base[b] or {}), **(schemes[s] or {}),
+                                                          "nx": int(size[0]), "ny": int(size[1])})
+    return out

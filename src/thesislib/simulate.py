@@ -26,7 +26,7 @@ The result is a NetCDF file (:mod:`thesislib.results`), by convention
 
 from __future__ import annotations
 
-from .config import ConfigError, load_config
+from .config import ConfigError, load_config, scheme_study_runs
 from .outputs import check_writable
 from .models import registry
 
@@ -58,7 +58,16 @@ def _section(config: dict, model: str) -> dict:
 
 def run_names(config: dict, model: str) -> list[str]:
     """The runs defined under ``<chapter>: simulations: runs:`` of ``config`` for ``model``."""
-    return list(_section(config, model).get("runs") or {})
+    return list(_runs(config, model))
+
+
+def _runs(config: dict, model: str) -> dict:
+    """The runs of ``<chapter>: simulations: runs:`` and those of ``<chapter>: scheme_study:``
+    (:func:`thesislib.config.scheme_study_runs`, avalanche2d only)."""
+    runs = dict(_section(config, model).get("runs") or {})
+    if model == "avalanche2d":
+        runs.update(scheme_study_runs(config, chapter_of(model)))
+    return runs
 
 
 def run_params(config: dict, model: str, run: str) -> dict:
@@ -68,7 +77,7 @@ def run_params(config: dict, model: str, run: str) -> dict:
     ``<chapter>: simulations:`` (valid: ``defaults``, ``runs``) and for an undefined run."""
     chapter = chapter_of(model)
     sec = _section(config, model)
-    runs = sec.get("runs") or {}
+    runs = _runs(config, model)
     if run not in runs:
         raise ConfigError(
             f"run {run!r} is not defined under {chapter}: simulations: runs: in the config "

@@ -23,6 +23,7 @@ from . import friction as fr
 from .analysis import ch03 as an3
 from .analysis import ch04 as an4
 from .analysis import ch05 as an5
+from .analysis import face_rules as anfr
 from .materials import CH5_TABLE1, GLASS_CONE, GLASS_FELIX2004, SAND_TAKAGI2011, Material, rad
 
 
@@ -207,7 +208,7 @@ def table_derived(config=None) -> pd.DataFrame:
                 "Chapter 3 section 4: computed values of the 2-D runs (grid in the 'grid' column) against the steady "
                 "theory (thesislib.channel), the thesis's statements and the quoted data.")
 def table_simulation_comparison(config=None) -> pd.DataFrame:
-    return pd.DataFrame(an3.comparison_rows({r: an3.load_run(r) for r in an3.SIM_RUNS}))
+    return pd.DataFrame(an3.comparison_rows({r: an3.load_run(r) for r in an3.SIM_RUNS}) + anfr.comparison_rows(config))
 
 
 table_simulation_comparison.inputs = an3.inputs(*an3.SIM_RUNS)
@@ -238,3 +239,23 @@ def table_pde_wave_comparison(config=None) -> pd.DataFrame:
 
 
 table_pde_wave_comparison.inputs = an5.sim_inputs(*an5.PDE_RUNS)
+
+
+@register_table("ch03", "scheme_study",
+                "The face rules of the central scheme (numerics.core.face_speeds) in the 2-D runs: qm16 wave period, "
+                "deposit (10th percentile) and crest at x = 1.25 m over 100-200 s and front arrival; qm85 channel "
+                "thickness and widths at 91 s and levee creep at 110 s; per scheme and grid (column source: "
+                "results/ or the committed summary of runs not made here).")
+def table_scheme_study(config=None) -> pd.DataFrame:
+    return anfr.study_rows(config)
+
+
+table_scheme_study.inputs = anfr.study_inputs
+
+
+@register_table("ch03", "face_rules_1d",
+                "The 1-D analogue of the 16 g/s run (the basal law of sand at 32 deg on a line, the y = 0 section "
+                "of the inflow, q = 1e-4 m^2/s): wave period, deposit and crest at x = 1.25 m over 100-200 s "
+                "per scheme and dx.")
+def table_face_rules_1d(config=None) -> pd.DataFrame:
+    return anfr.line_table(anfr.line_dxs(config))

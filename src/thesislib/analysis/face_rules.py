@@ -1,0 +1,246 @@
+r"""The face rules of the central scheme and the erosion-deposition period (chapter 3, section 4).
+
+Two rules of :func:`thesislib.numerics.core.face_speeds` keep levees exactly static: the
+held-face rule (no mass diffusion between cells at rest; between a moving and a held cell at
+the moving cell's own speed) and the slow-face rule (between two moving cells below
+Fr = beta*, the mass diffusion scaled by max(Fr)/beta*).  They are run parameters
+(``held_face``, ``slow_face``); the four schemes compared here are :data:`SCHEMES`.
+
+The 1-D analogue of the Q_M = 16 g/s run (:func:`line_run`)
+    The chapter-3 model on a line (x downslope, no y): the basal law of sand on zeta = 32 deg
+    (ch. 3 eqs 2.7-2.12, velocity weakening for 0 < Fr < beta*) and the viscous term
+    nu h^{3/2} u_x with nu of eq. 2.15, solved by :class:`thesislib.numerics.KT1D` (the same
+    kernels as the 2-D solver), from an empty line 2.5 m long.  The source is the y = 0
+    section of the 2-D inflow (eq. 4.6): (R^2 - (x - x0)^2)^2 inside |x - x0| < R, R = 2.5 cm,
+    x0 = 15 cm, normalised to a volume flux per unit width q.  q = 1e-4 m^2/s
+    (:data:`LINE_Q`): the time-mean centre-line flux hu of the 2-D run at the probe
+    x = 1.25 m on its default 250 x 75 grid (8.5e-5 m^2/s over 100-200 s, 9.7e-5 over 150-300 s),
+    rounded.  The uniform flow of that flux lies in the velocity-weakening regime (below
+    q* = h* beta* sqrt(g cos(zeta) h*) = 1.8e-4 m^2/s), where no steady flow is stable.
+    Measurements (:func:`line_measure`): the period, deposit (trough, 10th percentile) and
+    crest (90th percentile) of h(t) at x = 1.25 m over a window (:func:`.ch03.wave_period`),
+    and the front arrival (:func:`.ch03.arrival_time`).
+
+The 2-D scheme study (:func:`study_rows`)
+    The runs ``ss_<base>_<scheme>_<grid>`` of ``ch03: scheme_study:`` in the config
+    (:func:`thesislib.config.scheme_study_runs`).  qm16: period, deposit, crest over
+    :data:`STUDY_WINDOW` at the probe x = 1.25 m, front arrival; qm85: thickness, moving width
+    and W_10 % at t = 91 s (:func:`.ch03.channel_comparison`) and the levee creep, the largest
+    speed anywhere at t = 110 s (10 s after the inflow stops) in % of the BVP centre velocity,
+    and the number of cells still moving.  Rows of grids whose results are absent come from the
+    committed summary :data:`STUDY_SUMMARY` (made by :func:`study_rows` on the runs of this
+    study; each row records its commit and wall time), so that the table shows every grid run.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .. import friction as fr
+from .. import paths, results
+from ..config import scheme_study_jobs
+from ..materials import SAND_TAKAGI2011
+from ..models import avalanche2d as av
+from ..numerics import KT1D
+from . import CM, MM, frame_index, velocity
+from .ch03 import arrival_time, channel_comparison, load_run, params_of, wave_period
+
+#: scheme name -> (held_face, slow_face)
+SCHEMES = {"rules": (True, True), "slowoff": (True, False), "heldoff": (False, True), "kt": (False, False)}
+SCHEME_LABELS = {"rules": "both rules (default)", "slowoff": "slow-face rule off", "heldoff": "held-face rule off",
+                 "kt": "both off (standard KT)"}
+STUDY_WINDOW = (100.0, 200.0)  # window of the qm16 period, deposit and crest [s]
+LINE_Q = 1.0e-4  # volume flux per unit width of the 1-D analogue [m^2/s] (module doc)
+LINE_LX = 2.5
+LINE_PROBE = 1.25
+STUDY_SUMMARY = Path("reproduced") / "scheme_study" / "ch03_scheme_study.csv"  # relative to the repository root
+
+
+def scheme_of(held_face: bool, slow_face: bool) -> str:
+    """The name in :data:`SCHEMES` of a pair of switches."""
+    return next(k for k, v in SCHEMES.items() if v == (bool(held_face), bool(slow_face)))
+
+
+# ------------------------------------------------------------------ the 1-D analogue
+def line_source(x: np.ndarray, x0: float = 0.15, R: float = 0.025) -> np.ndarray:
+    """The y = 0 section of the 2-D inflow shape (ch. 3 eq. 4.6), normalised to sum * dx = 1 [1/m]
+    (:func:`thesislib.models.avalanche2d.inflow_shape` on a row y = 0 with a second row at
+    y = 1 m, outside the circle, and dy = 1 m)."""
+    return av.inflow_shape(np.asarray(x, dtype=np.float64), np.array([0.0, 1.0]), x0, R)[:, 0]
+
+
+def line_run(dx: float, scheme: str = "rules", *, q: float = LINE_Q, Lx: float = LINE_LX, t_end: float = 200.0,
+             probe_x: float = LINE_PROBE, material=SAND_TAKAGI2011, x0: float = 0.15, R: float = 0.025) -> dict:
+    """The 1-D analogue of the Q_M = 16 g/s run (module doc) with the face rules of ``scheme``:
+    ``t``, ``h`` (at the probe, every step), ``x``, ``final_h``, ``nsteps``, ``wall_s``."""
+    if scheme not in SCHEMES:
+        raise ValueError(f"scheme must be one of {sorted(SCHEMES)}, got {scheme!r}")
+    nx = int(round(Lx / dx))
+    if not (nx >= 8 and abs(nx * dx - Lx) < 1e-9 * Lx):
+        raise ValueError(f"dx must divide Lx = {Lx!r} m into at least 8 cells, got dx = {dx!r} m")
+    x = (np.arange(nx) + 0.5) * dx
+    s = KT1D(nx, dx, g=material.g, zeta=material.zeta, nu=float(fr.nu(material)), law="basal",
+             params=fr.friction_params(material), src=line_source(x, x0, R))
+    s.set_face_rules(*SCHEMES[scheme])
+    ip = int(np.argmin(np.abs(x - probe_x))) + 2
+    ts, hs = [], []
+    t0 = time.perf_counter()
+    while s.t < t_end:
+        s.step(qsrc=q, dt_limit=t_end - s.t)
+        ts.append(s.t)
+        hs.append(s.h[ip])
+    return {"t": np.array(ts), "h": np.array(hs), "x": x, "final_h": s.get_state()[0], "nsteps": s.nsteps,
+            "wall_s": time.perf_counter() - t0, "dx": dx, "scheme": scheme, "q": q}
+
+
+def line_dxs(config=None) -> tuple:
+    """The dx [m] of the 1-D convergence study: ``ch03: scheme_study: line_dx_mm:`` of the config."""
+    mm = ((_config(config).get("ch03") or {}).get("scheme_study") or {}).get("line_dx_mm") or [2.5, 1.25, 0.625]
+    return tuple(float(v) / MM for v in mm)
+
+
+def window_waves(t, h, window=STUDY_WINDOW) -> dict:
+    """:func:`.ch03.wave_period` of h(t) over ``window`` = (t_from, t_to)."""
+    t = np.asarray(t, dtype=np.float64)
+    sel = t <= window[1] + 1e-9
+    return wave_period(t[sel], np.asarray(h, dtype=np.float64)[sel], t_from=window[0])
+
+
+def line_measure(r: dict, window=STUDY_WINDOW) -> dict:
+    """Period (median, mean, std, count), deposit and crest [m] over ``window`` and the arrival [s]."""
+    w = window_waves(r["t"], r["h"], window)
+    return {"period_s": w["period"], "period_mean_s": w["period_mean"], "period_std_s": w["period_std"],
+            "n_waves": w["n_waves"], "deposit_m": w["trough"], "crest_m": w["crest"],
+            "arrival_s": arrival_time(r["t"], r["h"])}
+
+
+def line_table(dxs=(2.5e-3, 1.25e-3, 6.25e-4), schemes=tuple(SCHEMES), t_end: float = 200.0,
+               window=STUDY_WINDOW) -> pd.DataFrame:
+    """The 1-D analogue under each scheme on each dx (the convergence study)."""
+    rows = []
+    for dx in dxs:
+        for sc in schemes:
+            r = line_run(dx, sc, t_end=t_end)
+            m = line_measure(r, window)
+            rows.append({"scheme": sc, "label": SCHEME_LABELS[sc], "dx_mm": dx * MM, "nx": len(r["x"]),
+                         "period_s": m["period_s"], "period_mean_s": m["period_mean_s"],
+                         "period_std_s": m["period_std_s"], "n_waves": m["n_waves"],
+                         "deposit_mm": m["deposit_m"] * MM, "crest_mm": m["crest_m"] * MM,
+                         "arrival_s": m["arrival_s"], "wall_s": r["wall_s"]})
+    return pd.DataFrame(rows)
+
+
+# ------------------------------------------------------------------ the 2-D scheme study
+def _config(config) -> dict:
+    """The given config, or the active workflow config when it has no ``ch03: scheme_study:``."""
+    if ((config or {}).get("ch03") or {}).get("scheme_study"):
+        return config
+    return paths.load_config()
+
+
+def summary_path() -> Path:
+    """The committed summary of the study runs (:data:`STUDY_SUMMARY` in the repository)."""
+    return paths.repo_root() / STUDY_SUMMARY
+
+
+def study_names(config=None) -> dict:
+    """Run name -> (base, scheme, grid) of the study runs of ``config`` (default: the active one)."""
+    return {name: job[:3] for name, job in scheme_study_jobs(_config(config)).items()}
+
+
+def study_inputs(config) -> list[str]:
+    """Snakemake targets of the study runs of the config (table ``ch03/scheme_study``)."""
+    return results.targets("ch03", "avalanche2d", list(study_names(config)))
+
+
+def study_measure(d: dict) -> dict:
+    """The measurements of one study result (module doc): qm16-type runs (constant inflow) and
+    qm85-type runs (inflow stopped) by their schedule."""
+    p = params_of(d)
+    out = {"nx": p.nx, "ny": p.ny, "held_face": p.held_face, "slow_face": p.slow_face,
+           "wall_s": float(d["info"].get("wall_s_this_session", float("nan"))),
+           "commit": str(d["info"].get("git", d["info"].get("commit", "")))}
+    t_stop = next((t for t, qm in p.schedule if qm == 0.0), math.inf)
+    if math.isinf(t_stop):
+        t = np.asarray(d["probe_t"], dtype=np.float64)
+        h = np.asarray(d["probe_v"][:, 0, 0], dtype=np.float64)
+        w = window_waves(t, h)
+        out.update(period_s=w["period"], period_std_s=w["period_std"], n_waves=w["n_waves"],
+                   deposit_mm=w["trough"] * MM, crest_mm=w["crest"] * MM, arrival_s=arrival_time(t, h))
+    else:
+        c = channel_comparison(d, 91.0, p.schedule[0][1])
+        k = frame_index(d, float(d["t"][-1]))
+        hh = d["h"][k].astype(np.float64)
+        sp = np.hypot(velocity(hh, d["hu"][k], p.h_dry), velocity(hh, d["hv"][k], p.h_dry))
+        out.update(H_mm=c["H"] * MM, W_cm=c["W"] * CM, W10_cm=c["W10"] * CM, W_bvp_cm=c["W_bvp"] * CM,
+                   creep_pct=float(sp.max()) / c["u_c_bvp"] * 100, moving_cells=int(np.count_nonzero(sp > 0)))
+    return out
+
+
+def study_rows(config=None) -> pd.DataFrame:
+    """One row per study run of ``config`` (default: the active one) whose result exists, plus the
+    rows of the committed summary (:func:`summary_path`) of runs without a result here (column
+    ``source``)."""
+    rows = []
+    for name, (base, scheme, grid) in study_names(config).items():
+        try:
+            d = load_run(name)
+        except results.MissingResultError:
+            continue
+        rows.append({"run": name, "base": base, "scheme": scheme, "label": SCHEME_LABELS.get(scheme, scheme),
+                     "grid": grid, **study_measure(d), "source": "results/"})
+    df = pd.DataFrame(rows)
+    path = summary_path()
+    if path.exists():
+        ref = pd.read_csv(path, comment="#")
+        have = set(df["run"]) if len(df) else set()
+        ref = ref[~ref["run"].isin(have)].assign(source=str(STUDY_SUMMARY))
+        df = pd.concat([df, ref], ignore_index=True) if len(df) else ref.reset_index(drop=True)
+    if len(df):
+        rank = {k: i for i, k in enumerate(SCHEMES)}
+        df = df.assign(_r=df["scheme"].map(rank)).sort_values(["base", "nx", "_r"]).drop(columns="_r")
+    return df.reset_index(drop=True)
+
+
+def comparison_rows(config=None) -> list[dict]:
+    """Rows of ``ch03/simulation_comparison`` from the scheme study (:func:`study_rows`): the qm16
+    period and deposit, and the qm85 levee creep, per scheme and grid (the same columns as
+    :func:`.ch03.comparison_rows`; the reference is Takagi et al. (2011) for the period, h_stop for
+    the deposit, 1 % of the channel velocity for the creep)."""
+    from .. import data
+
+    df = study_rows(config)
+    if not len(df):
+        return []
+    mat = SAND_TAKAGI2011
+    takagi = float(data.load("ch3_takagi2011_wave_period").table["wave_period"].iloc[0])
+    w0, w1 = STUDY_WINDOW
+    rows = []
+    for _, r in df.iterrows():
+        grid = f"{int(r['nx'])} x {int(r['ny'])}"
+        src = "" if r["source"] == "results/" else f"; from {r['source']}"
+        base = {"run": r["run"], "grid": grid}
+        if r["base"] == "qm16":
+            rows.append({**base, "quantity": f"scheme study: wave period [s], x = 1.25 m, {w0:g}-{w1:g} s, "
+                                             f"{r['label']}",
+                         "thesis / reference": "thesis: withheld; Takagi et al. (2011) experiment: about 11.5 s",
+                         "reference value": takagi, "computed": r["period_s"],
+                         "rel. diff": (r["period_s"] - takagi) / takagi,
+                         "note": f"median of {int(r['n_waves'])} intervals, std {r['period_std_s']:.2f} s{src}"})
+            rows.append({**base, "quantity": f"scheme study: deposit (10th percentile) [mm], {r['label']}",
+                         "thesis / reference": "h_stop", "reference value": float(fr.h_stop(mat)) * MM,
+                         "computed": r["deposit_mm"],
+                         "rel. diff": (r["deposit_mm"] - float(fr.h_stop(mat)) * MM) / (float(fr.h_stop(mat)) * MM),
+                         "note": f"crest {r['crest_mm']:.2f} mm, front arrival {r['arrival_s']:.1f} s{src}"})
+        elif r["base"] == "qm85":
+            rows.append({**base, "quantity": f"scheme study: levee creep at 110 s [% of the BVP u(0)], {r['label']}",
+                         "thesis / reference": "thesis: levee creep < 1 % of the channel velocity",
+                         "reference value": 1.0, "computed": r["creep_pct"], "rel. diff": r["creep_pct"] - 1.0,
+                         "note": f"{int(r['moving_cells'])} cells moving; moving width W = {r['W_cm']:.1f} cm at 91 s "
+                                 f"(BVP {r['W_bvp_cm']:.2f} cm), W_10% = {r['W10_cm']:.2f} cm{src}"})
+    return rows

@@ -1,0 +1,63 @@
+"""Regression case of the erosion-deposition regime: the 1-D analogue of the Q_M = 16 g/s run
+(thesislib.analysis.face_rules.line_run) under each face-rule scheme.
+
+These are REGRESSION VALUES, not physical reference values: the numbers below were produced by
+this code (commit "scheme study", thesislib.analysis.face_rules.line_table((1e-2,))) on the grid
+named here, dx = 1 cm (250 cells on 2.5 m), t = 0-200 s, measured at x = 1.25 m over 100-200 s
+with thesislib.analysis.ch03.wave_period.  They record which wave state each scheme reaches, so
+that a change of the face speeds (numerics.core.face_speeds) or of anything else in the 1-D
+kernels cannot move it silently.  The physics behind them (module doc of analysis.face_rules):
+the basal law of sand at 32 deg (ch. 3 eqs 2.7-2.12) with nu of eq. 2.15, the y = 0 section of the
+inflow of eq. 4.6 carrying q = 1e-4 m^2/s (the 2-D run's centre-line flux), from an empty line.
+On this coarse grid every scheme reaches periodic erosion-deposition waves; the rules lengthen the
+period by 5-8 % (1.74 s against 1.61-1.65 s).  The converged values (dx = 2.5, 1.25, 0.625 mm)
+are in table ch03/face_rules_1d and the chapter-3 notebook.
+
+Tolerances: the period to 1 % (the spread of the individual intervals is 0.1-0.6 %; the rules
+move it by 5-8 %), the wave count to +-1, deposit and crest to 0.05 mm (about 1 % of each).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from thesislib.analysis import face_rules as fr_an
+
+# scheme -> (period [s], number of intervals, deposit [mm], crest [mm]) at dx = 1 cm (see the docstring)
+REGRESSION_1CM = {
+    "rules": (1.7405, 57, 6.41, 8.29),
+    "slowoff": (1.6407, 60, 6.45, 8.31),
+    "heldoff": (1.6125, 61, 6.41, 8.28),
+    "kt": (1.6523, 60, 6.41, 8.27),
+}
+
+
+@pytest.fixture(scope="module")
+def runs():
+    return {sc: fr_an.line_measure(fr_an.line_run(1e-2, sc)) for sc in fr_an.SCHEMES}
+
+
+@pytest.mark.parametrize("scheme", list(REGRESSION_1CM))
+def test_wave_state_of_each_scheme(runs, scheme):
+    period, n, deposit, crest = REGRESSION_1CM[scheme]
+    m = runs[scheme]
+    assert m["period_s"] == pytest.approx(period, rel=0.01)
+    assert m["period_std_s"] < 0.01 * m["period_s"]  # periodic waves, not an irregular state
+    assert abs(m["n_waves"] - n) <= 1
+    assert m["deposit_m"] * 1e3 == pytest.approx(deposit, abs=0.05)
+    assert m["crest_m"] * 1e3 == pytest.approx(crest, abs=0.05)
+    assert 65.0 < m["arrival_s"] < 80.0  # the front reaches the probe before the window opens
+
+
+def test_the_rules_select_a_longer_period(runs):
+    """The held-face and slow-face rules together lengthen the period beyond the spread of the
+    other three schemes (the scheme dependence the study documents)."""
+    others = [runs[s]["period_s"] for s in ("slowoff", "heldoff", "kt")]
+    assert runs["rules"]["period_s"] > 1.04 * max(others)
+
+
+def test_line_run_refuses_an_unknown_scheme_or_grid():
+    with pytest.raises(ValueError, match="scheme must be one of"):
+        fr_an.line_run(1e-2, "upwind")
+    with pytest.raises(ValueError, match="dx must divide"):
+        fr_an.line_run(0.3)
