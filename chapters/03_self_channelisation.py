@@ -607,3 +607,71 @@ sim_cmp = pd.DataFrame(an3.comparison_rows(runs))
 if small:
     print("qm85 rows come from the SMALL VERSION (grid 80 x 30, 1 m chute): not a test of the theory")
 display(sim_cmp)
+
+# %% [markdown]
+# ### The face rules of the scheme and the erosion-deposition period (scheme study)
+#
+# Two rules of the central scheme keep the levees exactly static at the CFL step
+# (`thesislib.numerics.core.face_speeds`):
+#
+# * the **held-face rule**: no mass diffusion between two cells at rest, and between a moving
+#   cell and a cell held at rest the mass diffuses at the moving cell's own speed $|u_n|$
+#   instead of the local speed $|u| + c$;
+# * the **slow-face rule**: between two moving cells both below $Fr = \beta_*$ the mass
+#   diffusion is scaled by $\max(Fr)/\beta_*$.
+#
+# Both are conservative, positivity-preserving and vanish as $\Delta x \to 0$ in smooth flow,
+# but the 16 g/s regime is a stick-slip one, and a rule that vanishes with the grid can still
+# select which wave state a given grid reaches.  Both rules are run parameters
+# (`held_face`, `slow_face`; both `true` by default); with both off every face has the
+# standard Kurganov-Tadmor speeds, the thesis's scheme.  The study compares four schemes:
+# both rules (the default), the slow-face rule off, the held-face rule off, and both off.
+#
+# **The 1-D analogue** (`thesislib.analysis.face_rules.line_run`): the same model on a line
+# (the basal law of sand at 32°, $\nu$ of (2.15)), fed by the $y = 0$ section of the inflow
+# (4.6) carrying $q = 10^{-4}$ m²/s, the time-mean centre-line flux of the 2-D run at the probe.
+# Its uniform flow lies in the velocity-weakening range, and it forms periodic
+# erosion-deposition waves.  Period, deposit (10th percentile) and crest at $x$ = 1.25 m over
+# 100–200 s, on three grids, for every scheme (table `ch03/face_rules_1d`; read from the
+# workflow's table, or from the committed summary of this study when it has not been made).
+# `tests/analysis/test_face_rules_1d.py` records the state each scheme reaches on a 1 cm grid.
+
+# %%
+from thesislib.analysis import face_rules as fr_an  # noqa: E402
+
+line, line_src = fr_an.line_rows()
+if len(line):
+    print(f"1-D analogue, q = {fr_an.LINE_Q:g} m^2/s (from {line_src}):")
+    display(line.pivot_table(index="dx_mm", columns="scheme", values="period_s")[list(fr_an.SCHEMES)]
+            .sort_index(ascending=False).rename_axis("period [s] / dx [mm]"))
+    display(line[["scheme", "dx_mm", "period_s", "period_std_s", "n_waves", "deposit_mm", "crest_mm",
+                  "arrival_s"]])
+    fine = line[line["dx_mm"] == line["dx_mm"].min()].set_index("scheme")["period_s"]
+    print(f"finest grid dx = {line['dx_mm'].min():g} mm: period {fine.min():.3f}-{fine.max():.3f} s over the "
+          f"four schemes (spread {100 * (fine.max() - fine.min()) / fine.mean():.1f} %)")
+else:
+    print("the 1-D study has not been made: snakemake tables/ch03/face_rules_1d.csv")
+
+# %% [markdown]
+# **The 2-D runs.**  The runs `ss_<base>_<scheme>_<grid>` of `ch03: scheme_study:` in the config:
+# qm16 with each scheme (to 200 s: period, deposit and crest at $x$ = 1.25 m over 100–200 s, front
+# arrival), and qm85 with each scheme (the channel at 91 s: thickness $H$, moving width $W$ and
+# $W_{10\%}$; the levee creep, the largest speed anywhere 10 s after the inflow stops, in % of the
+# BVP centre velocity, and how many cells still move).  The default workflow runs them on
+# 250 × 75; `config/scheme_study_2x.yaml` adds 500 × 150 and `config/scheme_study_thesis.yaml`
+# the thesis grid.  Rows whose result is not present here come from the committed summary
+# (column `source`).
+
+# %%
+study = fr_an.study_rows()
+if len(study):
+    q16 = study[study["base"] == "qm16"]
+    if len(q16):
+        display(q16[["scheme", "grid", "nx", "ny", "period_s", "period_std_s", "n_waves", "deposit_mm",
+                     "crest_mm", "arrival_s", "source"]])
+    q85 = study[study["base"] == "qm85"]
+    if len(q85):
+        display(q85[["scheme", "grid", "nx", "ny", "H_mm", "W_cm", "W10_cm", "W_bvp_cm", "creep_pct",
+                     "moving_cells", "source"]])
+else:
+    print("no scheme-study run is present: snakemake scheme_study --cores all")

@@ -61,3 +61,34 @@ def test_line_run_refuses_an_unknown_scheme_or_grid():
         fr_an.line_run(1e-2, "upwind")
     with pytest.raises(ValueError, match="dx must divide"):
         fr_an.line_run(0.3)
+
+
+def test_study_rows_take_the_committed_summary_for_runs_not_made_here(tmp_path, monkeypatch):
+    """study_rows: a run of the config without a result comes from the committed summary (column
+    source), and comparison_rows turns the qm16 and qm85 rows into table rows per scheme."""
+    import pandas as pd
+
+    from thesislib import paths
+
+    monkeypatch.setattr(paths, "repo_root", lambda: tmp_path)
+    monkeypatch.setattr(fr_an, "load_run", lambda name: (_ for _ in ()).throw(fr_an.results.MissingResultError(name)))
+    rows = pd.DataFrame([
+        {"run": "ss_qm16_kt_default", "base": "qm16", "scheme": "kt", "label": fr_an.SCHEME_LABELS["kt"],
+         "grid": "default", "nx": 250, "ny": 75, "period_s": 4.2, "period_std_s": 0.02, "n_waves": 23,
+         "deposit_mm": 5.0, "crest_mm": 7.0, "arrival_s": 88.0},
+        {"run": "ss_qm85_rules_default", "base": "qm85", "scheme": "rules", "label": fr_an.SCHEME_LABELS["rules"],
+         "grid": "default", "nx": 250, "ny": 75, "H_mm": 7.9, "W_cm": 11.6, "W10_cm": 11.57, "W_bvp_cm": 12.17,
+         "creep_pct": 0.0, "moving_cells": 0}])
+    path = fr_an.save_summary(rows, fr_an.STUDY_SUMMARY, "test summary", commit="abc")
+    assert path.read_text().startswith("# test summary\n# commit abc")
+    cfg = {"ch03": {"simulations": {"runs": {"qm16": {}, "qm85": {}}},
+                    "scheme_study": {"schemes": {"kt": {}, "rules": {}}, "base": {"qm16": {}, "qm85": {}},
+                                     "grid_sizes": {"default": [250, 75]},
+                                     "grids": {"default": {"qm16": ["kt"], "qm85": ["rules"]}}}}}
+    df = fr_an.study_rows(cfg)
+    assert list(df["run"]) == ["ss_qm16_kt_default", "ss_qm85_rules_default"]
+    assert set(df["source"]) == {str(fr_an.STUDY_SUMMARY)}
+    cmp = fr_an.comparison_rows(cfg)
+    assert [r["run"] for r in cmp] == ["ss_qm16_kt_default"] * 2 + ["ss_qm85_rules_default"]
+    assert cmp[0]["computed"] == 4.2 and cmp[0]["reference value"] == pytest.approx(11.5, abs=0.5)
+    assert cmp[2]["computed"] == 0.0 and cmp[2]["grid"] == "250 x 75"

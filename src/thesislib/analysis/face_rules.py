@@ -59,6 +59,8 @@ LINE_Q = 1.0e-4  # volume flux per unit width of the 1-D analogue [m^2/s] (modul
 LINE_LX = 2.5
 LINE_PROBE = 1.25
 STUDY_SUMMARY = Path("reproduced") / "scheme_study" / "ch03_scheme_study.csv"  # relative to the repository root
+LINE_SUMMARY = Path("reproduced") / "scheme_study" / "ch03_face_rules_1d.csv"
+LINE_TABLE = Path("tables") / "ch03" / "face_rules_1d.csv"
 
 
 def scheme_of(held_face: bool, slow_face: bool) -> str:
@@ -127,12 +129,23 @@ def line_table(dxs=(2.5e-3, 1.25e-3, 6.25e-4), schemes=tuple(SCHEMES), t_end: fl
         for sc in schemes:
             r = line_run(dx, sc, t_end=t_end)
             m = line_measure(r, window)
-            rows.append({"scheme": sc, "label": SCHEME_LABELS[sc], "dx_mm": dx * MM, "nx": len(r["x"]),
+            rows.append({"case": f"{sc} {dx * MM:g} mm", "scheme": sc, "label": SCHEME_LABELS[sc], "dx_mm": dx * MM,
+                         "nx": len(r["x"]),
                          "period_s": m["period_s"], "period_mean_s": m["period_mean_s"],
                          "period_std_s": m["period_std_s"], "n_waves": m["n_waves"],
                          "deposit_mm": m["deposit_m"] * MM, "crest_mm": m["crest_m"] * MM,
                          "arrival_s": m["arrival_s"], "wall_s": r["wall_s"]})
     return pd.DataFrame(rows)
+
+
+def line_rows() -> tuple[pd.DataFrame, str]:
+    """The 1-D convergence table and where it comes from: the generated ``tables/ch03/face_rules_1d.csv``
+    when present, else the committed summary :data:`LINE_SUMMARY` (an empty frame when neither exists)."""
+    for rel in (LINE_TABLE, LINE_SUMMARY):
+        path = paths.repo_root() / rel
+        if path.exists():
+            return pd.read_csv(path, comment="#"), str(rel)
+    return pd.DataFrame(), ""
 
 
 # ------------------------------------------------------------------ the 2-D scheme study
@@ -163,8 +176,7 @@ def study_measure(d: dict) -> dict:
     qm85-type runs (inflow stopped) by their schedule."""
     p = params_of(d)
     out = {"nx": p.nx, "ny": p.ny, "held_face": p.held_face, "slow_face": p.slow_face,
-           "wall_s": float(d["info"].get("wall_s_this_session", float("nan"))),
-           "commit": str(d["info"].get("git", d["info"].get("commit", "")))}
+           "wall_s": float(d["info"].get("wall_s_this_session", float("nan")))}
     t_stop = next((t for t, qm in p.schedule if qm == 0.0), math.inf)
     if math.isinf(t_stop):
         t = np.asarray(d["probe_t"], dtype=np.float64)
@@ -244,3 +256,19 @@ def comparison_rows(config=None) -> list[dict]:
                          "note": f"{int(r['moving_cells'])} cells moving; moving width W = {r['W_cm']:.1f} cm at 91 s "
                                  f"(BVP {r['W_bvp_cm']:.2f} cm), W_10% = {r['W10_cm']:.2f} cm{src}"})
     return rows
+
+
+def save_summary(df: pd.DataFrame, rel: Path, what: str, commit: str | None = None) -> Path:
+    """Write a study table as a committed summary (:data:`STUDY_SUMMARY`, :data:`LINE_SUMMARY`)
+    under the repository root, with a provenance header: what made it, the commit of the code
+    that ran (default: this source tree's), the date."""
+    import datetime
+    import platform
+
+    path = paths.repo_root() / rel
+    path.parent.mkdir(parents=True, exist_ok=True)
+    head = (f"# {what}\n# commit {commit or results.git_revision()}, written "
+            f"{datetime.datetime.now(datetime.timezone.utc):%Y-%m-%d %H:%M} UTC on {platform.machine()} "
+            f"({platform.system()}); wall_s: wall-clock seconds of each run (1 thread, shared 2-core machine)\n")
+    path.write_text(head + df.to_csv(index=False))
+    return path
