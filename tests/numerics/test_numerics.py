@@ -163,9 +163,12 @@ def test_ritter_dam_break_converges_at_first_order():
     assert errs[-1] < 2e-3 * h0 * 3 * math.sqrt(G * h0) * T  # 0.2 % of the wave's extent x h0
 
 
-def test_2d_uniform_in_y_equals_1d_bit_for_bit():
+@pytest.mark.parametrize("rules", [(True, True), (False, False), (True, False), (False, True)],
+                         ids=["rules", "kt", "slowoff", "heldoff"])
+def test_2d_uniform_in_y_equals_1d_bit_for_bit(rules):
     """The 1-D and 2-D solvers share their point kernels: a y-uniform 2-D dam
-    break with friction and viscosity reproduces the 1-D run exactly."""
+    break with friction and viscosity reproduces the 1-D run exactly, under every
+    setting of the face rules (held_face, slow_face)."""
     m = SAND_TAKAGI2011
     N, dx = 80, 2.5e-3
     x = (np.arange(N) + 0.5) * dx
@@ -173,11 +176,15 @@ def test_2d_uniform_in_y_equals_1d_bit_for_bit():
     kw = dict(g=m.g, zeta=m.zeta, nu=fr.nu(m), law="basal", params=fr.friction_params(m))
     s1 = KT1D(N, dx, **kw)
     s1.set_state(h0)
+    s1.set_face_rules(*rules)
     s2 = KT2D(N, 5, dx, 1e-3, **kw)
     s2.set_state(np.repeat(h0[:, None], 5, axis=1))
+    s2.set_face_rules(*rules)
+    s1_times = []
     for _ in range(300):
         dt2, _ = s2.step()  # the y-speeds make the 2-D CFL step smaller: impose it on the 1-D run
         s1.step(dt_limit=dt2)
+        s1_times.append(dt2)
     h1, m1 = s1.get_state()
     h2, m2, n2 = s2.get_state()
     assert np.any(m1 != 0.0)
@@ -185,6 +192,12 @@ def test_2d_uniform_in_y_equals_1d_bit_for_bit():
         assert np.array_equal(h2[:, j], h1)
         assert np.array_equal(m2[:, j], m1)
     assert np.all(n2 == 0.0)
+    if rules != (True, True):  # the switches reach the kernels: the result differs from the default scheme's
+        s0 = KT1D(N, dx, **kw)
+        s0.set_state(h0)
+        for t in s1_times:
+            s0.step(dt_limit=t)
+        assert not np.array_equal(s0.get_state()[0], h1)
 
 
 def test_coulomb_dam_break_on_incline():
