@@ -656,8 +656,10 @@ else:
 # **The 2-D runs.**  The runs `ss_<base>_<scheme>_<grid>` of `ch03: scheme_study:` in the config:
 # qm16 with each scheme (to 200 s: period, deposit and crest at $x$ = 1.25 m over 100–200 s, front
 # arrival), and qm85 with each scheme (the channel at 91 s: thickness $H$, moving width $W$ and
-# $W_{10\%}$; the levee creep, the largest speed anywhere 10 s after the inflow stops, in % of the
-# BVP centre velocity, and how many cells still move).  The default workflow runs them on
+# $W_{10\%}$; the levee creep 10 s after the inflow stops: the largest speed anywhere, in % of the
+# BVP centre velocity, how many cells still move, and the largest rate of change of $h$ when the
+# deposit is continued for 2 s under the same scheme, which also shows mass that numerical
+# diffusion moves between cells held at zero momentum).  The default workflow runs them on
 # 250 × 75; `config/scheme_study_2x.yaml` adds 500 × 150 and `config/scheme_study_thesis.yaml`
 # the thesis grid.  Rows whose result is not present here come from the committed summary
 # (column `source`).
@@ -672,6 +674,44 @@ if len(study):
     q85 = study[study["base"] == "qm85"]
     if len(q85):
         display(q85[["scheme", "grid", "nx", "ny", "H_mm", "W_cm", "W10_cm", "W_bvp_cm", "creep_pct",
-                     "moving_cells", "source"]])
+                     "moving_cells", "dh_dt_um_s", "source"]])
 else:
     print("no scheme-study run is present: snakemake scheme_study --cores all")
+
+# %% [markdown]
+# **The scheme decision.**  What counts is whether the converged period and deposit depend on
+# the rules.  In the 1-D analogue they do not: the spread between the four schemes, several
+# per cent on a 1 cm grid (the regression test's), shrinks under refinement, and on the finest
+# grid the periods agree to within a per cent and the deposits to a few micrometres (printed
+# below).  On the default 2-D grid, whose $\Delta x$ = 1 cm is that coarse 1-D grid, the rules
+# lengthen the period by about as much, relative to it, as on the coarse 1-D grid, and thicken
+# the deposit; that deposit difference has no 1-D counterpart (there the deposit hardly depends
+# on the scheme on any grid): it is the held-face rule's own effect, the numerical mass
+# diffusion between static cells that flattens the deposit without it.  The 2-D refinement
+# (500 × 150, the thesis grid) that would show the period differences collapse in two
+# dimensions is defined but was not run here.  The rules are what keeps the
+# qm85 levees static after the drainage (without the held-face rule the deposit is held at zero
+# momentum but its thickness keeps changing by numerical mass diffusion between cells at rest:
+# printed below), so **the default stays both rules**.
+# The trade-off: on the default grid the 16 g/s period carries a scheme dependence of the size
+# printed below, and `held_face: false, slow_face: false` (the standard KT speeds, the thesis's
+# scheme) stays available for comparison.  The thesis's own simulated period is withheld in
+# this copy and is not compared; Takagi et al.'s (2011) 11.5 s remains the experimental
+# reference, and every scheme undershoots it.
+
+# %%
+if len(line):
+    for dx_mm, g in line.groupby("dx_mm"):
+        ps, ds = g["period_s"], g["deposit_mm"]
+        print(f"1-D, dx = {dx_mm:g} mm: period {ps.min():.3f}-{ps.max():.3f} s "
+              f"(spread {100 * (ps.max() - ps.min()) / ps.mean():.1f} %), deposit {ds.min():.3f}-{ds.max():.3f} mm")
+if len(study):
+    for (base, grid), g in study.groupby(["base", "grid"]):
+        if base == "qm16":
+            ps = g["period_s"]
+            print(f"2-D qm16, {grid} grid: period {ps.min():.2f}-{ps.max():.2f} s (spread "
+                  f"{100 * (ps.max() - ps.min()) / ps.mean():.0f} %), deposit {g['deposit_mm'].min():.2f}-"
+                  f"{g['deposit_mm'].max():.2f} mm over the schemes {list(g['scheme'])}")
+        else:
+            print(f"2-D qm85, {grid} grid: largest rate of change of the deposit's thickness, continued 2 s "
+                  "[um/s]:", {k: float(f"{v:.3g}") for k, v in zip(g["scheme"], g["dh_dt_um_s"])})

@@ -2,7 +2,7 @@
 (thesislib.analysis.face_rules.line_run) under each face-rule scheme.
 
 These are REGRESSION VALUES, not physical reference values: the numbers below were produced by
-this code (commit "scheme study", thesislib.analysis.face_rules.line_table((1e-2,))) on the grid
+this code (commit dfa3df7, thesislib.analysis.face_rules.line_table((1e-2,))) on the grid
 named here, dx = 1 cm (250 cells on 2.5 m), t = 0-200 s, measured at x = 1.25 m over 100-200 s
 with thesislib.analysis.ch03.wave_period.  They record which wave state each scheme reaches, so
 that a change of the face speeds (numerics.core.face_speeds) or of anything else in the 1-D
@@ -78,7 +78,7 @@ def test_study_rows_take_the_committed_summary_for_runs_not_made_here(tmp_path, 
          "deposit_mm": 5.0, "crest_mm": 7.0, "arrival_s": 88.0},
         {"run": "ss_qm85_rules_default", "base": "qm85", "scheme": "rules", "label": fr_an.SCHEME_LABELS["rules"],
          "grid": "default", "nx": 250, "ny": 75, "H_mm": 7.9, "W_cm": 11.6, "W10_cm": 11.57, "W_bvp_cm": 12.17,
-         "creep_pct": 0.0, "moving_cells": 0}])
+         "creep_pct": 0.0, "moving_cells": 0, "dh_dt_um_s": 0.0}])
     path = fr_an.save_summary(rows, fr_an.STUDY_SUMMARY, "test summary", commit="abc")
     assert path.read_text().startswith("# test summary\n# commit abc")
     cfg = {"ch03": {"simulations": {"runs": {"qm16": {}, "qm85": {}}},

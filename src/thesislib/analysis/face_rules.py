@@ -25,11 +25,14 @@ The 2-D scheme study (:func:`study_rows`)
     The runs ``ss_<base>_<scheme>_<grid>`` of ``ch03: scheme_study:`` in the config
     (:func:`thesislib.config.scheme_study_runs`).  qm16: period, deposit, crest over
     :data:`STUDY_WINDOW` at the probe x = 1.25 m, front arrival; qm85: thickness, moving width
-    and W_10 % at t = 91 s (:func:`.ch03.channel_comparison`) and the levee creep, the largest
-    speed anywhere at t = 110 s (10 s after the inflow stops) in % of the BVP centre velocity,
-    and the number of cells still moving.  Rows of grids whose results are absent come from the
-    committed summary :data:`STUDY_SUMMARY` (made by :func:`study_rows` on the runs of this
-    study; each row records its commit and wall time), so that the table shows every grid run.
+    and W_10 % at t = 91 s (:func:`.ch03.channel_comparison`) and the levee creep at t = 110 s
+    (10 s after the inflow stops): the largest speed anywhere in % of the BVP centre velocity,
+    the number of cells still moving, and the largest rate of change of h [um/s] when the
+    deposit is continued for :data:`CREEP_S` s under the same scheme (:func:`.ch03.creep_check`),
+    which also shows mass moved by numerical diffusion between cells held at zero momentum.
+    Rows of runs whose results are absent come from the committed summary :data:`STUDY_SUMMARY`
+    (made by :func:`save_summary` from the runs of this study, with the commit in its header and
+    each run's wall time), so that the table shows every grid run.
 """
 
 from __future__ import annotations
@@ -48,13 +51,14 @@ from ..materials import SAND_TAKAGI2011
 from ..models import avalanche2d as av
 from ..numerics import KT1D
 from . import CM, MM, frame_index, velocity
-from .ch03 import arrival_time, channel_comparison, load_run, params_of, wave_period
+from .ch03 import arrival_time, channel_comparison, creep_check, load_run, params_of, wave_period
 
 #: scheme name -> (held_face, slow_face)
 SCHEMES = {"rules": (True, True), "slowoff": (True, False), "heldoff": (False, True), "kt": (False, False)}
 SCHEME_LABELS = {"rules": "both rules (default)", "slowoff": "slow-face rule off", "heldoff": "held-face rule off",
                  "kt": "both off (standard KT)"}
 STUDY_WINDOW = (100.0, 200.0)  # window of the qm16 period, deposit and crest [s]
+CREEP_S = 2.0  # continuation of the qm85 deposit for the thickness creep [s]
 LINE_Q = 1.0e-4  # volume flux per unit width of the 1-D analogue [m^2/s] (module doc)
 LINE_LX = 2.5
 LINE_PROBE = 1.25
@@ -189,8 +193,13 @@ def study_measure(d: dict) -> dict:
         k = frame_index(d, float(d["t"][-1]))
         hh = d["h"][k].astype(np.float64)
         sp = np.hypot(velocity(hh, d["hu"][k], p.h_dry), velocity(hh, d["hv"][k], p.h_dry))
+        # the deposit continued for CREEP_S seconds under the run's scheme: mass moved by numerical
+        # diffusion between cells held at rest changes h with zero momentum, which the speed does not show
+        cc = creep_check(d, duration=CREEP_S, caps=(None,)).iloc[0]
+        dh = float(cc["max |h change| [mm]"]) / MM / CREEP_S
         out.update(H_mm=c["H"] * MM, W_cm=c["W"] * CM, W10_cm=c["W10"] * CM, W_bvp_cm=c["W_bvp"] * CM,
-                   creep_pct=float(sp.max()) / c["u_c_bvp"] * 100, moving_cells=int(np.count_nonzero(sp > 0)))
+                   creep_pct=float(sp.max()) / c["u_c_bvp"] * 100, moving_cells=int(np.count_nonzero(sp > 0)),
+                   dh_dt_um_s=dh * 1e6)
     return out
 
 
@@ -253,7 +262,8 @@ def comparison_rows(config=None) -> list[dict]:
             rows.append({**base, "quantity": f"scheme study: levee creep at 110 s [% of the BVP u(0)], {r['label']}",
                          "thesis / reference": "thesis: levee creep < 1 % of the channel velocity",
                          "reference value": 1.0, "computed": r["creep_pct"], "rel. diff": r["creep_pct"] - 1.0,
-                         "note": f"{int(r['moving_cells'])} cells moving; moving width W = {r['W_cm']:.1f} cm at 91 s "
+                         "note": f"{int(r['moving_cells'])} cells moving, largest |dh/dt| {r['dh_dt_um_s']:.3g} um/s "
+                                 f"in the deposit continued {CREEP_S:g} s; moving width W = {r['W_cm']:.1f} cm at 91 s "
                                  f"(BVP {r['W_bvp_cm']:.2f} cm), W_10% = {r['W10_cm']:.2f} cm{src}"})
     return rows
 

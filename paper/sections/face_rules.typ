@@ -1,0 +1,97 @@
+// The face rules of the central scheme and the erosion-deposition period (helper `facerules`).
+// Numbers come from the generated tables ch03/scheme_study and ch03/face_rules_1d.
+#import "/paper/lib.typ": *
+
+#let study = gencsv("/tables/ch03/scheme_study.csv")
+#let line = gencsv("/tables/ch03/face_rules_1d.csv")
+
+== The face rules and the erosion–deposition period <sec-face-rules>
+
+The time-dependent runs keep levees exactly static at the CFL step with two rules of the
+central scheme (`thesislib.numerics.core.face_speeds`). The *held-face rule*: no mass diffusion
+between two cells at rest, and between a moving cell and a cell held at rest by friction the
+mass diffuses at the moving cell's own normal speed $|u_n|$ instead of the local speed
+$|u| + c$. The *slow-face rule*: between two moving cells both below $"Fr" = beta_*$, the
+velocity-weakening range of the basal law, the mass diffusion is scaled by
+$max("Fr") \/ beta_*$. Both are conservative and positivity-preserving and vanish as
+$Delta x -> 0$ in smooth flow, and the momentum diffusion keeps the local speed. They are run
+parameters (`held_face`, `slow_face`, both on by default); with both off every face has the
+standard Kurganov–Tadmor local speeds, the scheme of the thesis (section 4.1), which capped the
+step at $10^(-4)$ s instead. The 16 g/s regime is a stick-slip one, where a rule that vanishes
+with the grid can still select which wave state a grid reaches, so the study measures the
+erosion–deposition waves under four schemes: both rules, the slow-face rule off, the held-face
+rule off, and both off.
+
+=== A 1-D analogue, where convergence is affordable
+The chapter-3 model on a line: the basal law of sand at 32° with $nu$ of (2.15), fed from an
+empty line by the $y = 0$ section of the inflow (4.6), carrying $q = 10^(-4)$ m²/s, the
+time-mean centre-line flux of the 2-D run at its probe. @tab-fr-1d gives the period, deposit
+(10th percentile of $h$) and crest (90th percentile) at $x = 1.25$ m over 100–200 s for every
+scheme on three grids. On the finest grid, $Delta x = 0.625$ mm, the period is
+#cell(line, "rules 0.625 mm", "period_s", key: "case") s with both rules,
+#cell(line, "slowoff 0.625 mm", "period_s", key: "case") s with the slow-face rule off,
+#cell(line, "heldoff 0.625 mm", "period_s", key: "case") s with the held-face rule off and
+#cell(line, "kt 0.625 mm", "period_s", key: "case") s with both off; on $Delta x = 2.5$ mm
+the same four read #cell(line, "rules 2.5 mm", "period_s", key: "case"),
+#cell(line, "slowoff 2.5 mm", "period_s", key: "case"),
+#cell(line, "heldoff 2.5 mm", "period_s", key: "case") and
+#cell(line, "kt 2.5 mm", "period_s", key: "case") s. A regression test
+(`tests/analysis/test_face_rules_1d.py`) records the state each scheme reaches on a 1 cm grid.
+
+#figure(gentable(line, keep: ("scheme", "dx_mm", "period_s", "period_std_s", "n_waves", "deposit_mm",
+  "crest_mm", "arrival_s"), size: 6.5pt),
+  caption: [The 1-D analogue of the 16 g/s run under each scheme and grid: wave period (median
+  interval), its standard deviation and the number of intervals, deposit and crest [mm] at
+  $x = 1.25$ m over 100–200 s, and the front arrival [s] (`tables/ch03/face_rules_1d.csv`).])
+  <tab-fr-1d>
+
+=== The 2-D runs
+@tab-fr-2d gives the 2-D measurements: for qm16 the period, deposit and crest at
+$x = 1.25$ m, $y = 0$ over 100–200 s and the front arrival; for qm85 the channel at 91 s and the
+levee creep after the inflow stops. On the default 250 × 75 grid the period
+is #cell(study, "ss_qm16_rules_default", "period_s", key: "run") s with both rules,
+#cell(study, "ss_qm16_slowoff_default", "period_s", key: "run") s with the slow-face rule off,
+#cell(study, "ss_qm16_heldoff_default", "period_s", key: "run") s with the held-face rule off and
+#cell(study, "ss_qm16_kt_default", "period_s", key: "run") s with the standard KT speeds.
+The rules exist for the static levees of qm85: continued for 2 s after the drainage under the
+same scheme, the deposit's thickness changes at most at
+#cell(study, "ss_qm85_rules_default", "dh_dt_um_s", key: "run") µm/s with both rules,
+#cell(study, "ss_qm85_slowoff_default", "dh_dt_um_s", key: "run") µm/s with the slow-face rule
+off, and #cell(study, "ss_qm85_kt_default", "dh_dt_um_s", key: "run") µm/s with both off, where
+cells held at zero momentum still exchange mass by numerical diffusion.
+The thesis's own simulated period is withheld in this copy of the thesis, so it is not
+compared here; the experimental reference stays Takagi et al.'s (2011) 11.5 s, which every
+scheme undershoots by a factor of two or more, as the thesis reports for its own simulation.
+The runs on twice the grid and on the thesis grid are defined
+(`config/scheme_study_2x.yaml`, `config/scheme_study_thesis.yaml`) but were not made on this
+machine (a 500 × 150 run to 200 s needs about 1.5 h of a core).
+
+#figure(gentable(study, keep: ("run", "nx", "ny", "period_s", "period_std_s", "deposit_mm", "crest_mm",
+  "arrival_s", "H_mm", "W_cm", "W10_cm", "creep_pct", "dh_dt_um_s"), size: 6pt, lenient: true,
+  widths: (2.6fr,) + (1fr,) * 12),
+  caption: [The 2-D scheme study (`tables/ch03/scheme_study.csv`): runs
+  `ss_<base>_<scheme>_<grid>` of `ch03: scheme_study:` in the config. qm16: period [s], its
+  standard deviation, deposit and crest [mm] at $x = 1.25$ m over 100–200 s, front arrival [s];
+  qm85: thickness $H$ [mm], moving width $W$ and $W_(10%)$ [cm] at 91 s, the largest speed at
+  110 s [% of the BVP $overline(u)(0)$] and the largest rate of change of the deposit's
+  thickness [µm/s] when it is continued for 2 s under the same scheme.]) <tab-fr-2d>
+
+=== The default scheme
+What counts is whether the converged period and deposit depend on the rules. In the 1-D
+analogue they do not: the spread between the schemes, several per cent on a 1 cm grid, shrinks
+under refinement, and on $Delta x = 0.625$ mm the four periods agree to within a per cent and the
+deposits, #cell(line, "rules 0.625 mm", "deposit_mm", key: "case", digits: 4) mm with both rules
+and #cell(line, "kt 0.625 mm", "deposit_mm", key: "case", digits: 4) mm with both off, to a few
+micrometres. On the default 2-D grid, whose $Delta x = 1$ cm is that coarse 1-D grid, the rules
+lengthen the period (above) by about as much, relative to it, as on the coarse 1-D grid, and
+thicken the deposit, from #cell(study, "ss_qm16_kt_default", "deposit_mm", key: "run") mm
+(both off) to #cell(study, "ss_qm16_rules_default", "deposit_mm", key: "run") mm (both rules).
+The deposit difference has no 1-D counterpart (there the deposit hardly depends on the scheme on
+any grid): it is the held-face rule's own effect, the numerical mass diffusion between static
+cells that flattens the deposit without it. That the 2-D period differences collapse under
+refinement as in 1-D is expected but not shown here: the 500 × 150 and thesis-grid runs are
+defined and not made. Since the rules are what keeps the levees and deposits static at the CFL
+step, and the converged 1-D state does not depend on them, *the default stays both rules*. The
+trade-off: on the default grid the 16 g/s period carries the scheme dependence of @tab-fr-2d, a
+property of the grid; `held_face: false, slow_face: false` (the standard KT speeds of the
+thesis) stays available for comparison.
