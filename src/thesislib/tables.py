@@ -211,7 +211,7 @@ def table_simulation_comparison(config=None) -> pd.DataFrame:
     return pd.DataFrame(an3.comparison_rows({r: an3.load_run(r) for r in an3.SIM_RUNS}) + anfr.comparison_rows(config))
 
 
-table_simulation_comparison.inputs = an3.inputs(*an3.SIM_RUNS)
+table_simulation_comparison.inputs = lambda config: an3.inputs(*an3.SIM_RUNS)(config) + anfr.study_inputs(config)
 
 
 @register_table("ch04", "cone_geometry",
