@@ -687,9 +687,10 @@ else:
 # lengthen the period by about as much, relative to it, as on the coarse 1-D grid, and thicken
 # the deposit; that deposit difference has no 1-D counterpart (there the deposit hardly depends
 # on the scheme on any grid): it is the held-face rule's own effect, the numerical mass
-# diffusion between static cells that flattens the deposit without it.  The 2-D refinement
-# (500 × 150, the thesis grid) that would show the period differences collapse in two
-# dimensions is defined but was not run here.  The rules are what keeps the
+# diffusion between static cells that flattens the deposit without it.  On 500 × 150 (both
+# rules and both off were run) the gap between the two schemes' periods and deposits shrinks
+# (printed below), as in 1-D; the other two schemes on that grid and the thesis grid are
+# defined but were not run here.  The rules are what keeps the
 # qm85 levees static after the drainage (without the held-face rule the deposit is held at zero
 # momentum but its thickness keeps changing by numerical mass diffusion between cells at rest:
 # printed below), so **the default stays both rules**.

@@ -62,9 +62,13 @@ cells held at zero momentum still exchange mass by numerical diffusion.
 The thesis's own simulated period is withheld in this copy of the thesis, so it is not
 compared here; the experimental reference stays Takagi et al.'s (2011) 11.5 s, which every
 scheme undershoots by a factor of two or more, as the thesis reports for its own simulation.
-The runs on twice the grid and on the thesis grid are defined
-(`config/scheme_study_2x.yaml`, `config/scheme_study_thesis.yaml`) but were not made on this
-machine (a 500 × 150 run to 200 s needs about 1.5 h of a core).
+On twice the grid, 500 × 150, the period is
+#cell(study, "ss_qm16_rules_2x", "period_s", key: "run") s with both rules and
+#cell(study, "ss_qm16_kt_2x", "period_s", key: "run") s with both off, the deposit
+#cell(study, "ss_qm16_rules_2x", "deposit_mm", key: "run") and
+#cell(study, "ss_qm16_kt_2x", "deposit_mm", key: "run") mm (the two other schemes and the thesis
+grid are defined, `config/scheme_study_2x.yaml`, `config/scheme_study_thesis.yaml`, but were not
+run here).
 
 #figure(gentable(study, keep: ("run", "nx", "ny", "period_s", "period_std_s", "deposit_mm", "crest_mm",
   "arrival_s", "H_mm", "W_cm", "W10_cm", "creep_pct", "dh_dt_um_s"), size: 6pt, lenient: true,
@@ -88,8 +92,8 @@ thicken the deposit, from #cell(study, "ss_qm16_kt_default", "deposit_mm", key: 
 (both off) to #cell(study, "ss_qm16_rules_default", "deposit_mm", key: "run") mm (both rules).
 The deposit difference has no 1-D counterpart (there the deposit hardly depends on the scheme on
 any grid): it is the held-face rule's own effect, the numerical mass diffusion between static
-cells that flattens the deposit without it. That the 2-D period differences collapse under
-refinement as in 1-D is expected but not shown here: the 500 × 150 and thesis-grid runs are
+cells that flattens the deposit without it. Whether the 2-D period differences collapse under
+refinement as in 1-D is what the 500 × 150 pair of @tab-fr-2d tests; the thesis-grid runs are
 defined and not made. Since the rules are what keeps the levees and deposits static at the CFL
 step, and the converged 1-D state does not depend on them, *the default stays both rules*. The
 trade-off: on the default grid the 16 g/s period carries the scheme dependence of @tab-fr-2d, a
