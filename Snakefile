@@ -304,3 +304,17 @@ rule cone2d_movie:
     shell:
         "python -c 'import sys; from thesislib.figures import ch04_beyond as f; f.write_movie(sys.argv[1], sys.argv[2])' "
         "{input} {output} > {log} 2>&1"
+
+# ---- the face-rule scheme study (ch03: scheme_study: in the config; table ch03/scheme_study):
+# the runs ss_<base>_<scheme>_<grid> are ordinary avalanche2d runs (rule simulate), enumerated here
+from thesislib.config import scheme_study_runs as _scheme_study_runs
+
+SCHEME_STUDY = [
+    str(thesis_results.result_path("ch03", "avalanche2d", run, relative=True)) for run in _scheme_study_runs(config)
+]
+
+
+rule scheme_study:
+    input:
+        SCHEME_STUDY,
+        "tables/ch03/scheme_study.csv",

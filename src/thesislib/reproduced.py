@@ -112,7 +112,10 @@ def read_summary(path) -> tuple[pd.DataFrame, dict]:
             if not line.startswith("#"):
                 break
             key, _, val = line[1:].strip().partition(": ")
-            meta[key] = json.loads(val)
+            try:
+                meta[key] = json.loads(val)
+            except json.JSONDecodeError:  # a header line that is not one of ours: kept as text
+                meta[key] = val
     # only the header lines are skipped (``comment="#"`` would also cut a value holding a #)
     return pd.read_csv(path, skiprows=len(meta)), meta
 

@@ -25,6 +25,7 @@ from .analysis import ch03 as an3
 from .analysis import ch04 as an4
 from .analysis import ch05 as an5
 from .analysis import digitised as an_dig
+from .analysis import face_rules as anfr
 from .materials import CH5_TABLE1, GLASS_CONE, GLASS_FELIX2004, SAND_TAKAGI2011, Material, rad
 
 
@@ -227,15 +228,18 @@ def table_derived(config=None) -> pd.DataFrame:
 def table_simulation_comparison(config=None) -> pd.DataFrame:
     # a row per user-digitised point of figs 3.10 and 3.12 (data/digitised/, when present)
     rows = comparison("ch03", config)
-    digitised = an_dig.comparison_rows(CH03_DIGITISED, config)
-    if digitised:
-        rows = pd.concat([rows, pd.DataFrame(digitised)], ignore_index=True)
+    # the face-rule scheme study (rows per scheme and grid) and a row per user-digitised point of
+    # figs 3.10 and 3.12 (data/digitised/, when present)
+    extra = anfr.comparison_rows(config) + an_dig.comparison_rows(CH03_DIGITISED, config)
+    if extra:
+        rows = pd.concat([rows, pd.DataFrame(extra)], ignore_index=True)
     return reproduced.thesis_grid_column("ch03", rows, config)
 
 
 CH03_DIGITISED = ("fig3_10_sand_thickness_width", "fig3_12_glass")
 table_simulation_comparison.inputs = lambda config: (comparison_inputs("ch03", config)
-                                                     + an_dig.inputs(*CH03_DIGITISED)(config) + summary_inputs("ch03"))
+                                                     + an_dig.inputs(*CH03_DIGITISED)(config) + summary_inputs("ch03")
+                                                     + anfr.study_inputs(config))
 
 
 @register_table("ch04", "cone_geometry",
@@ -424,3 +428,22 @@ def table_coupling_comparison(config=None) -> pd.DataFrame:
 
 
 table_coupling_comparison.inputs = an5.sim_inputs(*(r for pair in an5.COUPLED_RUNS.items() for r in pair))
+
+@register_table("ch03", "scheme_study",
+                "The face rules of the central scheme (numerics.core.face_speeds) in the 2-D runs: qm16 wave period, "
+                "deposit (10th percentile) and crest at x = 1.25 m over 100-200 s and front arrival; qm85 channel "
+                "thickness and widths at 91 s and levee creep at 110 s; per scheme and grid (column source: "
+                "results/ or the committed summary of runs not made here).")
+def table_scheme_study(config=None) -> pd.DataFrame:
+    return anfr.study_rows(config)
+
+
+table_scheme_study.inputs = anfr.study_inputs
+
+
+@register_table("ch03", "face_rules_1d",
+                "The 1-D analogue of the 16 g/s run (the basal law of sand at 32 deg on a line, the y = 0 section "
+                "of the inflow, q = 1e-4 m^2/s): wave period, deposit and crest at x = 1.25 m over 100-200 s "
+                "per scheme and dx.")
+def table_face_rules_1d(config=None) -> pd.DataFrame:
+    return anfr.line_study(config)
