@@ -124,11 +124,14 @@ def test_the_repository_figure_options_are_all_known(path):
 
 
 def test_scheme_study_runs_are_the_base_runs_with_the_switches_and_grid():
-    """ch03: scheme_study: of config/config.yaml expands to runs ss_<base>_<scheme>_<grid> that
-    thesislib simulate finds: the base run's entry, the overrides, the scheme's switches, the grid."""
+    """ch03: scheme_study: of config/config.yaml with config/scheme_study_default.yaml expands to runs
+    ss_<base>_<scheme>_<grid> that thesislib simulate finds: the base run's entry, the overrides, the
+    scheme's switches, the grid.  (config/config.yaml alone lists no study run: they are not part of
+    the default workflow.)"""
     from thesislib.config import scheme_study_jobs
 
-    cfg = load_config([str(ROOT / "config" / "config.yaml")])
+    assert scheme_study_jobs(load_config([str(ROOT / "config" / "config.yaml")])) == {}
+    cfg = load_config([str(ROOT / "config" / "config.yaml"), str(ROOT / "config" / "scheme_study_default.yaml")])
     jobs = scheme_study_jobs(cfg)
     assert {n for n, j in jobs.items() if j[2] == "default"} == {
         f"ss_{b}_{s}_default" for b in ("qm16", "qm85") for s in ("rules", "slowoff", "heldoff", "kt")}
