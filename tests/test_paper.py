@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 
 from thesislib import paper, tables
-from thesislib.cli import main
+from thesislib.cli import load_config, main
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIGS = [str(ROOT / "config" / "config.yaml"), str(ROOT / "config" / "test.yaml")]
@@ -42,7 +42,10 @@ def _needs_results(rel: str) -> bool:
     target = paper.target_of(rel)
     if not target:
         return True  # a pending registration: stand-in
-    return bool(getattr(tables.get(*target.split("/")).func, "inputs", None))
+    inputs = getattr(tables.get(*target.split("/")).func, "inputs", None)
+    # a table whose config names no result to read (e.g. the scheme study, read from its committed
+    # summary) is made for real
+    return bool(inputs and inputs(load_config(CONFIGS)))
 
 
 @pytest.fixture(scope="module")
