@@ -51,7 +51,7 @@ ch04:
     defaults: {material: glass_cone, R_gate: 0.085, Lr: 0.5084, nr: 127, ntheta: 64, t_end: 2.0,
                perturbation: 0.02, perturbation_modes: 8, seed: 0, output_times: [1, 2]}
     runs:
-      q37: {Q_cm3s: 37}
+      q37: {Q_cm3s: 37, output_times: [1, 2]}   # (config/config.yaml lists output times up to 30 s)
 
 ch05:
   simulations:
