@@ -305,6 +305,30 @@ rule cone2d_movie:
         "python -c 'import sys; from thesislib.figures import ch04_beyond as f; f.write_movie(sys.argv[1], sys.argv[2])' "
         "{input} {output} > {log} 2>&1"
 
+# ---- the 2-D cone study (ch04: cone2d_study: in the config; table ch04/cone2d_study): the runs
+# cs_<base>_<variant> are ordinary cone2d runs (rule simulate_cone2d); config/cone2d_study.yaml lists them
+from thesislib.config import cone2d_study_runs as _cone2d_study_runs
+
+CONE2D_STUDY = [
+    str(thesis_results.result_path("ch04", "cone2d", run, relative=True)) for run in _cone2d_study_runs(config)
+]
+
+
+rule cone2d_study:
+    input:
+        CONE2D_STUDY,
+    output:
+        "reproduced/cone2d_study/ch04_cone2d_study.csv",
+    params:
+        configs=CONFIG_ARGS,
+    log:
+        "build/logs/summaries/cone2d_study.log",
+    conda:
+        "envs/thesislib.yaml"
+    shell:
+        "thesislib summarise cone2d_study --out {output} --config {params.configs} > {log} 2>&1"
+
+
 # ---- the face-rule scheme study (ch03: scheme_study: in the config; table ch03/scheme_study):
 # the runs ss_<base>_<scheme>_<grid> are ordinary avalanche2d runs (rule simulate), enumerated here
 from thesislib.config import scheme_study_runs as _scheme_study_runs

@@ -163,6 +163,23 @@ ch04:
       q29: {Q_cm3s: 29}
       q37: {Q_cm3s: 37, output_times: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20,
                                        21, 22, 23, 24, 25, 26, 27, 28, 29, 30]}
+  # The study of these runs (table ch04/cone2d_study): each base run of `study:` again with each listed
+  # variant's overrides, as run cs_<base>_<variant>.  Not part of the default workflow (about an hour on
+  # one core, the fine grid most of it): the table reads the committed summary
+  # reproduced/cone2d_study/ch04_cone2d_study.csv where the results are absent;
+  #   snakemake reproduced/cone2d_study/ch04_cone2d_study.csv --cores all --configfile config/cone2d_study.yaml
+  # makes the runs and that summary.
+  cone2d_study:
+    variants:
+      coarse: {nr: 127, ntheta: 128}           # half the grid in both directions (dr = 4 mm)
+      fine: {nr: 508, ntheta: 512}             # twice the grid (dr = 1 mm, r dtheta = 0.9-2.7 mm)
+      a005: {perturbation: 0.005}              # gate amplitude 0.5 % (reference 2 %)
+      a10: {perturbation: 0.10}
+      a30: {perturbation: 0.30}
+      modes8: {perturbation_modes: 8}          # long waves only (reference 32 modes)
+      seed1: {seed: 1}                         # other random phases
+      long: {t_end: 90.0, output_times: [10, 20, 30, 45, 60, 75, 90]}   # three times as long
+    study: {}
 
 # Chapter 5 section 6: 1-D bidisperse roll-wave runs (figs 5.12-5.15), one Snakemake job each,
 # results/ch05/rollwaves1d/<run>.nc.  Any field of thesislib.models.rollwaves1d.RollWaves1DParams

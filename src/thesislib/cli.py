@@ -103,6 +103,15 @@ def _cmd_summarise(args) -> int:
     from . import reproduced, results, tables
 
     cfg = load_config(args.config)
+    if args.chapter == "cone2d_study":
+        from .analysis import ch04_cone2d
+
+        want = ch04_cone2d.STUDY_SUMMARY
+        if not Path(args.out).as_posix().endswith(want.as_posix()):
+            raise UsageError(f"--out must be {want} for the cone2d study, got {args.out}")
+        check_writable([Path(args.out)])
+        ch04_cone2d.save_study_summary(cfg, args.config, args.out)
+        return 0
     res = reproduced.resolution_of(cfg)
     if res not in reproduced.SUMMARISED:
         raise UsageError(f"--config must select a resolution of {', '.join(reproduced.SUMMARISED)} "
@@ -170,8 +179,10 @@ def build_parser() -> argparse.ArgumentParser:
         s.set_defaults(handler=handler)
 
     s = sub.add_parser("summarise", help="the committed summary of a chapter's runs at grid2x or paper resolution")
-    s.add_argument("chapter", choices=["ch03", "ch04", "ch05"])
-    s.add_argument("--out", required=True, help="reproduced/<resolution>/<chapter>_comparison.csv")
+    s.add_argument("chapter", choices=["ch03", "ch04", "ch05", "cone2d_study"],
+                   help="a chapter, or cone2d_study: the 2-D cone study of config/cone2d_study.yaml")
+    s.add_argument("--out", required=True, help="reproduced/<resolution>/<chapter>_comparison.csv "
+                                                "(reproduced/cone2d_study/ch04_cone2d_study.csv for the study)")
     s.add_argument("--config", nargs="*", default=[], help="workflow config files (YAML), merged in order")
     s.set_defaults(handler=_cmd_summarise)
 

@@ -168,3 +168,43 @@ def scheme_study_jobs(cfg: dict, chapter: str = "ch03") -> dict:
                 out[f"ss_{b}_{s}_{grid}"] = (b, s, grid, {**(runs[b] or {}), **(base[b] or {}), **(schemes[s] or {}),
                                                           "nx": int(size[0]), "ny": int(size[1])})
     return out
+
+
+# ------------------------------------------------------------------ the 2-D cone study (ch. 4, beyond the thesis)
+CONE2D_STUDY_KEYS = ("variants", "study")
+
+
+def cone2d_study_runs(cfg: dict, chapter: str = "ch04") -> dict:
+    """Run name -> entry of the runs of ``<chapter>: cone2d_study:`` (:func:`cone2d_study_jobs`)."""
+    return {name: job[2] for name, job in cone2d_study_jobs(cfg, chapter).items()}
+
+
+def cone2d_study_jobs(cfg: dict, chapter: str = "ch04") -> dict:
+    """The runs of ``<chapter>: cone2d_study:`` (config/config.yaml): run name ``cs_<base>_<variant>`` ->
+    (base, variant, entry), the entry being the base run's entry under ``<chapter>: simulations_cone2d:
+    runs:`` updated by the variant's overrides (``variants: <variant>:``, e.g. ``{nr: 508, ntheta: 512}``
+    or ``{perturbation: 0.1}``), for every variant listed under ``study: <base>:``.  An empty dict when
+    the block or its ``study:`` is absent; :class:`ConfigError` (one line) for an unknown key or a
+    reference to an undefined base run or variant."""
+    sec = (cfg or {}).get(chapter) or {}
+    st = sec.get("cone2d_study")
+    if not st:
+        return {}
+    where = f"{chapter}: cone2d_study:"
+    if not isinstance(st, dict) or set(st) - set(CONE2D_STUDY_KEYS):
+        raise ConfigError(f"{where} must be a mapping with keys {list(CONE2D_STUDY_KEYS)}, got {st!r}")
+    variants = st.get("variants") or {}
+    runs = ((sec.get("simulations_cone2d") or {}).get("runs") or {})
+    out = {}
+    for b, names in (st.get("study") or {}).items():
+        if b not in runs:
+            raise ConfigError(f"{where} study: {b}: base runs must be defined under {chapter}: simulations_cone2d: "
+                              f"runs: (defined: {sorted(runs)})")
+        for v in names or []:
+            if v not in variants:
+                raise ConfigError(f"{where} study: {b}: unknown variant {v!r} (defined: {sorted(variants)})")
+            over = variants[v] or {}
+            if not isinstance(over, dict):
+                raise ConfigError(f"{where} variants: {v}: must be a mapping of cone2d parameters, got {over!r}")
+            out[f"cs_{b}_{v}"] = (b, v, {**(runs[b] or {}), **over})
+    return out

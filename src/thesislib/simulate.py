@@ -26,7 +26,7 @@ The result is a NetCDF file (:mod:`thesislib.results`), by convention
 
 from __future__ import annotations
 
-from .config import ConfigError, load_config, scheme_study_runs
+from .config import ConfigError, cone2d_study_runs, load_config, scheme_study_runs
 from .outputs import check_writable
 from .models import registry
 
@@ -64,10 +64,13 @@ def run_names(config: dict, model: str) -> list[str]:
 
 def _runs(config: dict, model: str) -> dict:
     """The runs of ``<chapter>: simulations: runs:`` and those of ``<chapter>: scheme_study:``
-    (:func:`thesislib.config.scheme_study_runs`, avalanche2d only)."""
+    (:func:`thesislib.config.scheme_study_runs`, avalanche2d only) and of ``ch04: cone2d_study:``
+    (:func:`thesislib.config.cone2d_study_runs`, cone2d only)."""
     runs = dict(_section(config, model).get("runs") or {})
     if model == "avalanche2d":
         runs.update(scheme_study_runs(config, chapter_of(model)))
+    elif model == "cone2d":
+        runs.update(cone2d_study_runs(config, chapter_of(model)))
     return runs
 
 

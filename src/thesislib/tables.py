@@ -413,6 +413,18 @@ def table_cone2d_fingers(config=None) -> pd.DataFrame:
 
 table_cone2d_fingers.inputs = lambda config: an4c.inputs(config) + an4.inputs_sweep(config)
 
+
+@register_table("ch04", "cone2d_study",
+                "Beyond the thesis: the 2-D cone runs under refinement of the grid and under changes of the gate "
+                "perturbation (amplitude, modes, seed), each against its reference run of the default config: "
+                "break-up, fingers at the bottom, the most flowing streams on one circle, the front's azimuthal "
+                "spread (column source: results/ or the committed summary reproduced/cone2d_study/).")
+def table_cone2d_study(config=None) -> pd.DataFrame:
+    return an4c.study_table_rows(an4c.study_rows(config))
+
+
+table_cone2d_study.inputs = an4c.study_inputs
+
 @register_table("ch05", "coupling_comparison",
                 "Beyond the thesis (issue 14): the section-6 runs with the effectively monodisperse friction of phi0 "
                 "(the thesis's model) and with the friction of the local concentration phi(x, t), beside the inviscid "

@@ -39,3 +39,65 @@ def test_adjustment_region():
     prof = pd.DataFrame({"r": np.arange(10) * 0.01 + 0.2, "n": [0, 3, 9, 14, 16, 18, 19, 18, 19, 19]})
     a = c2.adjustment(prof, 0.2, 0.29)
     assert a["n_bottom"] == 19 and a["r_settled"] == pytest.approx(0.25)  # n within 1 of 19 from r = 0.25 on
+
+
+# ------------------------------------------------------------------ the study (ch04: cone2d_study:)
+def _study_cfg():
+    from thesislib.config import load_config
+    from thesislib.paths import repo_root
+
+    cfg = load_config([str(repo_root() / "config" / "test.yaml")])
+    cfg["ch04"]["cone2d_study"] = {"variants": {"a30": {"perturbation": 0.3}, "coarse": {"ntheta": 32}},
+                                   "study": {"q37": ["a30", "coarse"]}}
+    return cfg
+
+
+def test_study_runs_are_the_base_run_with_the_variant():
+    from thesislib.config import ConfigError, cone2d_study_jobs
+    from thesislib.simulate import run_params
+
+    cfg = _study_cfg()
+    jobs = cone2d_study_jobs(cfg)
+    assert list(jobs) == ["cs_q37_a30", "cs_q37_coarse"]
+    p = run_params(cfg, "cone2d", "cs_q37_a30")  # the defaults, the base entry, then the variant
+    assert (p["perturbation"], p["Q_cm3s"], p["ntheta"], p["name"]) == (0.3, 37, 64, "cs_q37_a30")
+    assert run_params(cfg, "cone2d", "cs_q37_coarse")["ntheta"] == 32
+    assert c2.study_names(cfg) == {"q37": ("q37", "reference"), "cs_q37_a30": ("q37", "a30"),
+                                   "cs_q37_coarse": ("q37", "coarse")}
+    for bad, word in (({"study": {"q99": ["a30"]}}, "q99"), ({"study": {"q37": ["nope"]}}, "nope"),
+                      ({"sweep": {}}, "keys")):
+        cfg2 = _study_cfg()
+        cfg2["ch04"]["cone2d_study"] = {**cfg2["ch04"]["cone2d_study"], **bad}
+        with pytest.raises(ConfigError, match=word):
+            cone2d_study_jobs(cfg2)
+
+
+def test_study_summary_round_trip(tmp_path, monkeypatch):
+    """The summary written from the results is what study_rows reads back when the results are gone,
+    marked stale once the numerics hash differs."""
+    from thesislib import reproduced, results
+    from thesislib.models import cone2d
+    from thesislib.simulate import run_params
+
+    cfg = _study_cfg()
+    monkeypatch.setattr(c2.paths, "repo_root", lambda: tmp_path)
+    made = {}
+    for name in ("q37", "cs_q37_a30"):
+        p = cone2d.Cone2DParams.from_dict({**run_params(cfg, "cone2d", name), "t_end": 0.2, "output_times": [0.2]})
+        made[name] = cone2d.run(p, out=None, progress=False)
+    monkeypatch.setattr(results, "load_run", lambda ch, model, run: made[run] if run in made else
+                        (_ for _ in ()).throw(results.MissingResultError(run)))
+    live = c2.study_rows(cfg)
+    assert list(live["run"]) == ["cs_q37_a30", "q37"] and set(live["source"]) == {"results/"}
+    assert list(live["perturbation"]) == [0.3, 0.02]
+    out = tmp_path / c2.STUDY_SUMMARY
+    c2.save_study_summary(cfg, ["config/test.yaml"], out)
+    df, meta = reproduced.read_summary(out)
+    assert meta["numerics_hash"] == reproduced.numerics_hash() and set(meta["wall_s"]) == {"q37", "cs_q37_a30"}
+    made.clear()  # the results are gone: the rows come from the summary
+    back = c2.study_rows(cfg)
+    assert list(back["run"]) == list(live["run"]) and set(back["source"]) == {str(c2.STUDY_SUMMARY)}
+    pd.testing.assert_series_equal(back["r_front_mean_end"], live["r_front_mean_end"], check_exact=False, rtol=1e-12)
+    monkeypatch.setattr(reproduced, "numerics_hash", lambda root=None: "changed")
+    assert all("stale" in s for s in c2.study_rows(cfg)["source"])
+    assert len(c2.study_table_rows(back)) == 2

@@ -21,11 +21,12 @@ measured r_crit (data/ch4_critical_radius.csv) and the measured mean finger widt
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from .. import data, results
+from .. import data, paths, reproduced, results
 from .. import fingering as fg
 from ..models import cone2d
 from ..simulate import run_params
@@ -147,11 +148,16 @@ def measure(d: dict) -> dict:
     bottom = prof.iloc[(prof["r"] - r_bottom).abs().argmin()]
     adj = adjustment(prof, b["r_crit_2d"] if math.isfinite(b["r_crit_2d"]) else p.R_gate, r_bottom)
     front_reached = float(d["diag_r_front_max"][-1]) >= p.r_outer - 1e-9
+    inside = prof[(prof["r"] > p.R_gate + p.diag_skip) & (prof["r"] < r_bottom)]
     return {"Q": p.Q, "nr": p.nr, "ntheta": p.ntheta, "dr": p.dr, "perturbation": p.perturbation,
             "modes": p.perturbation_modes, "seed": p.seed, "t_end": float(d["info"]["t_final"]), **b,
             "n_bottom": int(bottom["n"]), "width_bottom": float(bottom["width"]),
             "spacing_bottom": float(bottom["spacing"]), "wet_width_bottom": float(bottom["wet_width"]),
-            "r_settled": adj["r_settled"], "front_reached_rim": front_reached}
+            "r_settled": adj["r_settled"], "front_reached_rim": front_reached,
+            "n_max": int(inside["n"].max()) if len(inside) else 0,
+            "r_n_max": float(inside["r"].iloc[int(inside["n"].to_numpy().argmax())]) if len(inside) else math.nan,
+            "front_spread_end": float(d["diag_r_front_max"][-1] - d["diag_r_front_min"][-1]),
+            "r_front_mean_end": float(d["diag_r_front_mean"][-1])}
 
 
 def axisymmetric_rcrit(config, Q) -> float:
@@ -208,4 +214,110 @@ def table_rows(df: pd.DataFrame) -> pd.DataFrame:
         "spacing at the bottom [mm]": df["spacing_bottom"] * MM,
         "measured mean finger width [mm]": w * MM,
         "n settled beyond r [mm]": df["r_settled"] * MM, "front reached the rim": df["front_reached_rim"],
+    })
+
+
+# ------------------------------------------------------------------ the resolution and perturbation study
+STUDY_SUMMARY = Path("reproduced") / "cone2d_study" / "ch04_cone2d_study.csv"  # relative to the repository root
+STUDY_COLUMNS = ("run", "base", "variant", "Q", "nr", "ntheta", "dr", "perturbation", "modes", "seed", "t_end",
+                 "t_stop", "r_crit_2d", "r_front_Fr_beta", "n_bottom", "width_bottom", "spacing_bottom", "n_max",
+                 "r_n_max", "front_spread_end", "r_front_mean_end", "front_reached_rim", "wall_s")
+
+
+def _study_config(config) -> dict:
+    """The given config, or the active workflow config when it lists no ``ch04: cone2d_study: study:``."""
+    from ..config import cone2d_study_jobs
+
+    config = an4.config_or_active(config)
+    return config if cone2d_study_jobs(config) else paths.load_config()
+
+
+def study_names(config=None) -> dict:
+    """Run name -> (base, variant) of the study runs ``cs_<base>_<variant>`` of the config, and each
+    base run itself as variant ``reference`` (the run of ``simulations_cone2d: runs:``)."""
+    from ..config import cone2d_study_jobs
+
+    jobs = cone2d_study_jobs(_study_config(config))
+    out = {b: (b, "reference") for b, _, _ in jobs.values()}
+    out.update({name: (b, v) for name, (b, v, _) in jobs.items()})
+    return out
+
+
+def study_inputs(config) -> list[str]:
+    """Snakemake targets of the study runs and their base runs (table ``ch04/cone2d_study``)."""
+    return results.targets(CHAPTER, MODEL, list(study_names(config)))
+
+
+def _wall(d: dict) -> float:
+    info = d["info"]
+    return float(info.get("wall_s_total", info.get("wall_s_this_session", math.nan)))
+
+
+def study_rows(config=None) -> pd.DataFrame:
+    """One row per study run of the config whose result exists (:func:`measure`, column ``source``
+    ``results/``), then the rows of the committed summary :data:`STUDY_SUMMARY` of runs without a
+    result here (source: the summary; ``stale`` where the numerics changed since it was made)."""
+    rows = []
+    for name, (base, variant) in study_names(config).items():
+        try:
+            d = results.load_run(CHAPTER, MODEL, name)
+        except results.MissingResultError:
+            continue
+        m = measure(d)
+        rows.append({"run": name, "base": base, "variant": variant,
+                     **{k: m[k] for k in STUDY_COLUMNS if k in m}, "wall_s": _wall(d), "source": "results/"})
+    df = pd.DataFrame(rows, columns=[*STUDY_COLUMNS, "source"]) if rows else pd.DataFrame()
+    path = paths.repo_root() / STUDY_SUMMARY
+    if path.exists():
+        ref, meta = reproduced.read_summary(path)
+        have = set(df["run"]) if len(df) else set()
+        src = str(STUDY_SUMMARY) + (" (stale: the numerics changed since)" if reproduced.is_stale(meta) else "")
+        ref = ref[~ref["run"].isin(have)].assign(source=src)
+        df = pd.concat([df, ref], ignore_index=True) if len(df) else ref.reset_index(drop=True)
+    if len(df):
+        df = df.sort_values(["base", "variant", "nr", "perturbation", "seed"]).reset_index(drop=True)
+    return df
+
+
+def study_record(config, configs, names) -> dict:
+    """Header of the committed study summary: what made it (git revision, numerics hash, configs,
+    grids and wall time of every run)."""
+    from .. import simulate  # noqa: F401  (the runs' params are in their results)
+
+    infos = {n: results.load_run(CHAPTER, MODEL, n)["info"] for n in names}
+    return {"study": "ch04: cone2d_study: (thesislib.analysis.ch04_cone2d.study_rows)",
+            "git_revision": results.git_revision(), "numerics_hash": reproduced.numerics_hash(),
+            "configs": [reproduced._relative(c) for c in configs],
+            "grids": {n: f"{i['params']['nr']} x {i['params']['ntheta']}" for n, i in infos.items()},
+            "wall_s": {n: _wall({"info": i}) for n, i in infos.items()},
+            "remake": "snakemake reproduced/cone2d_study/ch04_cone2d_study.csv --cores all --configfile "
+                      "config/cone2d_study.yaml"}
+
+
+def save_study_summary(config, configs, out) -> Path:
+    """Write :data:`STUDY_SUMMARY` (``out``) from the study results present (all or nothing)."""
+    df = study_rows(config)
+    df = df[df["source"] == "results/"].drop(columns="source") if len(df) else df
+    if not len(df):
+        raise results.MissingResultError("no cone2d study result under results/ch04/cone2d/: run "
+                                         "`snakemake --cores all --configfile config/cone2d_study.yaml` first")
+    reproduced.write_summary(out, df, study_record(config, configs, list(df["run"])))
+    return Path(out)
+
+
+def study_table_rows(df: pd.DataFrame) -> pd.DataFrame:
+    """Rows of ``ch04/cone2d_study`` (display units)."""
+    if not len(df):
+        return pd.DataFrame()
+    return pd.DataFrame({
+        "run": df["run"], "variant": df["variant"], "Q [cm3/s]": df["Q"] * CM3,
+        "grid nr x ntheta": [f"{int(a)} x {int(b)}" for a, b in zip(df["nr"], df["ntheta"])],
+        "dr [mm]": df["dr"] * MM, "perturbation": df["perturbation"], "modes": df["modes"], "seed": df["seed"],
+        "t_end [s]": df["t_end"], "t* first stop [s]": df["t_stop"],
+        "r_crit 2-D (mean front at t*) [mm]": df["r_crit_2d"] * MM,
+        "mean front at Fr_min = beta* [mm]": df["r_front_Fr_beta"] * MM,
+        "fingers at the bottom": df["n_bottom"], "most flowing streams on one circle": df["n_max"],
+        "at r [mm]": df["r_n_max"] * MM, "front spread max-min at t_end [mm]": df["front_spread_end"] * MM,
+        "mean front at t_end [mm]": df["r_front_mean_end"] * MM, "front reached the rim": df["front_reached_rim"],
+        "wall time [s]": df["wall_s"], "source": df["source"],
     })
