@@ -307,11 +307,10 @@ rule cone2d_movie:
 
 # ---- the 2-D cone study (ch04: cone2d_study: in the config; table ch04/cone2d_study): the runs
 # cs_<base>_<variant> are ordinary cone2d runs (rule simulate_cone2d); config/cone2d_study.yaml lists them
-from thesislib.config import cone2d_study_runs as _cone2d_study_runs
+# (with their base runs, the study's reference rows)
+from thesislib.analysis.ch04_cone2d import study_inputs as _cone2d_study_inputs
 
-CONE2D_STUDY = [
-    str(thesis_results.result_path("ch04", "cone2d", run, relative=True)) for run in _cone2d_study_runs(config)
-]
+CONE2D_STUDY = _cone2d_study_inputs(config) if config.get("ch04", {}).get("cone2d_study", {}).get("study") else []
 
 
 rule cone2d_study:
