@@ -297,13 +297,14 @@ rule cone2d_movie:
         "results/ch04/cone2d/{run}" + RESULT_SUFFIX,
     output:
         "figures/ch04/cone2d_movie_{run}.gif",
+    params:
+        configs=CONFIG_ARGS,
     log:
         "build/logs/figures/ch04/cone2d_movie_{run}.log",
     conda:
         "envs/thesislib.yaml"
     shell:
-        "python -c 'import sys; from thesislib.figures import ch04_beyond as f; f.write_movie(sys.argv[1], sys.argv[2])' "
-        "{input} {output} > {log} 2>&1"
+        "thesislib movie {input} --out {output} --rule cone2d_movie --config {params.configs} > {log} 2>&1"
 
 # ---- the 2-D cone study (ch04: cone2d_study: in the config; table ch04/cone2d_study): the runs
 # cs_<base>_<variant> are ordinary cone2d runs (rule simulate_cone2d); config/cone2d_study.yaml lists them

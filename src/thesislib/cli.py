@@ -83,6 +83,33 @@ def _cmd_figure(args) -> int:
     return 0
 
 
+def _cmd_movie(args) -> int:
+    """A GIF of one 2-D cone run (thesislib.figures.ch04_beyond.write_movie), stamped with its provenance."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from . import provenance, results
+    from .figures import ch04_beyond
+
+    out = Path(args.out)
+    if out.suffix.lower() != ".gif":
+        raise UsageError(f"--out must be a .gif file, got {out}")
+    if not 1 <= args.fps <= 60:
+        raise UsageError(f"--fps must be an integer in [1, 60], got {args.fps}")
+    from .models import cone2d
+
+    if not Path(args.result).is_file():
+        raise UsageError(f"result {args.result} does not exist (make it with `snakemake {args.result}`)")
+    fmt = results.read_info(args.result).get("format")
+    if fmt != cone2d.FORMAT:
+        raise UsageError(f"result {args.result} is not a cone2d result (format {fmt!r}, expected {cone2d.FORMAT!r})")
+    check_writable([out])
+    rec = provenance.record(out.as_posix(), args.rule, args.config)
+    with staged([out]) as (tmp,):
+        ch04_beyond.write_movie(args.result, tmp, fps=args.fps, provenance=rec)
+    return 0
+
+
 def _cmd_table(args) -> int:
     from . import provenance, tables
 
@@ -185,6 +212,14 @@ def build_parser() -> argparse.ArgumentParser:
                                                 "(reproduced/cone2d_study/ch04_cone2d_study.csv for the study)")
     s.add_argument("--config", nargs="*", default=[], help="workflow config files (YAML), merged in order")
     s.set_defaults(handler=_cmd_summarise)
+
+    s = sub.add_parser("movie", help="a GIF of one 2-D cone run (results/ch04/cone2d/<run>.nc)")
+    s.add_argument("result", help="a cone2d result file")
+    s.add_argument("--out", required=True, help="the GIF to write")
+    s.add_argument("--fps", type=int, default=4, help="frames per second (1-60)")
+    s.add_argument("--config", nargs="*", default=[], help="workflow config files (for the provenance record)")
+    s.add_argument("--rule", default=None, help="the Snakemake rule (for the provenance record)")
+    s.set_defaults(handler=_cmd_movie)
 
     s = sub.add_parser("bench", help="benchmarks, printed as JSON")
     s.add_argument("--quick", action="store_true", help="small problems, under a minute")

@@ -135,9 +135,15 @@ def _pdf_string(raw: bytes) -> str:
 
 
 def read(path) -> dict[str, str]:
-    """The provenance record of a PNG, PDF, SVG, CSV or LaTeX file as a dict (empty when it has none)."""
+    """The provenance record of a PNG, GIF, PDF, SVG, CSV or LaTeX file as a dict (empty when it has none)."""
     p = Path(path)
     suffix = p.suffix.lower()
+    if suffix == ".gif":
+        from PIL import Image
+
+        with Image.open(p) as im:
+            raw = im.info.get("comment", b"")
+        return _from_line(raw.decode("utf-8") if isinstance(raw, bytes) else str(raw))
     if suffix == ".png":
         from PIL import Image
 
@@ -163,4 +169,4 @@ def read(path) -> dict[str, str]:
                 if k in KEYS:
                     out[k] = v
         return out
-    raise ValueError(f"no provenance reader for {p.suffix!r} files ({p}); valid: .png, .pdf, .svg, .csv, .tex")
+    raise ValueError(f"no provenance reader for {p.suffix!r} files ({p}); valid: .png, .gif, .pdf, .svg, .csv, .tex")

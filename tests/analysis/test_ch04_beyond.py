@@ -101,3 +101,31 @@ def test_study_summary_round_trip(tmp_path, monkeypatch):
     monkeypatch.setattr(reproduced, "numerics_hash", lambda root=None: "changed")
     assert all("stale" in s for s in c2.study_rows(cfg)["source"])
     assert len(c2.study_table_rows(back)) == 2
+
+
+def test_movie_command_writes_a_stamped_gif(tmp_path, capsys):
+    """`thesislib movie`: a GIF with one frame per output time and the provenance record in its comment,
+    the same bytes twice; a missing or non-cone2d result is refused in one line, nothing written."""
+    from PIL import Image
+
+    from thesislib import cli, provenance
+    from thesislib.models import cone2d
+
+    res = tmp_path / "tiny.nc"
+    cone2d.run(cone2d.Cone2DParams.from_dict({"Q_cm3s": 37, "nr": 64, "ntheta": 32, "perturbation_modes": 4,
+                                              "t_end": 0.2, "output_times": [0.1, 0.2]}), out=res, progress=False)
+    outs = []
+    for k in range(2):
+        out = tmp_path / f"m{k}.gif"
+        assert cli.main(["movie", str(res), "--out", str(out), "--rule", "t"]) == 0
+        outs.append(out.read_bytes())
+        with Image.open(out) as im:
+            assert im.n_frames == 2
+        rec = provenance.read(out)
+        assert rec["rule"] == "t" and rec["target"] == str(out)
+    assert outs[0].replace(b"m0.gif", b"m1.gif") == outs[1]
+    capsys.readouterr()
+    assert cli.main(["movie", str(tmp_path / "no.nc"), "--out", str(tmp_path / "x.gif")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "does not exist" in err
+    assert not (tmp_path / "x.gif").exists()

@@ -226,8 +226,9 @@ def fig_cone2d_fingers(config=None):
     return plot_cone2d_fingers(df, sw)
 
 
-def write_movie(result_path, out_path, fps: int = 4) -> None:
-    """GIF of one run (thickness from above, every frame) with matplotlib's PillowWriter."""
+def write_movie(result_path, out_path, fps: int = 4, provenance=None) -> None:
+    """GIF of one run (thickness from above, every frame) with matplotlib's PillowWriter; ``provenance``
+    (a :class:`thesislib.provenance.Record`) goes into the GIF comment."""
     import matplotlib.pyplot as plt
     from matplotlib.animation import FuncAnimation, PillowWriter
 
@@ -263,3 +264,11 @@ def write_movie(result_path, out_path, fps: int = 4) -> None:
         anim = FuncAnimation(fig, draw, frames=len(d["t"]), blit=False)
         anim.save(str(out_path), writer=PillowWriter(fps=fps))
         plt.close(fig)
+    if provenance is not None:
+        from PIL import Image, ImageSequence
+
+        with Image.open(out_path) as im:
+            frames = [f.copy() for f in ImageSequence.Iterator(im)]
+            info = dict(im.info)
+        frames[0].save(out_path, save_all=True, append_images=frames[1:], duration=info.get("duration", 1000 // fps),
+                       loop=info.get("loop", 0), comment=provenance.line().encode("utf-8"))
