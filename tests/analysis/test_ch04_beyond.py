@@ -35,6 +35,16 @@ def test_fingers_on_a_circle():
     assert f2["n"] == 8 and f2["wet_width"] == pytest.approx(4 * r * dth, rel=1e-14)
 
 
+def test_narrowest_passage_to_the_bottom():
+    # flow on every circle: the smallest total flowing width n * width, and its radius
+    prof = pd.DataFrame({"r": [0.2, 0.3, 0.4, 0.5], "n": [1, 2, 1, 1], "width": [0.9, 0.1, 0.15, 2.0]})
+    p = c2.passage_to_bottom(prof)
+    assert p["passage_width"] == pytest.approx(0.15, rel=1e-15) and p["r_passage"] == 0.4
+    # one circle where nothing flows: no passage
+    prof.loc[1, "n"] = 0
+    assert math.isnan(c2.passage_to_bottom(prof)["passage_width"])
+
+
 def test_adjustment_region():
     prof = pd.DataFrame({"r": np.arange(10) * 0.01 + 0.2, "n": [0, 3, 9, 14, 16, 18, 19, 18, 19, 19]})
     a = c2.adjustment(prof, 0.2, 0.29)

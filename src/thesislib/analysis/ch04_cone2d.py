@@ -149,6 +149,7 @@ def measure(d: dict) -> dict:
     adj = adjustment(prof, b["r_crit_2d"] if math.isfinite(b["r_crit_2d"]) else p.R_gate, r_bottom)
     front_reached = float(d["diag_r_front_max"][-1]) >= p.r_outer - 1e-9
     inside = prof[(prof["r"] > p.R_gate + p.diag_skip) & (prof["r"] < r_bottom)]
+    passage = passage_to_bottom(inside)
     return {"Q": p.Q, "nr": p.nr, "ntheta": p.ntheta, "dr": p.dr, "perturbation": p.perturbation,
             "modes": p.perturbation_modes, "seed": p.seed, "t_end": float(d["info"]["t_final"]), **b,
             "n_bottom": int(bottom["n"]), "width_bottom": float(bottom["width"]),
@@ -156,8 +157,20 @@ def measure(d: dict) -> dict:
             "r_settled": adj["r_settled"], "front_reached_rim": front_reached,
             "n_max": int(inside["n"].max()) if len(inside) else 0,
             "r_n_max": float(inside["r"].iloc[int(inside["n"].to_numpy().argmax())]) if len(inside) else math.nan,
-            "front_spread_end": float(d["diag_r_front_max"][-1] - d["diag_r_front_min"][-1]),
+            "width_n_max": float(inside["width"].iloc[int(inside["n"].to_numpy().argmax())]) if len(inside) else math.nan,
+            **passage, "front_spread_end": float(d["diag_r_front_max"][-1] - d["diag_r_front_min"][-1]),
             "r_front_mean_end": float(d["diag_r_front_mean"][-1])}
+
+
+def passage_to_bottom(prof: pd.DataFrame) -> dict:
+    """The narrowest flowing passage from the gate to the bottom on a frame's profile (:func:`finger_profile`
+    rows between the gate layer and the counting radius): where something flows on every circle, the
+    smallest total flowing width n * width and its radius; nan where some circle has nothing flowing."""
+    if not len(prof) or (prof["n"] == 0).any():
+        return {"passage_width": math.nan, "r_passage": math.nan}
+    total = (prof["n"] * prof["width"]).to_numpy()
+    k = int(np.argmin(total))
+    return {"passage_width": float(total[k]), "r_passage": float(prof["r"].iloc[k])}
 
 
 def axisymmetric_rcrit(config, Q) -> float:
@@ -221,7 +234,8 @@ def table_rows(df: pd.DataFrame) -> pd.DataFrame:
 STUDY_SUMMARY = Path("reproduced") / "cone2d_study" / "ch04_cone2d_study.csv"  # relative to the repository root
 STUDY_COLUMNS = ("run", "base", "variant", "Q", "nr", "ntheta", "dr", "perturbation", "modes", "seed", "t_end",
                  "t_stop", "r_crit_2d", "r_front_Fr_beta", "n_bottom", "width_bottom", "spacing_bottom", "n_max",
-                 "r_n_max", "front_spread_end", "r_front_mean_end", "front_reached_rim", "wall_s")
+                 "r_n_max", "width_n_max",
+                 "passage_width", "r_passage", "front_spread_end", "r_front_mean_end", "front_reached_rim", "wall_s")
 
 
 def _study_config(config) -> dict:
@@ -316,8 +330,11 @@ def study_table_rows(df: pd.DataFrame) -> pd.DataFrame:
         "t_end [s]": df["t_end"], "t* first stop [s]": df["t_stop"],
         "r_crit 2-D (mean front at t*) [mm]": df["r_crit_2d"] * MM,
         "mean front at Fr_min = beta* [mm]": df["r_front_Fr_beta"] * MM,
-        "fingers at the bottom": df["n_bottom"], "most flowing streams on one circle": df["n_max"],
-        "at r [mm]": df["r_n_max"] * MM, "front spread max-min at t_end [mm]": df["front_spread_end"] * MM,
+        "fingers at the bottom": df["n_bottom"], "their mean flowing width [mm]": df["width_bottom"] * MM,
+        "most flowing streams on one circle": df["n_max"], "at r [mm]": df["r_n_max"] * MM,
+        "their mean width [mm]": df["width_n_max"] * MM,
+        "narrowest flowing passage to the bottom [mm]": df["passage_width"] * MM,
+        "passage at r [mm]": df["r_passage"] * MM, "front spread max-min at t_end [mm]": df["front_spread_end"] * MM,
         "mean front at t_end [mm]": df["r_front_mean_end"] * MM, "front reached the rim": df["front_reached_rim"],
         "wall time [s]": df["wall_s"], "source": df["source"],
     })
