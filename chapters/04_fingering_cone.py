@@ -467,6 +467,62 @@ if an4c.MOVIE_RUN in c2_runs:
     show(figs.ch04_beyond.plot_cone2d_fields(c2_runs[an4c.MOVIE_RUN]))
 
 # %% [markdown]
+# ### How robust is it? Grid, gate perturbation, seed and longer runs
+#
+# Table `ch04/cone2d_study` repeats the $Q = 37$ cm³/s run on half and on twice
+# the grid, with the gate perturbation at 0.5 %, 10 % and 30 % instead of 2 %,
+# with 8 instead of 32 modes, with other random phases, and three times as long
+# (90 s, also at $Q = 15$ cm³/s).  Its rows come from `results/` where the runs
+# are present (`snakemake reproduced/cone2d_study/ch04_cone2d_study.csv --cores all
+# --configfile config/cone2d_study.yaml`), otherwise from the committed summary
+# `reproduced/cone2d_study/ch04_cone2d_study.csv`, whose header records the
+# commit, the configs, the grid and the wall time of every run (column
+# `source`).  "Fingers at the bottom" counts the azimuthal runs of flowing cells
+# 20 mm inside the rim on the last frame; "most flowing streams" is the largest
+# such count on any circle between the gate and there.
+
+# %%
+study = an4c.study_rows(cfg)
+if len(study):
+    display(an4c.study_table_rows(study).set_index("run").T)
+    for _base, g in study.groupby("base"):
+        same_t = g[g["t_end"] == g["t_end"].min()]
+        print(f"Q = {g['Q'].iloc[0] * 1e6:g} cm3/s, {len(g)} runs: break-up radius "
+              f"{same_t['r_crit_2d'].min() * 1e3:.1f}-{same_t['r_crit_2d'].max() * 1e3:.1f} mm "
+              f"(t* {same_t['t_stop'].min():.2f}-{same_t['t_stop'].max():.2f} s) over the "
+              f"{len(same_t)} runs of {same_t['t_end'].min():g} s; fingers at the bottom: "
+              + ", ".join(f"{v} {int(n)}" for v, n in zip(g["variant"], g["n_bottom"])))
+else:
+    print("no cone2d study result and no committed summary")
+
+# %% [markdown]
+# What the study shows.  The break-up radius is a property of the
+# axisymmetric flow: over the grids (dr = 4, 2 and 1 mm), the gate amplitudes
+# (0.5-30 %), the modes and the phases it moves by about a radial cell, and the
+# front is circular to within a cell when the first material stops.  No variant
+# makes fingers in the first 30 s: the ring that stops is remobilised by the
+# surge from upstream, the whole cone comes to rest from the rim inwards, and
+# at 30 s only the region inside about 180 mm still flows, with a wavy edge
+# (the "most flowing streams" count there).  Run three times as long, the flow
+# at 15 cm³/s keeps forming axisymmetric surges and static rings; at 37 cm³/s
+# the flowing region re-advances over the deposit with an edge of low azimuthal
+# mode, and by 90 s it breaks through the deposit in one broad channel (the
+# "narrowest flowing passage to the bottom" of the table, against the measured
+# 18 mm fingers) that reaches the rim, where the flow then runs off all round
+# (the one "finger at the bottom" of that row, nearly the whole circumference
+# wide).
+#
+# So, with the thesis's friction law and a smooth perturbed gate, the 2-D
+# model has no adjustment region from a broken front to developed fingers: the
+# front does not break into fingers at all, and the first stop is where the
+# axisymmetric theory puts it.  The steeper $r_{crit}$ and finger-number
+# gradients of the theory are therefore not explained by 2-D dynamics of this
+# model; the candidates left are what it leaves out (bed roughness and
+# heterogeneity, the experiment's unsteady inflow, segregation), perturbations
+# at the grain scale that a 1-2 mm grid cannot carry, or a break-up mechanism
+# other than the friction law's velocity weakening.
+
+# %% [markdown]
 # The rows these two sections add to the comparison table of this chapter (the
 # thesis proposes both computations in its conclusions without doing them):
 
@@ -494,6 +550,28 @@ for _, r2 in c2_df.iterrows():
          f"{r2['n_bottom']} ((4.4)-(4.6): {r2['n_theory_axi']:.0f})",
          "front reached the rim" if r2["front_reached_rim"] else "front has not reached the rim"),
     ]
+if len(study):
+    s37 = study[(study["base"] == "q37") & (study["t_end"] == study.loc[study["base"] == "q37", "t_end"].min())]
+    by = {v: r for v, r in zip(study["variant"] + "@" + study["base"], study.itertuples())}
+    if len(s37):
+        beyond_rows.append((
+            "2-D break-up radius at Q = 37 cm3/s over the study [mm]", "2-D simulation proposed (sections 4.2, 5)",
+            f"{s37['r_crit_2d'].min() * 1e3:.1f}-{s37['r_crit_2d'].max() * 1e3:.1f} over {len(s37)} runs",
+            "grids " + ", ".join(sorted({f"{int(a)} x {int(b)}" for a, b in zip(s37["nr"], s37["ntheta"])}))
+            + f"; gate amplitude {s37['perturbation'].min():g}-{s37['perturbation'].max():g}; modes, seed"))
+        beyond_rows.append((
+            "2-D fingers reaching the bottom at Q = 37 cm3/s over the study (30 s)", "(4.4)-(4.6); measured fingers",
+            f"{int(s37['n_bottom'].max())} in every run" if s37["n_bottom"].nunique() == 1
+            else f"{int(s37['n_bottom'].min())}-{int(s37['n_bottom'].max())}",
+            "no adjustment region: the front does not break into fingers"))
+    for key, label in (("long@q37", "Q = 37 cm3/s, 90 s"), ("long@q15", "Q = 15 cm3/s, 90 s")):
+        if key in by:
+            r3 = by[key]
+            beyond_rows.append((
+                f"2-D flow at the bottom, {label}", "fingers (section 4)",
+                f"{r3.n_bottom} flowing run(s), mean width {r3.width_bottom * 1e3:.0f} mm",
+                f"narrowest flowing passage to the bottom {r3.passage_width * 1e3:.0f} mm at "
+                f"{r3.r_passage * 1e3:.0f} mm (measured fingers 18 mm)"))
 comparison_beyond = pd.concat([comparison, pd.DataFrame(beyond_rows, columns=comparison.columns)],
                               ignore_index=True)
 display(comparison_beyond.tail(len(beyond_rows)))

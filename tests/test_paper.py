@@ -44,8 +44,8 @@ def _needs_results(rel: str) -> bool:
         return True  # a pending registration: stand-in
     inputs = getattr(tables.get(*target.split("/")).func, "inputs", None)
     # a table whose config names no result to read (e.g. the scheme study, read from its committed
-    # summary) is made for real
-    return bool(inputs and inputs(load_config(CONFIGS)))
+    # summary, which may be an input) is made for real
+    return bool(inputs and [p for p in inputs(load_config(CONFIGS)) if not p.startswith("reproduced/")])
 
 
 @pytest.fixture(scope="module")

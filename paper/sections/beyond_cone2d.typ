@@ -123,6 +123,78 @@ bit.
   ]
 } else [The 2-D run at $Q = 37$ cm³/s has not been made.]
 
+=== How robust is it? Grid, gate perturbation, seed and longer runs
+
+#let cs = rows("/tables/ch04/cone2d_study.csv")
+#let ccol(name) = if cs.len() == 0 { none } else { col(cs, name) }
+#let cget(r, name) = { let i = ccol(name); if i == none or r.len() <= i { "n/a" } else { r.at(i) } }
+#let isnum(x) = x.match(regex("^-?[0-9]+([.][0-9]+)?([eE][-+]?[0-9]+)?$")) != none
+#if cs.len() > 1 and ccol("Q [cm3/s]") != none {
+  let body = cs.slice(1)
+  let q37 = body.filter(r => isnum(cget(r, "Q [cm3/s]")) and float(cget(r, "Q [cm3/s]")) == 37.0)
+  let short = q37.filter(r => cget(r, "variant") != "long")
+  let rc = short.map(r => cget(r, "r_crit 2-D (mean front at t*) [mm]")).filter(isnum).map(float)
+  let nb = short.map(r => cget(r, "fingers at the bottom")).filter(isnum).map(float)
+  let longs = body.filter(r => cget(r, "variant") == "long")
+  // the measured mean finger width, from the cone2d_fingers table (data/ch4_finger_width.csv)
+  let wcol = col(c2, "measured mean finger width [mm]")
+  let wmeas = if wcol == none or c2.len() < 2 or not isnum(c2.at(1).at(wcol)) { none } else { float(c2.at(1).at(wcol)) }
+  [
+    The study (table below; #body.len() runs, the committed summary `reproduced/cone2d_study/` where
+    the results are absent) repeats the run at $Q = 37$ cm³/s on half and twice the grid, with gate
+    amplitudes from 0.5 to 30 %, 8 instead of 32 modes and other random phases, and runs it and the
+    one at 15 cm³/s three times as long (90 s).
+
+    #table(
+      columns: 9,
+      [run], [grid], [ampl.], [modes], [seed], [$t_"end"$ \[s\]], [$r_"crit"$ 2-D \[mm\]],
+      [fingers at the bottom (mean width \[mm\])], [most streams on a circle (at $r$ \[mm\])],
+      ..body.map(r => (cget(r, "run"), cget(r, "grid nr x ntheta"), fmt(cget(r, "perturbation"), d: 3),
+                       cget(r, "modes"), cget(r, "seed"), fmt(cget(r, "t_end [s]"), d: 0),
+                       fmt(cget(r, "r_crit 2-D (mean front at t*) [mm]")),
+                       cget(r, "fingers at the bottom") + " (" + fmt(cget(r, "their mean flowing width [mm]"), d: 0) + ")",
+                       cget(r, "most flowing streams on one circle") + " (" + fmt(cget(r, "at r [mm]"), d: 0) + ")")).flatten(),
+    )
+
+    #if rc.len() > 0 [
+      Over the #short.len() runs of 30 s at 37 cm³/s the break-up radius lies between
+      #num(calc.min(..rc)) and #num(calc.max(..rc)) mm: about a radial cell of the grid
+      (dr = 1 to 4 mm), whatever the grid, the amplitude, the modes or the phases.
+    ]
+    #if nb.len() > 0 and calc.max(..nb) == 0 [
+      None of them has a finger at the bottom: the stopped ring is remobilised, the cone then comes
+      to rest from the rim inwards, and at 30 s only the region near the gate flows, with a wavy edge
+      (the "most streams" column).
+    ]
+    #for r in longs [
+      Run for #fmt(cget(r, "t_end [s]"), d: 0) s at #fmt(cget(r, "Q [cm3/s]"), d: 0) cm³/s, #cget(r, "run")
+      ends with #cget(r, "fingers at the bottom") flowing run(s) at the bottom, of mean width
+      #fmt(cget(r, "their mean flowing width [mm]"), d: 0) mm, and at most
+      #cget(r, "most flowing streams on one circle") streams on a circle (at
+      #fmt(cget(r, "at r [mm]"), d: 0) mm).
+      #let pw = cget(r, "narrowest flowing passage to the bottom [mm]")
+      #if isnum(pw) [
+        The flow reaches the bottom through a passage #fmt(pw, d: 0) mm wide at
+        #fmt(cget(r, "passage at r [mm]"), d: 0) mm#if wmeas != none [, #num(float(pw) / wmeas, d: 0) times
+        the measured mean finger width of #num(wmeas, d: 0) mm].
+      ] else [No flowing path connects the gate to the bottom.]
+    ]
+    At 15 cm³/s the long run forms axisymmetric surges and static rings. At 37 cm³/s the flow
+    re-advances over the deposit with an edge of low azimuthal mode and breaks through it in one broad
+    channel, which reaches the rim; there the flow runs off all round (the single, nearly
+    circumference-wide run at the bottom).
+
+    So, with the thesis's friction law and a smooth perturbed gate, the 2-D model shows no adjustment
+    region from a broken front to developed fingers, because the front does not break into fingers,
+    and the first stop is where the axisymmetric theory puts it. The 2-D dynamics of this model do not
+    explain the steeper $r_"crit"$ and finger-number gradients. What is left is what the model leaves
+    out (bed roughness and heterogeneity, the experiment's unsteady inflow, segregation), perturbations
+    at the grain scale, which a 1–2 mm grid cannot carry, or a break-up mechanism other than the
+    velocity weakening of the friction law.
+  ]
+} else [The 2-D cone study has not been made (`snakemake reproduced/cone2d_study/ch04_cone2d_study.csv
+  --cores all --configfile config/cone2d_study.yaml`).]
+
 #figure(image("/figures/ch04/cone2d_fingers.png"),
   caption: [2-D runs against the axisymmetric theory and the experiments: break-up radius, fingers
   reaching the bottom, finger width and spacing.])

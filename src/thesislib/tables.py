@@ -423,7 +423,7 @@ def table_cone2d_study(config=None) -> pd.DataFrame:
     return an4c.study_table_rows(an4c.study_rows(config))
 
 
-table_cone2d_study.inputs = an4c.study_inputs
+table_cone2d_study.inputs = lambda config: an4c.study_inputs(config) + an4c.study_summary_inputs()
 
 @register_table("ch05", "coupling_comparison",
                 "Beyond the thesis (issue 14): the section-6 runs with the effectively monodisperse friction of phi0 "

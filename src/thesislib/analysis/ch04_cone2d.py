@@ -150,14 +150,15 @@ def measure(d: dict) -> dict:
     front_reached = float(d["diag_r_front_max"][-1]) >= p.r_outer - 1e-9
     inside = prof[(prof["r"] > p.R_gate + p.diag_skip) & (prof["r"] < r_bottom)]
     passage = passage_to_bottom(inside)
+    k_max = int(inside["n"].to_numpy().argmax()) if len(inside) else -1
     return {"Q": p.Q, "nr": p.nr, "ntheta": p.ntheta, "dr": p.dr, "perturbation": p.perturbation,
             "modes": p.perturbation_modes, "seed": p.seed, "t_end": float(d["info"]["t_final"]), **b,
             "n_bottom": int(bottom["n"]), "width_bottom": float(bottom["width"]),
             "spacing_bottom": float(bottom["spacing"]), "wet_width_bottom": float(bottom["wet_width"]),
             "r_settled": adj["r_settled"], "front_reached_rim": front_reached,
             "n_max": int(inside["n"].max()) if len(inside) else 0,
-            "r_n_max": float(inside["r"].iloc[int(inside["n"].to_numpy().argmax())]) if len(inside) else math.nan,
-            "width_n_max": float(inside["width"].iloc[int(inside["n"].to_numpy().argmax())]) if len(inside) else math.nan,
+            "r_n_max": float(inside["r"].iloc[k_max]) if len(inside) else math.nan,
+            "width_n_max": float(inside["width"].iloc[k_max]) if len(inside) else math.nan,
             **passage, "front_spread_end": float(d["diag_r_front_max"][-1] - d["diag_r_front_min"][-1]),
             "r_front_mean_end": float(d["diag_r_front_mean"][-1])}
 
@@ -291,6 +292,22 @@ def study_rows(config=None) -> pd.DataFrame:
     if len(df):
         df = df.sort_values(["base", "variant", "nr", "perturbation", "seed"]).reset_index(drop=True)
     return df
+
+
+STUDY_FLUX_VARIANT = "a30"  # the study variant run across the flux range (config/cone2d_study.yaml)
+
+
+def study_flux_rows(config=None) -> pd.DataFrame:
+    """The rows of :func:`study_rows` of the variant :data:`STUDY_FLUX_VARIANT`, by flux (empty if none)."""
+    df = study_rows(config)
+    if not len(df):
+        return df
+    return df[df["variant"] == STUDY_FLUX_VARIANT].sort_values("Q").reset_index(drop=True)
+
+
+def study_summary_inputs() -> list[str]:
+    """The committed study summary if it exists (an input of what reads it; never a reason to make the study)."""
+    return [str(STUDY_SUMMARY)] if (paths.repo_root() / STUDY_SUMMARY).exists() else []
 
 
 def study_record(config, configs, names) -> dict:

@@ -172,7 +172,9 @@ def fig_cone2d_fields(config=None):
     return plot_cone2d_fields(c2.get_run(config, c2.MOVIE_RUN))
 
 
-def plot_cone2d_fingers(df, sw):
+def plot_cone2d_fingers(df, sw, study=None):
+    """``df``: :func:`thesislib.analysis.ch04_cone2d.comparison`; ``sw``: the axisymmetric sweep (or None);
+    ``study``: rows of :func:`thesislib.analysis.ch04_cone2d.study_rows` of one variant across Q (or None)."""
     meas = an4.measured_critical_radius()
     wmeas = float(an4.data.load("ch4_finger_width").table.iloc[0]["mean_finger_width"])
     fig, (a, b, c) = new_figure(3, 1, width=2.8, height=2.6)
@@ -183,6 +185,11 @@ def plot_cone2d_fingers(df, sw):
         b.plot(sw["Q"][ok] * CM3, sw["n"][ok], "o", color="0.6", ms=3, label="(4.4)-(4.6), axisymmetric $r_{crit}$")
     a.plot(Q, df["r_crit_2d"] * MM, "s", color="C3", mec="k", ms=5, label="2-D: mean front at first stop")
     a.plot(Q, df["r_front_Fr_beta"] * MM, "x", color="C0", label=r"2-D: mean front at $Fr_{min} = \beta_*$")
+    has_study = study is not None and len(study) > 0
+    if has_study:
+        Qs = study["Q"].to_numpy() * CM3
+        lab_s = f"2-D, gate perturbation {study['perturbation'].iloc[0]:g} (study)"
+        a.plot(Qs, study["r_crit_2d"] * MM, "D", color="C4", mec="k", ms=4, label=lab_s)
     a.plot(meas["volume_flux"] * CM3, meas["critical_radius"] * MM, "^", color="C2", mec="k", ms=6,
            label="experiment (quoted)")
     a.set_xlabel(r"Q [cm$^3$/s]")
@@ -191,6 +198,8 @@ def plot_cone2d_fingers(df, sw):
     panel_label(a, "a")
     b.plot(Q, df["n_bottom"], "s", color="C3", mec="k", ms=5, label="2-D: fingers reaching the bottom")
     b.plot(Q, df["n_theory_2d"], "+", color="C3", ms=7, label="(4.4)-(4.6) with the 2-D $r_{crit}$")
+    if has_study:
+        b.plot(Qs, study["n_bottom"], "D", color="C4", mec="k", ms=4, label=lab_s)
     b.set_xlabel(r"Q [cm$^3$/s]")
     b.set_ylabel("number of fingers")
     b.text(0.97, 0.03, "measured numbers not quoted in the text", transform=b.transAxes, fontsize=6, ha="right")
@@ -199,6 +208,8 @@ def plot_cone2d_fingers(df, sw):
     c.plot(Q, df["width_bottom"] * MM, "s", color="C3", mec="k", ms=5, label="2-D: flowing width")
     c.plot(Q, df["wet_width_bottom"] * MM, "o", color="C1", ms=4, label="2-D: width incl. levees")
     c.plot(Q, df["spacing_bottom"] * MM, "x", color="C0", label="2-D: spacing")
+    if has_study:
+        c.plot(Qs, study["width_bottom"] * MM, "D", color="C4", mec="k", ms=4, label=lab_s + ": flowing width")
     c.axhline(wmeas * MM, color="C2", ls="--", label=f"measured mean width {wmeas * MM:g} mm")
     c.set_xlabel(r"Q [cm$^3$/s]")
     c.set_ylabel("at the bottom [mm]")
@@ -213,17 +224,19 @@ def plot_cone2d_fingers(df, sw):
     return fig
 
 
-@register("ch04", "cone2d_fingers", inputs=lambda config: c2.inputs(config) + an4.inputs_sweep(config),
+@register("ch04", "cone2d_fingers",
+          inputs=lambda config: c2.inputs(config) + an4.inputs_sweep(config) + c2.study_summary_inputs(),
           caption="Beyond the thesis: the 2-D runs against the axisymmetric theory and the experiments: (a) r_crit "
                   "(2-D: mean front when the first material stops, as measured), (b) the number of fingers reaching "
-                  "the bottom against (4.4)-(4.6), (c) their width and spacing against the measured mean width.")
+                  "the bottom against (4.4)-(4.6), (c) their width and spacing against the measured mean width; "
+                  "diamonds: the study's runs with the 30 % gate perturbation (table ch04/cone2d_study).")
 def fig_cone2d_fingers(config=None):
     df = c2.comparison(config)
     try:
         sw = an4.sweep(config)
     except an4.results.MissingResultError:
         sw = None
-    return plot_cone2d_fingers(df, sw)
+    return plot_cone2d_fingers(df, sw, c2.study_flux_rows(config))
 
 
 def write_movie(result_path, out_path, fps: int = 4, provenance=None) -> None:
