@@ -164,8 +164,8 @@ ch04:
       q37: {Q_cm3s: 37, output_times: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20,
                                        21, 22, 23, 24, 25, 26, 27, 28, 29, 30]}
   # The study of these runs (table ch04/cone2d_study): each base run of `study:` again with each listed
-  # variant's overrides, as run cs_<base>_<variant>.  Not part of the default workflow (about two hours on
-  # one core, the two fine-grid runs half of it): the table reads the committed summary
+  # variant's overrides, as run cs_<base>_<variant>.  Not part of the default workflow (about 2.5 hours on
+  # one core, the three fine-grid runs most of it): the table reads the committed summary
   # reproduced/cone2d_study/ch04_cone2d_study.csv where the results are absent;
   #   snakemake reproduced/cone2d_study/ch04_cone2d_study.csv --cores all --configfile config/cone2d_study.yaml
   # makes the runs and that summary.
@@ -184,6 +184,8 @@ ch04:
       a30fine: {perturbation: 0.30, nr: 508, ntheta: 512}
       a30seed1: {perturbation: 0.30, seed: 1}
       a30long: {perturbation: 0.30, t_end: 90.0, output_times: [10, 20, 30, 45, 60, 75, 90]}
+      # and with modes up to k = 96 (wavelength 23 mm at r = 400 mm, the spacing of (4.4)-(4.6)) on the fine grid
+      a30m96fine: {perturbation: 0.30, perturbation_modes: 96, nr: 508, ntheta: 512}
     study: {}
 
 # Chapter 5 section 6: 1-D bidisperse roll-wave runs (figs 5.12-5.15), one Snakemake job each,
