@@ -467,60 +467,80 @@ if an4c.MOVIE_RUN in c2_runs:
     show(figs.ch04_beyond.plot_cone2d_fields(c2_runs[an4c.MOVIE_RUN]))
 
 # %% [markdown]
-# ### How robust is it? Grid, gate perturbation, seed and longer runs
+# ### How robust is it? Grid, gate perturbation, seed, length and flux
 #
 # Table `ch04/cone2d_study` repeats the $Q = 37$ cm³/s run on half and on twice
-# the grid, with the gate perturbation at 0.5 %, 10 % and 30 % instead of 2 %,
-# with 8 instead of 32 modes, with other random phases, and three times as long
-# (90 s, also at $Q = 15$ cm³/s).  Its rows come from `results/` where the runs
-# are present (`snakemake reproduced/cone2d_study/ch04_cone2d_study.csv --cores all
-# --configfile config/cone2d_study.yaml`), otherwise from the committed summary
+# the grid (dr = 4, 2, 1 mm), with the gate perturbation at 0.5 %, 10 % and 30 %
+# instead of 2 %, with 8 instead of 32 modes, with other random phases, and three
+# times as long (90 s, also at $Q = 15$ cm³/s).  The 30 % perturbation, the only
+# one that breaks the front, is run again on the three grids, with another seed,
+# for 90 s, with modes up to $k = 96$ (wavelength 23 mm at 400 mm, the spacing of
+# (4.4)-(4.6)) on the fine grid, and at 15, 22 and 29 cm³/s.  The rows come from
+# `results/` where the runs are present (`snakemake
+# reproduced/cone2d_study/ch04_cone2d_study.csv --cores all --configfile
+# config/cone2d_study.yaml`), otherwise from the committed summary
 # `reproduced/cone2d_study/ch04_cone2d_study.csv`, whose header records the
 # commit, the configs, the grid and the wall time of every run (column
 # `source`).  "Fingers at the bottom" counts the azimuthal runs of flowing cells
 # 20 mm inside the rim on the last frame; "most flowing streams" is the largest
-# such count on any circle between the gate and there.
+# such count on any circle between the gate and there; the "narrowest flowing
+# passage" is the smallest total flowing width on the way from the gate to the
+# bottom where something flows on every circle.  Table
+# `ch04/cone2d_study_findings` condenses it.
 
 # %%
 study = an4c.study_rows(cfg)
+findings = an4c.study_findings(study)
+fd = findings.set_index("quantity")["value"] if len(findings) else pd.Series(dtype=float)
 if len(study):
     display(an4c.study_table_rows(study).set_index("run").T)
-    for _base, g in study.groupby("base"):
-        same_t = g[g["t_end"] == g["t_end"].min()]
-        print(f"Q = {g['Q'].iloc[0] * 1e6:g} cm3/s, {len(g)} runs: break-up radius "
-              f"{same_t['r_crit_2d'].min() * 1e3:.1f}-{same_t['r_crit_2d'].max() * 1e3:.1f} mm "
-              f"(t* {same_t['t_stop'].min():.2f}-{same_t['t_stop'].max():.2f} s) over the "
-              f"{len(same_t)} runs of {same_t['t_end'].min():g} s; fingers at the bottom: "
-              + ", ".join(f"{v} {int(n)}" for v, n in zip(g["variant"], g["n_bottom"])))
+    display(findings.round(2))
 else:
     print("no cone2d study result and no committed summary")
 
 # %% [markdown]
-# What the study shows.  The break-up radius is a property of the
-# axisymmetric flow: over the grids (dr = 4, 2 and 1 mm), the gate amplitudes
-# (0.5-30 %), the modes and the phases it moves by about a radial cell, and the
-# front is circular to within a cell when the first material stops.  No variant
-# makes fingers in the first 30 s: the ring that stops is remobilised by the
-# surge from upstream, the whole cone comes to rest from the rim inwards, and
-# at 30 s only the region inside about 180 mm still flows, with a wavy edge
-# (the "most flowing streams" count there).  Run three times as long, the flow
-# at 15 cm³/s keeps forming axisymmetric surges and static rings; at 37 cm³/s
-# the flowing region re-advances over the deposit with an edge of low azimuthal
-# mode, and by 90 s it breaks through the deposit in one broad channel (the
-# "narrowest flowing passage to the bottom" of the table, against the measured
-# 18 mm fingers) that reaches the rim, where the flow then runs off all round
-# (the one "finger at the bottom" of that row, nearly the whole circumference
-# wide).
+# What the study shows (numbers in the tables above).
 #
-# So, with the thesis's friction law and a smooth perturbed gate, the 2-D
-# model has no adjustment region from a broken front to developed fingers: the
-# front does not break into fingers at all, and the first stop is where the
-# axisymmetric theory puts it.  The steeper $r_{crit}$ and finger-number
-# gradients of the theory are therefore not explained by 2-D dynamics of this
-# model; the candidates left are what it leaves out (bed roughness and
-# heterogeneity, the experiment's unsteady inflow, segregation), perturbations
-# at the grain scale that a 1-2 mm grid cannot carry, or a break-up mechanism
-# other than the friction law's velocity weakening.
+# * **The break-up radius is converged and set by the axisymmetric flow.** With
+#   the 2 % gate it is the same on the three grids to within a radial cell of
+#   the coarsest, and the same for 0.5 % amplitude, 8 modes and other phases;
+#   the front is circular to a cell when the first material stops.  A larger
+#   amplitude moves it upstream (10 %, and by about 25 mm at 30 %, again the
+#   same on the three grids): the thinnest sectors of the front stop first.
+# * **Small perturbations make no fingers.** Up to 10 % nothing flows at the
+#   bottom after 30 s, on any grid.  The ring that stops is remobilised by a
+#   surge from upstream, the whole cone then comes to rest from the rim inwards,
+#   and at 30 s only the region inside about 200 mm still flows, with a wavy
+#   edge whose stream count depends on the grid ("most flowing streams").
+#   Three times as long, the flow at 15 cm³/s keeps forming axisymmetric
+#   surges and static rings; at 37 cm³/s the flowing region re-advances over
+#   the deposit and by 90 s crosses it in one broad channel (its "narrowest
+#   passage"), after which the flow near the open rim runs off all round (the
+#   single, nearly circumference-wide "finger at the bottom" of that row).
+# * **A 30 % perturbation breaks the front into a few broad channels**
+#   separated by static deposit: a handful reach the bottom at 30 s, on every
+#   grid, with either seed and with modes up to the theory's spacing, some tens
+#   to hundreds of millimetres wide, against the tens of fingers of (4.4)-(4.6)
+#   (table `ch04/cone2d_fingers`) and the measured mean width of 18 mm; the count
+#   itself changes with the grid and the seed by a factor of about two.  The
+#   channels start where the deposit front has retreated to on the last frame,
+#   well upstream of the first stop.
+# * **The gradient stays steep.** The 2-D break-up radius against $Q$ has a
+#   slope of about 10 mm per cm³/s with the 2 % gate and about 12 with the 30 %
+#   gate (fits in the findings table; at 15 cm³/s the 30 % gate's thinnest
+#   sector stops 2 cm from the gate), against 5.6 measured (two points).
+#
+# So the 2-D model, with the thesis's friction law and a perturbed gate, has no
+# adjustment region between a broken front and developed fingers of the
+# theory's size: small perturbations do not break the front at all, and large
+# ones make a few channels an order of magnitude wider than the fingers, which
+# form upstream of the first stop.  Neither shifts the gradient of
+# $r_{crit}(Q)$ towards the measured one.  The steeper $r_{crit}$ and
+# finger-number gradients of the theory are therefore not explained by the 2-D
+# dynamics of this model; what is left is what it leaves out (bed roughness and
+# heterogeneity, the experiment's unsteady inflow, segregation, lateral
+# stresses at the finger scale), or a break-up mechanism other than the velocity
+# weakening of the friction law.
 
 # %% [markdown]
 # The rows these two sections add to the comparison table of this chapter (the
@@ -550,28 +570,44 @@ for _, r2 in c2_df.iterrows():
          f"{r2['n_bottom']} ((4.4)-(4.6): {r2['n_theory_axi']:.0f})",
          "front reached the rim" if r2["front_reached_rim"] else "front has not reached the rim"),
     ]
-if len(study):
-    s37 = study[(study["base"] == "q37") & (study["t_end"] == study.loc[study["base"] == "q37", "t_end"].min())]
-    by = {v: r for v, r in zip(study["variant"] + "@" + study["base"], study.itertuples())}
-    if len(s37):
+def _fd(q, fmt="{:.1f}"):
+    return fmt.format(fd[q]) if q in fd.index else "n/a"
+
+
+if len(fd):
+    for label in an4c.STUDY_GRID_SETS:
+        beyond_rows += [
+            (f"2-D break-up radius at Q = 37 cm3/s, {label}, dr = 4 / 2 / 1 mm [mm]",
+             "2-D simulation proposed (sections 4.2, 5)",
+             " / ".join(_fd(f"r_crit 2-D, Q = 37, {label}, dr = {g} mm [mm]") for g in (4, 2, 1)),
+             "grid refinement: 127 x 128, 254 x 256, 508 x 512"),
+            (f"2-D fingers at the bottom at Q = 37 cm3/s, {label}, dr = 4 / 2 / 1 mm", "(4.4)-(4.6); measured",
+             " / ".join(_fd(f"fingers at the bottom, Q = 37, {label}, dr = {g} mm", "{:.0f}") for g in (4, 2, 1)),
+             "30 s; counted 20 mm inside the rim"),
+        ]
+    beyond_rows += [
+        ("2-D fingers at the bottom at Q = 37 cm3/s, 30 % gate, all grids, seeds and modes",
+         "(4.4)-(4.6): tens of fingers, 30 mm wide; measured width 18 mm",
+         f"{_fd('fingers at the bottom min, Q = 37, 30 s, amplitude 30 %', '{:.0f}')}-"
+         f"{_fd('fingers at the bottom max, Q = 37, 30 s, amplitude 30 %', '{:.0f}')}, "
+         f"{_fd('flowing width at the bottom min, Q = 37, 30 s, amplitude 30 % [mm]', '{:.0f}')}-"
+         f"{_fd('flowing width at the bottom max, Q = 37, 30 s, amplitude 30 % [mm]', '{:.0f}')} mm wide",
+         "a few broad channels through static deposit"),
+        ("2-D fingers at the bottom at Q = 37 cm3/s, gate amplitude <= 10 %", "(4.4)-(4.6); measured",
+         _fd("fingers at the bottom max, Q = 37, 30 s, amplitude <= 10 %", "{:.0f}"),
+         "no break-up into fingers in 30 s on any grid"),
+        ("gradient of the 2-D r_crit(Q) [mm per cm3/s]",
+         f"{f.loc['measured r_crit (2 points)', 'slope [mm per cm3/s]']:.2f} (measured, 2 points)",
+         f"{_fd('r_crit 2-D(Q) slope, 2 % gate (reference runs) [mm per cm3/s]', '{:.2f}')} (2 % gate), "
+         + "; ".join(f"{fd[q]:.2f} ({q.split(', ')[1]})" for q in fd.index
+                     if q.startswith("r_crit 2-D(Q) slope") and "reference" not in q),
+         "fits over Q = 15-37 cm3/s; the adjustment region does not explain the steeper gradient"),
+    ]
+    for r3 in study[study["variant"].isin(["long", "a30long"])].itertuples():
         beyond_rows.append((
-            "2-D break-up radius at Q = 37 cm3/s over the study [mm]", "2-D simulation proposed (sections 4.2, 5)",
-            f"{s37['r_crit_2d'].min() * 1e3:.1f}-{s37['r_crit_2d'].max() * 1e3:.1f} over {len(s37)} runs",
-            "grids " + ", ".join(sorted({f"{int(a)} x {int(b)}" for a, b in zip(s37["nr"], s37["ntheta"])}))
-            + f"; gate amplitude {s37['perturbation'].min():g}-{s37['perturbation'].max():g}; modes, seed"))
-        beyond_rows.append((
-            "2-D fingers reaching the bottom at Q = 37 cm3/s over the study (30 s)", "(4.4)-(4.6); measured fingers",
-            f"{int(s37['n_bottom'].max())} in every run" if s37["n_bottom"].nunique() == 1
-            else f"{int(s37['n_bottom'].min())}-{int(s37['n_bottom'].max())}",
-            "no adjustment region: the front does not break into fingers"))
-    for key, label in (("long@q37", "Q = 37 cm3/s, 90 s"), ("long@q15", "Q = 15 cm3/s, 90 s")):
-        if key in by:
-            r3 = by[key]
-            beyond_rows.append((
-                f"2-D flow at the bottom, {label}", "fingers (section 4)",
-                f"{r3.n_bottom} flowing run(s), mean width {r3.width_bottom * 1e3:.0f} mm",
-                f"narrowest flowing passage to the bottom {r3.passage_width * 1e3:.0f} mm at "
-                f"{r3.r_passage * 1e3:.0f} mm (measured fingers 18 mm)"))
+            f"2-D flow at the bottom after {r3.t_end:g} s, Q = {r3.Q * 1e6:g} cm3/s, gate {r3.perturbation * 100:g} %",
+            "fingers (section 4)", f"{r3.n_bottom} flowing run(s), mean width {r3.width_bottom * 1e3:.0f} mm",
+            f"narrowest flowing passage to the bottom {r3.passage_width * 1e3:.0f} mm at {r3.r_passage * 1e3:.0f} mm"))
 comparison_beyond = pd.concat([comparison, pd.DataFrame(beyond_rows, columns=comparison.columns)],
                               ignore_index=True)
 display(comparison_beyond.tail(len(beyond_rows)))

@@ -123,74 +123,92 @@ bit.
   ]
 } else [The 2-D run at $Q = 37$ cm³/s has not been made.]
 
-=== How robust is it? Grid, gate perturbation, seed and longer runs
+=== How robust is it? Grid, gate perturbation, seed, length and flux
 
 #let cs = rows("/tables/ch04/cone2d_study.csv")
+#let fnd = rows("/tables/ch04/cone2d_study_findings.csv")
+#let isnum(x) = x.match(regex("^-?[0-9]+([.][0-9]+)?([eE][-+]?[0-9]+)?$")) != none
 #let ccol(name) = if cs.len() == 0 { none } else { col(cs, name) }
 #let cget(r, name) = { let i = ccol(name); if i == none or r.len() <= i { "n/a" } else { r.at(i) } }
-#let isnum(x) = x.match(regex("^-?[0-9]+([.][0-9]+)?([eE][-+]?[0-9]+)?$")) != none
+// a finding by its quantity, as text with d decimals ("n/a" when absent)
+#let fd(q, d: 1) = {
+  let r = fnd.find(r => r.len() >= 2 and r.at(0) == q)
+  if r == none or not isnum(r.at(1)) { "n/a" } else { num(float(r.at(1)), d: d) }
+}
 #if cs.len() > 1 and ccol("Q [cm3/s]") != none {
   let body = cs.slice(1)
-  let q37 = body.filter(r => isnum(cget(r, "Q [cm3/s]")) and float(cget(r, "Q [cm3/s]")) == 37.0)
-  let short = q37.filter(r => cget(r, "variant") != "long")
-  let rc = short.map(r => cget(r, "r_crit 2-D (mean front at t*) [mm]")).filter(isnum).map(float)
-  let nb = short.map(r => cget(r, "fingers at the bottom")).filter(isnum).map(float)
-  let longs = body.filter(r => cget(r, "variant") == "long")
-  // the measured mean finger width, from the cone2d_fingers table (data/ch4_finger_width.csv)
-  let wcol = col(c2, "measured mean finger width [mm]")
-  let wmeas = if wcol == none or c2.len() < 2 or not isnum(c2.at(1).at(wcol)) { none } else { float(c2.at(1).at(wcol)) }
+  let c2v(name, d) = {
+    let i = col(c2, name)
+    if cq.len() == 0 or i == none or cq.at(0).len() <= i { "n/a" } else { fmt(cq.at(0).at(i), d: d) }
+  }
+  let n_th = c2v("n (4.4)-(4.6), axisymmetric r_crit", 0)
+  let wm = c2v("measured mean finger width [mm]", 0)
   [
-    The study (table below; #body.len() runs, the committed summary `reproduced/cone2d_study/` where
-    the results are absent) repeats the run at $Q = 37$ cm³/s on half and twice the grid, with gate
-    amplitudes from 0.5 to 30 %, 8 instead of 32 modes and other random phases, and runs it and the
-    one at 15 cm³/s three times as long (90 s).
+    The study (table below; #body.len() runs, from the committed summary `reproduced/cone2d_study/`
+    where the results are absent) repeats the run at $Q = 37$ cm³/s on half and twice the grid, with
+    gate amplitudes from 0.5 to 30 %, 8 instead of 32 modes and other random phases, and for 90 s. The
+    30 % amplitude, the only one that breaks the front, is run again on the three grids, with another
+    seed, for 90 s, with modes up to $k = 96$ (the spacing of (4.4)–(4.6)) on the fine grid, and at
+    15–29 cm³/s.
 
     #table(
       columns: 9,
       [run], [grid], [ampl.], [modes], [seed], [$t_"end"$ \[s\]], [$r_"crit"$ 2-D \[mm\]],
-      [fingers at the bottom (mean width \[mm\])], [most streams on a circle (at $r$ \[mm\])],
+      [fingers at the bottom (mean width \[mm\])], [narrowest passage \[mm\] (at $r$ \[mm\])],
       ..body.map(r => (cget(r, "run"), cget(r, "grid nr x ntheta"), fmt(cget(r, "perturbation"), d: 3),
                        cget(r, "modes"), cget(r, "seed"), fmt(cget(r, "t_end [s]"), d: 0),
                        fmt(cget(r, "r_crit 2-D (mean front at t*) [mm]")),
                        cget(r, "fingers at the bottom") + " (" + fmt(cget(r, "their mean flowing width [mm]"), d: 0) + ")",
-                       cget(r, "most flowing streams on one circle") + " (" + fmt(cget(r, "at r [mm]"), d: 0) + ")")).flatten(),
+                       fmt(cget(r, "narrowest flowing passage to the bottom [mm]"), d: 0) + " ("
+                         + fmt(cget(r, "passage at r [mm]"), d: 0) + ")")).flatten(),
     )
 
-    #if rc.len() > 0 [
-      Over the #short.len() runs of 30 s at 37 cm³/s the break-up radius lies between
-      #num(calc.min(..rc)) and #num(calc.max(..rc)) mm: about a radial cell of the grid
-      (dr = 1 to 4 mm), whatever the grid, the amplitude, the modes or the phases.
-    ]
-    #if nb.len() > 0 and calc.max(..nb) == 0 [
-      None of them has a finger at the bottom: the stopped ring is remobilised, the cone then comes
-      to rest from the rim inwards, and at 30 s only the region near the gate flows, with a wavy edge
-      (the "most streams" column).
-    ]
-    #for r in longs [
-      Run for #fmt(cget(r, "t_end [s]"), d: 0) s at #fmt(cget(r, "Q [cm3/s]"), d: 0) cm³/s, #cget(r, "run")
-      ends with #cget(r, "fingers at the bottom") flowing run(s) at the bottom, of mean width
-      #fmt(cget(r, "their mean flowing width [mm]"), d: 0) mm, and at most
-      #cget(r, "most flowing streams on one circle") streams on a circle (at
-      #fmt(cget(r, "at r [mm]"), d: 0) mm).
-      #let pw = cget(r, "narrowest flowing passage to the bottom [mm]")
-      #if isnum(pw) [
-        The flow reaches the bottom through a passage #fmt(pw, d: 0) mm wide at
-        #fmt(cget(r, "passage at r [mm]"), d: 0) mm#if wmeas != none [, #num(float(pw) / wmeas, d: 0) times
-        the measured mean finger width of #num(wmeas, d: 0) mm].
-      ] else [No flowing path connects the gate to the bottom.]
-    ]
-    At 15 cm³/s the long run forms axisymmetric surges and static rings. At 37 cm³/s the flow
-    re-advances over the deposit with an edge of low azimuthal mode and breaks through it in one broad
-    channel, which reaches the rim; there the flow runs off all round (the single, nearly
-    circumference-wide run at the bottom).
+    *The break-up radius is converged and set by the axisymmetric flow.* With the 2 % gate it is
+    #fd("r_crit 2-D, Q = 37, 2 % gate, dr = 4 mm [mm]"), #fd("r_crit 2-D, Q = 37, 2 % gate, dr = 2 mm [mm]")
+    and #fd("r_crit 2-D, Q = 37, 2 % gate, dr = 1 mm [mm]") mm for dr = 4, 2 and 1 mm, and lies between
+    #fd("r_crit 2-D min, Q = 37, 30 s, amplitude <= 2 % [mm]") and
+    #fd("r_crit 2-D max, Q = 37, 30 s, amplitude <= 2 % [mm]") mm over every run with amplitude up to 2 %
+    (modes, phases). A larger amplitude moves it upstream: down to
+    #fd("r_crit 2-D min, Q = 37, 30 s, amplitude <= 10 % [mm]") mm at 10 % and
+    #fd("r_crit 2-D, Q = 37, 30 % gate, dr = 4 mm [mm]"), #fd("r_crit 2-D, Q = 37, 30 % gate, dr = 2 mm [mm]")
+    and #fd("r_crit 2-D, Q = 37, 30 % gate, dr = 1 mm [mm]") mm at 30 % on the three grids: the thinnest
+    sectors of the front stop first.
 
-    So, with the thesis's friction law and a smooth perturbed gate, the 2-D model shows no adjustment
-    region from a broken front to developed fingers, because the front does not break into fingers,
-    and the first stop is where the axisymmetric theory puts it. The 2-D dynamics of this model do not
-    explain the steeper $r_"crit"$ and finger-number gradients. What is left is what the model leaves
-    out (bed roughness and heterogeneity, the experiment's unsteady inflow, segregation), perturbations
-    at the grain scale, which a 1–2 mm grid cannot carry, or a break-up mechanism other than the
-    velocity weakening of the friction law.
+    *Small perturbations make no fingers.* Up to 10 % at most
+    #fd("fingers at the bottom max, Q = 37, 30 s, amplitude <= 10 %", d: 0) flowing streams reach the
+    bottom in 30 s, on any grid. The ring that stops is remobilised by a surge from upstream, the cone
+    then comes to rest from the rim inwards, and at 30 s only the region near the gate still flows.
+    Three times as long, the flow at 15 cm³/s keeps forming axisymmetric surges and static rings; at
+    37 cm³/s it re-advances over the deposit and by 90 s crosses it in one broad channel (its narrowest
+    passage in the table), after which the flow near the open rim runs off all round.
+
+    *A 30 % perturbation breaks the front into a few broad channels* separated by static deposit:
+    #fd("fingers at the bottom, Q = 37, 30 % gate, dr = 4 mm", d: 0),
+    #fd("fingers at the bottom, Q = 37, 30 % gate, dr = 2 mm", d: 0) and
+    #fd("fingers at the bottom, Q = 37, 30 % gate, dr = 1 mm", d: 0) reach the bottom at 30 s for
+    dr = 4, 2 and 1 mm, and between #fd("fingers at the bottom min, Q = 37, 30 s, amplitude 30 %", d: 0)
+    and #fd("fingers at the bottom max, Q = 37, 30 s, amplitude 30 %", d: 0) over every 30 % run (seeds,
+    modes up to $k = 96$), #fd("flowing width at the bottom min, Q = 37, 30 s, amplitude 30 % [mm]", d: 0)
+    to #fd("flowing width at the bottom max, Q = 37, 30 s, amplitude 30 % [mm]", d: 0) mm wide. The theory
+    (4.4)–(4.6) gives #n_th fingers at 37 cm³/s with the axisymmetric $r_"crit"$ (first table of this
+    section), and the measured mean width is #wm mm. The
+    channels start where the deposit front has retreated to on the last frame, well upstream of the
+    first stop.
+
+    *The gradient stays steep.* Fitted over 15–37 cm³/s, the 2-D break-up radius has slope
+    #fd("r_crit 2-D(Q) slope, 2 % gate (reference runs) [mm per cm3/s]", d: 2) mm per cm³/s with the 2 %
+    gate and #fd("r_crit 2-D(Q) slope, 30 % gate (a30 runs) [mm per cm3/s]", d: 2) with the 30 % gate
+    (whose thinnest sector at 15 cm³/s stops just beyond the gate), against
+    #num(fit("measured r_crit (2 points)", 1), d: 2) measured.
+
+    So the 2-D model, with the thesis's friction law and a perturbed gate, has no adjustment region
+    between a broken front and developed fingers of the theory's size: small perturbations do not
+    break the front, and large ones make a few channels an order of magnitude wider than the fingers,
+    which form upstream of the first stop. Neither moves the gradient of $r_"crit"(Q)$ towards the
+    measured one, so the steeper $r_"crit"$ and finger-number gradients of the theory are not explained
+    by the 2-D dynamics of this model. What is left is what it leaves out (bed roughness and
+    heterogeneity, the experiment's unsteady inflow, segregation), or a break-up mechanism other than
+    the velocity weakening of the friction law.
   ]
 } else [The 2-D cone study has not been made (`snakemake reproduced/cone2d_study/ch04_cone2d_study.csv
   --cores all --configfile config/cone2d_study.yaml`).]

@@ -425,6 +425,18 @@ def table_cone2d_study(config=None) -> pd.DataFrame:
 
 table_cone2d_study.inputs = lambda config: an4c.study_inputs(config) + an4c.study_summary_inputs()
 
+
+@register_table("ch04", "cone2d_study_findings",
+                "Beyond the thesis: what the 2-D cone study shows, as numbers: break-up radius and fingers at the "
+                "bottom under grid refinement (dr = 4, 2, 1 mm) with the 2 % and the 30 % gate perturbation, their "
+                "ranges over the 30 s runs at Q = 37 cm3/s by amplitude, and the fits r_crit = a Q + b across the "
+                "fluxes (thesislib.analysis.ch04_cone2d.study_findings).")
+def table_cone2d_study_findings(config=None) -> pd.DataFrame:
+    return an4c.study_findings(an4c.study_rows(config))
+
+
+table_cone2d_study_findings.inputs = table_cone2d_study.inputs
+
 @register_table("ch05", "coupling_comparison",
                 "Beyond the thesis (issue 14): the section-6 runs with the effectively monodisperse friction of phi0 "
                 "(the thesis's model) and with the friction of the local concentration phi(x, t), beside the inviscid "

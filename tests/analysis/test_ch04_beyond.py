@@ -139,3 +139,22 @@ def test_movie_command_writes_a_stamped_gif(tmp_path, capsys):
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "does not exist" in err
     assert not (tmp_path / "x.gif").exists()
+
+
+def test_study_findings_fit_and_grid_rows():
+    """study_findings: the least-squares line through exact points r = 10 Q + 40 (mm, cm3/s) and the
+    grid-refinement rows of the runs present."""
+    rows = []
+    for q in (15.0, 22.0, 29.0, 37.0):
+        rows.append({"run": f"q{q:g}", "base": f"q{q:g}", "variant": "reference", "Q": q * 1e-6, "perturbation": 0.02,
+                     "t_end": 30.0, "r_crit_2d": (10 * q + 40) * 1e-3, "n_bottom": 0, "width_bottom": math.nan})
+    rows.append({"run": "cs_q37_fine", "base": "q37", "variant": "fine", "Q": 37e-6, "perturbation": 0.02,
+                 "t_end": 30.0, "r_crit_2d": 0.4105, "n_bottom": 2, "width_bottom": 0.05})
+    f = c2.study_findings(pd.DataFrame(rows)).set_index("quantity")["value"]
+    assert f["r_crit 2-D(Q) slope, 2 % gate (reference runs) [mm per cm3/s]"] == pytest.approx(10.0, rel=1e-12)
+    assert f["r_crit 2-D(Q) intercept, 2 % gate (reference runs) [mm]"] == pytest.approx(40.0, rel=1e-12)
+    assert f["r_crit 2-D, Q = 37, 2 % gate, dr = 1 mm [mm]"] == pytest.approx(410.5, rel=1e-12)
+    assert f["r_crit 2-D, Q = 37, 2 % gate, dr = 2 mm [mm]"] == pytest.approx(410.0, rel=1e-12)
+    assert "r_crit 2-D, Q = 37, 2 % gate, dr = 4 mm [mm]" not in f  # no such run
+    assert f["fingers at the bottom max, Q = 37, 30 s, amplitude <= 2 %"] == 2
+    assert c2.study_findings(pd.DataFrame()).empty

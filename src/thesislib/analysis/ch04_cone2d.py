@@ -305,6 +305,72 @@ def study_flux_rows(config=None) -> pd.DataFrame:
     return df[df["variant"] == STUDY_FLUX_VARIANT].sort_values("Q").reset_index(drop=True)
 
 
+# the study's grid refinements at Q = 37 cm3/s: label -> variants on dr = 4, 2 and 1 mm (config/cone2d_study.yaml)
+STUDY_GRID_SETS = {"2 % gate": ("coarse", "reference", "fine"), "30 % gate": ("a30coarse", "a30", "a30fine")}
+
+
+def _fit_line(x, y) -> tuple[float, float]:
+    """Least-squares slope and intercept of y(x) (nan with fewer than two points)."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    ok = np.isfinite(x) & np.isfinite(y)
+    if ok.sum() < 2:
+        return math.nan, math.nan
+    a, b = np.polyfit(x[ok], y[ok], 1)
+    return float(a), float(b)
+
+
+def study_findings(df: pd.DataFrame) -> pd.DataFrame:
+    """What the study shows, as numbers (display units: mm, cm3/s): the break-up radius and the fingers
+    at the bottom under grid refinement (:data:`STUDY_GRID_SETS`), their ranges over the 30 s runs at
+    Q = 37 cm3/s by gate amplitude, and the fit r_crit = a Q + b of the reference runs (2 %) and of the
+    :data:`STUDY_FLUX_VARIANT` runs across Q.  Rows only for runs present; columns quantity, value, runs."""
+    rows = []
+    if not len(df):
+        return pd.DataFrame(columns=["quantity", "value", "runs"])
+    q37 = df[np.isclose(df["Q"] * CM3, 37.0)]
+    for label, variants in STUDY_GRID_SETS.items():
+        for v, grid in zip(variants, ("dr = 4 mm", "dr = 2 mm", "dr = 1 mm")):
+            r = q37[(q37["variant"] == v) & (q37["t_end"] == 30.0)]
+            if len(r):
+                r = r.iloc[0]
+                rows += [{"quantity": f"r_crit 2-D, Q = 37, {label}, {grid} [mm]", "value": r["r_crit_2d"] * MM,
+                          "runs": r["run"]},
+                         {"quantity": f"fingers at the bottom, Q = 37, {label}, {grid}", "value": r["n_bottom"],
+                          "runs": r["run"]}]
+    short = q37[q37["t_end"] == 30.0]
+    for label, sel in (("amplitude <= 2 %", short["perturbation"] <= 0.02 + 1e-12),
+                       ("amplitude <= 10 %", short["perturbation"] <= 0.10 + 1e-12),
+                       ("amplitude 30 %", np.isclose(short["perturbation"], 0.30))):
+        g = short[sel]
+        if len(g):
+            runs = ", ".join(g["run"])
+            rows += [{"quantity": f"r_crit 2-D min, Q = 37, 30 s, {label} [mm]", "value": g["r_crit_2d"].min() * MM,
+                      "runs": runs},
+                     {"quantity": f"r_crit 2-D max, Q = 37, 30 s, {label} [mm]", "value": g["r_crit_2d"].max() * MM,
+                      "runs": runs},
+                     {"quantity": f"fingers at the bottom min, Q = 37, 30 s, {label}", "value": g["n_bottom"].min(),
+                      "runs": runs},
+                     {"quantity": f"fingers at the bottom max, Q = 37, 30 s, {label}", "value": g["n_bottom"].max(),
+                      "runs": runs},
+                     {"quantity": f"flowing width at the bottom min, Q = 37, 30 s, {label} [mm]",
+                      "value": g["width_bottom"].min() * MM, "runs": runs},
+                     {"quantity": f"flowing width at the bottom max, Q = 37, 30 s, {label} [mm]",
+                      "value": g["width_bottom"].max() * MM, "runs": runs}]
+    flux = df[df["variant"] == STUDY_FLUX_VARIANT]
+    flux_label = (f"{flux['perturbation'].iloc[0] * 100:g} % gate ({STUDY_FLUX_VARIANT} runs)" if len(flux)
+                  else STUDY_FLUX_VARIANT)
+    for label, g in (("2 % gate (reference runs)", df[df["variant"] == "reference"]), (flux_label, flux)):
+        if len(g) >= 2:
+            a, b = _fit_line(g["Q"] * CM3, g["r_crit_2d"] * MM)
+            runs = ", ".join(g.sort_values("Q")["run"])
+            rows += [{"quantity": f"r_crit 2-D(Q) slope, {label} [mm per cm3/s]", "value": a, "runs": runs},
+                     {"quantity": f"r_crit 2-D(Q) intercept, {label} [mm]", "value": b, "runs": runs}]
+            for _, r in g.sort_values("Q").iterrows():
+                rows.append({"quantity": f"fingers at the bottom, {label}, Q = {r['Q'] * CM3:g}",
+                             "value": r["n_bottom"], "runs": r["run"]})
+    return pd.DataFrame(rows, columns=["quantity", "value", "runs"])
+
+
 def study_summary_inputs() -> list[str]:
     """The committed study summary if it exists (an input of what reads it; never a reason to make the study)."""
     return [str(STUDY_SUMMARY)] if (paths.repo_root() / STUDY_SUMMARY).exists() else []
