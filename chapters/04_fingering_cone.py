@@ -493,8 +493,14 @@ study = an4c.study_rows(cfg)
 findings = an4c.study_findings(study)
 fd = findings.set_index("quantity")["value"] if len(findings) else pd.Series(dtype=float)
 if len(study):
-    display(an4c.study_table_rows(study).set_index("run").T)
-    display(findings.round(2))
+    key = ["run", "variant", "Q [cm3/s]", "grid nr x ntheta", "perturbation", "modes", "seed", "t_end [s]",
+           "r_crit 2-D (mean front at t*) [mm]", "fingers at the bottom", "their mean flowing width [mm]",
+           "narrowest flowing passage to the bottom [mm]", "wall time [s]"]
+    compact = an4c.study_table_rows(study)[key].set_index("run")  # all columns: tables/ch04/cone2d_study.csv
+    compact["perturbation"] *= 100
+    display(compact.rename(columns={"perturbation": "gate amplitude [%]"}).round(1))
+    with pd.option_context("display.max_colwidth", None, "display.max_rows", None):
+        display(findings[["quantity", "value"]].round(2))
 else:
     print("no cone2d study result and no committed summary")
 
@@ -518,13 +524,14 @@ else:
 #   passage"), after which the flow near the open rim runs off all round (the
 #   single, nearly circumference-wide "finger at the bottom" of that row).
 # * **A 30 % perturbation breaks the front into a few broad channels**
-#   separated by static deposit: a handful reach the bottom at 30 s, on every
-#   grid, with either seed and with modes up to the theory's spacing, some tens
-#   to hundreds of millimetres wide, against the tens of fingers of (4.4)-(4.6)
-#   (table `ch04/cone2d_fingers`) and the measured mean width of 18 mm; the count
-#   itself changes with the grid and the seed by a factor of about two.  The
-#   channels start where the deposit front has retreated to on the last frame,
-#   well upstream of the first stop.
+#   separated by static deposit.  A few reach the bottom at 30 s on every grid,
+#   with either seed and with modes up to the theory's spacing, tens to hundreds
+#   of millimetres wide, against the tens of fingers of (4.4)-(4.6) (table
+#   `ch04/cone2d_fingers`) and the measured mean width of 18 mm.  How many
+#   changes with the grid, the seed and the modes (the findings table): the
+#   count is not converged, but it is an order of magnitude below the theory's
+#   on every grid.  The channels start where the deposit front has retreated
+#   to on the last frame, well upstream of the first stop.
 # * **The gradient stays steep.** The 2-D break-up radius against $Q$ has a
 #   slope of about 10 mm per cm³/s with the 2 % gate and about 12 with the 30 %
 #   gate (fits in the findings table; at 15 cm³/s the 30 % gate's thinnest

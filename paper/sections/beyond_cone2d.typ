@@ -17,10 +17,10 @@
   tab.slice(1).map(r => idx.map(i => if i == none or r.len() <= i { "n/a" } else { fmt(r.at(i)) }))
 }
 
-== Steady axisymmetric solutions and the offset of $r_"crit"(Q)$
+== Steady axisymmetric solutions and the offset of $r_"crit" (Q)$
 
 The thesis closes chapter 4 by asking for steady axisymmetric solutions of (3.3)–(3.4), viscous and
-inviscid, to reveal the origin of the offset in the $r_"crit"(Q)$ curve. Steady mass conservation
+inviscid, to reveal the origin of the offset in the $r_"crit" (Q)$ curve. Steady mass conservation
 gives $r h u = Q\/(2 pi cos zeta)$, and the steady momentum balance becomes an ordinary differential
 equation for $u(r)$, singular at $"Fr" = 1$. At the gate the dynamic friction at $"Fr" = 1$ exceeds
 $tan zeta$, so no steady flow can stay supercritical. The flow turns subcritical at once, and a
@@ -151,17 +151,19 @@ bit.
     seed, for 90 s, with modes up to $k = 96$ (the spacing of (4.4)–(4.6)) on the fine grid, and at
     15–29 cm³/s.
 
-    #table(
-      columns: 9,
+    #let paren(x) = if isnum(x) { " (" + fmt(x, d: 0) + ")" } else { "" }
+    #let orbar(x) = if isnum(x) { fmt(x, d: 0) } else { "–" }
+    #text(size: 7.5pt, table(
+      columns: (auto, auto, auto, auto, auto, auto, auto, 1fr, 1fr),
       [run], [grid], [ampl.], [modes], [seed], [$t_"end"$ \[s\]], [$r_"crit"$ 2-D \[mm\]],
       [fingers at the bottom (mean width \[mm\])], [narrowest passage \[mm\] (at $r$ \[mm\])],
       ..body.map(r => (cget(r, "run"), cget(r, "grid nr x ntheta"), fmt(cget(r, "perturbation"), d: 3),
                        cget(r, "modes"), cget(r, "seed"), fmt(cget(r, "t_end [s]"), d: 0),
                        fmt(cget(r, "r_crit 2-D (mean front at t*) [mm]")),
-                       cget(r, "fingers at the bottom") + " (" + fmt(cget(r, "their mean flowing width [mm]"), d: 0) + ")",
-                       fmt(cget(r, "narrowest flowing passage to the bottom [mm]"), d: 0) + " ("
-                         + fmt(cget(r, "passage at r [mm]"), d: 0) + ")")).flatten(),
-    )
+                       cget(r, "fingers at the bottom") + paren(cget(r, "their mean flowing width [mm]")),
+                       orbar(cget(r, "narrowest flowing passage to the bottom [mm]"))
+                         + paren(cget(r, "passage at r [mm]")))).flatten(),
+    ))
 
     *The break-up radius is converged and set by the axisymmetric flow.* With the 2 % gate it is
     #fd("r_crit 2-D, Q = 37, 2 % gate, dr = 4 mm [mm]"), #fd("r_crit 2-D, Q = 37, 2 % gate, dr = 2 mm [mm]")
@@ -174,9 +176,10 @@ bit.
     and #fd("r_crit 2-D, Q = 37, 30 % gate, dr = 1 mm [mm]") mm at 30 % on the three grids: the thinnest
     sectors of the front stop first.
 
-    *Small perturbations make no fingers.* Up to 10 % at most
-    #fd("fingers at the bottom max, Q = 37, 30 s, amplitude <= 10 %", d: 0) flowing streams reach the
-    bottom in 30 s, on any grid. The ring that stops is remobilised by a surge from upstream, the cone
+    #let nb10 = fd("fingers at the bottom max, Q = 37, 30 s, amplitude <= 10 %", d: 0)
+    *Small perturbations make no fingers.* Up to 10 %
+    #if nb10 == "0" [no flowing stream reaches] else [at most #nb10 flowing streams reach] the bottom in
+    30 s, on any grid. The ring that stops is remobilised by a surge from upstream, the cone
     then comes to rest from the rim inwards, and at 30 s only the region near the gate still flows.
     Three times as long, the flow at 15 cm³/s keeps forming axisymmetric surges and static rings; at
     37 cm³/s it re-advances over the deposit and by 90 s crosses it in one broad channel (its narrowest
@@ -204,7 +207,7 @@ bit.
     So the 2-D model, with the thesis's friction law and a perturbed gate, has no adjustment region
     between a broken front and developed fingers of the theory's size: small perturbations do not
     break the front, and large ones make a few channels an order of magnitude wider than the fingers,
-    which form upstream of the first stop. Neither moves the gradient of $r_"crit"(Q)$ towards the
+    which form upstream of the first stop. Neither moves the gradient of $r_"crit" (Q)$ towards the
     measured one, so the steeper $r_"crit"$ and finger-number gradients of the theory are not explained
     by the 2-D dynamics of this model. What is left is what it leaves out (bed roughness and
     heterogeneity, the experiment's unsteady inflow, segregation), or a break-up mechanism other than

@@ -177,7 +177,7 @@ def plot_cone2d_fingers(df, sw, study=None):
     ``study``: rows of :func:`thesislib.analysis.ch04_cone2d.study_rows` of one variant across Q (or None)."""
     meas = an4.measured_critical_radius()
     wmeas = float(an4.data.load("ch4_finger_width").table.iloc[0]["mean_finger_width"])
-    fig, (a, b, c) = new_figure(3, 1, width=2.8, height=2.6)
+    fig, (a, b, c) = new_figure(3, 1, width=2.8, height=3.9)
     Q = df["Q"].to_numpy() * CM3
     if sw is not None and len(sw):
         a.plot(sw["Q"] * CM3, sw["r_crit"] * MM, "o", color="0.6", ms=3, label="axisymmetric $r_{crit}$")
@@ -194,7 +194,7 @@ def plot_cone2d_fingers(df, sw, study=None):
            label="experiment (quoted)")
     a.set_xlabel(r"Q [cm$^3$/s]")
     a.set_ylabel(r"$r_{crit}$ [mm]")
-    a.legend(fontsize=6, loc="upper left")
+    a.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.2))
     panel_label(a, "a")
     b.plot(Q, df["n_bottom"], "s", color="C3", mec="k", ms=5, label="2-D: fingers reaching the bottom")
     b.plot(Q, df["n_theory_2d"], "+", color="C3", ms=7, label="(4.4)-(4.6) with the 2-D $r_{crit}$")
@@ -202,8 +202,9 @@ def plot_cone2d_fingers(df, sw, study=None):
         b.plot(Qs, study["n_bottom"], "D", color="C4", mec="k", ms=4, label=lab_s)
     b.set_xlabel(r"Q [cm$^3$/s]")
     b.set_ylabel("number of fingers")
-    b.text(0.97, 0.03, "measured numbers not quoted in the text", transform=b.transAxes, fontsize=6, ha="right")
-    b.legend(fontsize=6, loc="upper left")
+    b.text(0.03, 0.5, "measured numbers not\nquoted in the text", transform=b.transAxes, fontsize=6, ha="left",
+           va="center")
+    b.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.2))
     panel_label(b, "b")
     c.plot(Q, df["width_bottom"] * MM, "s", color="C3", mec="k", ms=5, label="2-D: flowing width")
     c.plot(Q, df["wet_width_bottom"] * MM, "o", color="C1", ms=4, label="2-D: width incl. levees")
@@ -213,9 +214,9 @@ def plot_cone2d_fingers(df, sw, study=None):
     c.axhline(wmeas * MM, color="C2", ls="--", label=f"measured mean width {wmeas * MM:g} mm")
     c.set_xlabel(r"Q [cm$^3$/s]")
     c.set_ylabel("at the bottom [mm]")
-    c.set_ylim(0, None)
+    c.set_yscale("log")  # from the measured 18 mm to the wet circumference (metres)
     c.set_xlim(a.get_xlim())
-    c.legend(fontsize=6, loc="upper left")
+    c.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.2))
     panel_label(c, "c")
     if len(df):
         fig.suptitle(f"2-D grid {int(df['nr'].iloc[0])} x {int(df['ntheta'].iloc[0])} (dr = "
