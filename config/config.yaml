@@ -164,7 +164,7 @@ ch04:
       q37: {Q_cm3s: 37, output_times: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20,
                                        21, 22, 23, 24, 25, 26, 27, 28, 29, 30]}
   # The study of these runs (table ch04/cone2d_study): each base run of `study:` again with each listed
-  # variant's overrides, as run cs_<base>_<variant>.  Not part of the default workflow (about 2.5 hours on
+  # variant's overrides, as run cs_<base>_<variant>.  Not part of the default workflow (about two hours on
   # one core, the three fine-grid runs most of it): the table reads the committed summary
   # reproduced/cone2d_study/ch04_cone2d_study.csv where the results are absent;
   #   snakemake reproduced/cone2d_study/ch04_cone2d_study.csv --cores all --configfile config/cone2d_study.yaml
