@@ -130,3 +130,12 @@ def test_summarise_refuses_the_default_resolution(tmp_path, capsys):
 def test_a_bad_resolution_is_one_clear_error():
     with pytest.raises(ValueError, match="resolution must be one of default, grid2x, paper"):
         reproduced.resolution_of({"resolution": "thesis"})
+
+
+def test_comparable_value_reads_a_mean_with_its_spread():
+    # chapter 5's random-forcing speeds are written "mean +- spread (n waves)": the mean is compared
+    assert reproduced.comparable_value("0.494 +- 0.032 (39 waves)") == 0.494
+    assert reproduced.comparable_value("-1.5e-3 ± 2e-4") == -1.5e-3
+    assert reproduced.comparable_value(0.25) == 0.25 and reproduced.comparable_value("4.317") == 4.317
+    for text in ("(input)", "~0.2", "", None):
+        assert math.isnan(reproduced.comparable_value(text))

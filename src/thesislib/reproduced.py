@@ -27,6 +27,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -259,6 +260,20 @@ def observed_order(f, n) -> float:
     return float(brentq(g, lo, hi, xtol=1e-12))
 
 
+_MEAN_PM = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(?:\+-|±)")
+
+
+def comparable_value(x) -> float:
+    """A comparison cell as a number: a plain number, or the mean of "mean +- spread (...)" (the
+    random-forcing wave speeds of chapter 5); nan for anything else ("(input)", "~0.2", empty)."""
+    if isinstance(x, str):
+        m = _MEAN_PM.match(x)
+        if m:
+            return float(m.group(1))
+    v = pd.to_numeric(pd.Series([x]), errors="coerce").iloc[0]
+    return float(v)
+
+
 def convergence_rows(chapter: str, live: pd.DataFrame, config, *, grid_cells) -> pd.DataFrame:
     """The value of every comparison row on the default, twice-default and thesis grids.
 
@@ -287,7 +302,7 @@ def convergence_rows(chapter: str, live: pd.DataFrame, config, *, grid_cells) ->
                 ref = ref[~ref.index.duplicated()]
                 idx = keys if len(cmp.keys) > 1 else [k[0] for k in keys]
                 vals = ref.reindex(pd.MultiIndex.from_tuples(idx) if len(cmp.keys) > 1 else idx).to_numpy()
-                out[col] = pd.to_numeric(pd.Series(vals), errors="coerce").to_numpy()
+                out[col] = np.array([comparable_value(x) for x in vals], dtype=float)
             else:
                 out[col] = np.nan
             cols[res] = col
