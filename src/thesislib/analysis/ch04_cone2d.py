@@ -309,16 +309,6 @@ def study_flux_rows(config=None) -> pd.DataFrame:
 STUDY_GRID_SETS = {"2 % gate": ("coarse", "reference", "fine"), "30 % gate": ("a30coarse", "a30", "a30fine")}
 
 
-def _fit_line(x, y) -> tuple[float, float]:
-    """Least-squares slope and intercept of y(x) (nan with fewer than two points)."""
-    x, y = np.asarray(x, float), np.asarray(y, float)
-    ok = np.isfinite(x) & np.isfinite(y)
-    if ok.sum() < 2:
-        return math.nan, math.nan
-    a, b = np.polyfit(x[ok], y[ok], 1)
-    return float(a), float(b)
-
-
 def study_findings(df: pd.DataFrame) -> pd.DataFrame:
     """What the study shows, as numbers (display units: mm, cm3/s): the break-up radius and the fingers
     at the bottom under grid refinement (:data:`STUDY_GRID_SETS`), their ranges over the 30 s runs at
@@ -361,7 +351,10 @@ def study_findings(df: pd.DataFrame) -> pd.DataFrame:
                   else STUDY_FLUX_VARIANT)
     for label, g in (("2 % gate (reference runs)", df[df["variant"] == "reference"]), (flux_label, flux)):
         if len(g) >= 2:
-            a, b = _fit_line(g["Q"] * CM3, g["r_crit_2d"] * MM)
+            try:
+                a, b = fg.linear_fit(g["Q"] * CM3, g["r_crit_2d"] * MM)
+            except ValueError:  # fewer than two finite points
+                a, b = math.nan, math.nan
             runs = ", ".join(g.sort_values("Q")["run"])
             rows += [{"quantity": f"r_crit 2-D(Q) slope, {label} [mm per cm3/s]", "value": a, "runs": runs},
                      {"quantity": f"r_crit 2-D(Q) intercept, {label} [mm]", "value": b, "runs": runs}]
