@@ -416,9 +416,10 @@ table_cone2d_fingers.inputs = lambda config: an4c.inputs(config) + an4.inputs_sw
 
 @register_table("ch04", "cone2d_study",
                 "Beyond the thesis: the 2-D cone runs under refinement of the grid and under changes of the gate "
-                "perturbation (amplitude, modes, seed), each against its reference run of the default config: "
-                "break-up, fingers at the bottom, the most flowing streams on one circle, the front's azimuthal "
-                "spread (column source: results/ or the committed summary reproduced/cone2d_study/).")
+                "perturbation (amplitude, modes, seed), of the run length and, at 30 % amplitude, of the flux, each "
+                "beside its reference run of the default config: break-up, fingers at the bottom, the most flowing "
+                "streams on one circle, the narrowest flowing passage, the front's azimuthal spread (column source: "
+                "results/ or the committed summary reproduced/cone2d_study/).")
 def table_cone2d_study(config=None) -> pd.DataFrame:
     return an4c.study_table_rows(an4c.study_rows(config))
 
@@ -436,6 +437,7 @@ def table_cone2d_study_findings(config=None) -> pd.DataFrame:
 
 
 table_cone2d_study_findings.inputs = table_cone2d_study.inputs
+
 
 @register_table("ch05", "coupling_comparison",
                 "Beyond the thesis (issue 14): the section-6 runs with the effectively monodisperse friction of phi0 "
