@@ -27,6 +27,14 @@ def repo_root() -> Path:
     )
 
 
+def existing_inputs(*rels) -> list[str]:
+    """Those of the repository-relative paths ``rels`` that exist, as strings: the committed summaries a
+    table or figure reads, listed as its inputs (so Snakemake remakes it when one changes) but never a
+    reason to make them."""
+    root = repo_root()
+    return [str(r) for r in rels if (root / r).exists()]
+
+
 def results_dir() -> Path:
     return repo_root() / "results"
 

@@ -239,7 +239,7 @@ def table_simulation_comparison(config=None) -> pd.DataFrame:
 CH03_DIGITISED = ("fig3_10_sand_thickness_width", "fig3_12_glass")
 table_simulation_comparison.inputs = lambda config: (comparison_inputs("ch03", config)
                                                      + an_dig.inputs(*CH03_DIGITISED)(config) + summary_inputs("ch03")
-                                                     + anfr.study_inputs(config))
+                                                     + anfr.study_inputs(config) + anfr.summary_inputs())
 
 
 @register_table("ch04", "cone_geometry",
@@ -464,7 +464,7 @@ def table_scheme_study(config=None) -> pd.DataFrame:
     return anfr.study_rows(config)
 
 
-table_scheme_study.inputs = anfr.study_inputs
+table_scheme_study.inputs = lambda config: anfr.study_inputs(config) + anfr.summary_inputs()
 
 
 @register_table("ch03", "face_rules_1d",
@@ -473,3 +473,6 @@ table_scheme_study.inputs = anfr.study_inputs
                 "per scheme and dx.")
 def table_face_rules_1d(config=None) -> pd.DataFrame:
     return anfr.line_study(config)
+
+
+table_face_rules_1d.inputs = anfr.line_inputs

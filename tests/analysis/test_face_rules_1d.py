@@ -92,3 +92,19 @@ def test_study_rows_take_the_committed_summary_for_runs_not_made_here(tmp_path, 
     assert [r["run"] for r in cmp] == ["ss_qm16_kt_default"] * 2 + ["ss_qm85_rules_default"]
     assert cmp[0]["computed"] == 4.2 and cmp[0]["reference value"] == pytest.approx(11.5, abs=0.5)
     assert cmp[2]["computed"] == 0.0 and cmp[2]["grid"] == "250 x 75"
+
+
+def test_the_tables_list_the_committed_summaries_they_read(tmp_path, monkeypatch):
+    """Tables ch03/scheme_study, ch03/simulation_comparison and ch03/face_rules_1d name the committed
+    summaries they read as inputs, so that Snakemake remakes them when one changes; not when the
+    summary is absent, and the 1-D table not when the config runs the 1-D study itself."""
+    from thesislib import paths, tables
+
+    study, line = tables.get("ch03", "scheme_study").func, tables.get("ch03", "face_rules_1d").func
+    cfg = paths.load_config()  # the repository's, whose committed summaries exist
+    assert str(fr_an.STUDY_SUMMARY) in study.inputs(cfg)
+    assert str(fr_an.STUDY_SUMMARY) in tables.get("ch03", "simulation_comparison").func.inputs(cfg)
+    assert line.inputs(cfg) == [str(fr_an.LINE_SUMMARY)]
+    assert line.inputs({"ch03": {"scheme_study": {"line_dx_mm": [2.5]}}}) == []
+    monkeypatch.setattr(paths, "repo_root", lambda: tmp_path)  # a tree without the summaries
+    assert fr_an.summary_inputs() == [] and line.inputs({"ch03": {"scheme_study": {"grids": {}}}}) == []

@@ -366,7 +366,7 @@ def study_findings(df: pd.DataFrame) -> pd.DataFrame:
 
 def study_summary_inputs() -> list[str]:
     """The committed study summary if it exists (an input of what reads it; never a reason to make the study)."""
-    return [str(STUDY_SUMMARY)] if (paths.repo_root() / STUDY_SUMMARY).exists() else []
+    return paths.existing_inputs(STUDY_SUMMARY)
 
 
 def study_record(config, configs, names) -> dict:

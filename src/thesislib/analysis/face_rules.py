@@ -190,6 +190,17 @@ def study_inputs(config) -> list[str]:
     return results.targets("ch03", "avalanche2d", list(study_names(config)))
 
 
+def summary_inputs() -> list[str]:
+    """The committed summary of the 2-D study runs if it exists (:data:`STUDY_SUMMARY`): an input of the
+    tables that read it, never a reason to make the study."""
+    return paths.existing_inputs(STUDY_SUMMARY)
+
+
+def line_inputs(config) -> list[str]:
+    """Inputs of table ``ch03/face_rules_1d``: the committed 1-D summary when the config runs no 1-D study."""
+    return [] if line_dxs(config) else paths.existing_inputs(LINE_SUMMARY)
+
+
 def study_measure(d: dict) -> dict:
     """The measurements of one study result (module doc): qm16-type runs (constant inflow) and
     qm85-type runs (inflow stopped) by their schedule."""
