@@ -476,3 +476,15 @@ def table_face_rules_1d(config=None) -> pd.DataFrame:
 
 
 table_face_rules_1d.inputs = anfr.line_inputs
+
+
+@register_table("ch03", "scheme_effects",
+                "How much the face rules move the erosion-deposition waves, per grid: period, deposit and crest at "
+                "x = 1.25 m over 100-200 s of the 1-D analogue and of the 2-D qm16 runs, the range over the schemes "
+                "run, both rules minus the standard KT speeds, the main effect of each rule where all four schemes "
+                "were run, and the ratio of |rules - kt| to that on the next coarser grid.")
+def table_scheme_effects(config=None) -> pd.DataFrame:
+    return anfr.effects_table(config)
+
+
+table_scheme_effects.inputs = anfr.effects_inputs

@@ -108,3 +108,36 @@ def test_the_tables_list_the_committed_summaries_they_read(tmp_path, monkeypatch
     assert line.inputs({"ch03": {"scheme_study": {"line_dx_mm": [2.5]}}}) == []
     monkeypatch.setattr(paths, "repo_root", lambda: tmp_path)  # a tree without the summaries
     assert fr_an.summary_inputs() == [] and line.inputs({"ch03": {"scheme_study": {"grids": {}}}}) == []
+
+
+def test_scheme_effects_are_the_factorial_main_effects():
+    """scheme_effects on exact data: period = p0 + a*held + b*slow + c*held*slow per grid gives
+    rules - kt = a + b + c and the main effects a + c/2 and b + c/2 (the mean change when a rule is
+    switched on, the other on or off); the gap ratio is |rules - kt| over that of the coarser grid;
+    a grid with only two schemes has no main effects."""
+    import pandas as pd
+
+    a, b, c, p0 = 0.4, 0.05, -0.02, 4.2
+    rows = []
+    for nx, ny, scale in ((250, 75, 1.0), (500, 150, 0.5)):
+        for sc, (held, slow) in fr_an.SCHEMES.items():
+            rows.append({"scheme": sc, "nx": nx, "ny": ny, "deposit_mm": 5.0 + 0.1 * held,
+                         "period_s": p0 + scale * (a * held + b * slow + c * held * slow)})
+    rows.append({"scheme": "rules", "nx": 1000, "ny": 300, "period_s": p0 + 0.1, "deposit_mm": 5.0})
+    rows.append({"scheme": "kt", "nx": 1000, "ny": 300, "period_s": p0, "deposit_mm": 5.0})
+    out = fr_an.scheme_effects(pd.DataFrame(rows), "nx", "2-D")
+    per = out[out["quantity"] == "period [s]"].set_index("grid")
+    assert list(per.index) == ["250 x 75", "500 x 150", "1000 x 300"]
+    assert per.loc["250 x 75", "rules - kt"] == pytest.approx(a + b + c)
+    assert per.loc["250 x 75", "held effect"] == pytest.approx(a + c / 2)
+    assert per.loc["250 x 75", "slow effect"] == pytest.approx(b + c / 2)
+    assert per.loc["500 x 150", "held effect"] == pytest.approx((a + c / 2) / 2)
+    assert per.loc["500 x 150", "gap ratio"] == pytest.approx(0.5)
+    assert per.loc["1000 x 300", "gap ratio"] == pytest.approx(0.1 / (0.5 * (a + b + c)))
+    assert per["gap ratio"].isna().iloc[0] and per["held effect"].isna().iloc[2]
+    assert per.loc["250 x 75", "min"] == pytest.approx(p0)
+    assert per.loc["250 x 75", "max"] == pytest.approx(p0 + a + b + c)
+    dep = out[out["quantity"] == "deposit [mm]"].set_index("grid")
+    assert dep.loc["250 x 75", "held effect"] == pytest.approx(0.1)
+    assert dep.loc["250 x 75", "slow effect"] == pytest.approx(0.0, abs=1e-12)
+    assert "crest [mm]" not in set(out["quantity"])  # no crest column: no crest rows

@@ -294,6 +294,67 @@ def comparison_rows(config=None) -> list[dict]:
     return rows
 
 
+#: the measured quantities whose scheme dependence :func:`scheme_effects` gives, with their units
+EFFECT_QUANTITIES = {"period": ("period_s", "s"), "deposit": ("deposit_mm", "mm"), "crest": ("crest_mm", "mm")}
+
+
+def scheme_effects(df: pd.DataFrame, by: str, label: str) -> pd.DataFrame:
+    """How much the face rules move each measured quantity, per grid: one row per value of ``by``
+    (the grid: ``nx`` of the 2-D study rows, with ``ny``; ``dx_mm`` of the 1-D ones) and per quantity of
+    :data:`EFFECT_QUANTITIES`.  Columns: the schemes present, the smallest and largest value over
+    them and the spread (largest minus smallest) in % of their mean; ``rules - kt``, both rules
+    minus the standard KT speeds; and, where all four schemes were run (a two-level factorial
+    design), the main effect of each rule, the mean change when it is switched on with the other
+    rule either on or off: held = ((rules - heldoff) + (slowoff - kt)) / 2, slow = ((rules - slowoff)
+    + (heldoff - kt)) / 2; ``gap ratio``, |rules - kt| on this grid over that on the next coarser
+    grid (below 1: the rules' effect shrinks under refinement)."""
+    rows = []
+    if not len(df):
+        return pd.DataFrame(rows)
+    for name, (col, unit) in EFFECT_QUANTITIES.items():
+        if col not in df:
+            continue
+        prev = None
+        for key, g in sorted(df.dropna(subset=[col]).groupby(by), key=lambda kv: kv[1]["nx"].iloc[0]):
+            v = g.set_index("scheme")[col]
+            nx = int(g["nx"].iloc[0])
+            grid = f"{nx} x {int(g['ny'].iloc[0])}" if "ny" in g else f"dx = {key:g} mm ({nx} cells)"
+            row = {"model": label, "grid": grid, "nx": nx, "quantity": f"{name} [{unit}]",
+                   "schemes": " ".join(k for k in SCHEMES if k in v.index),
+                   "min": float(v.min()), "max": float(v.max()),
+                   "spread_pct": float(100 * (v.max() - v.min()) / v.mean())}
+            gap = float(v["rules"] - v["kt"]) if {"rules", "kt"} <= set(v.index) else float("nan")
+            row["rules - kt"] = gap
+            if set(SCHEMES) <= set(v.index):
+                row["held effect"] = float((v["rules"] - v["heldoff"] + v["slowoff"] - v["kt"]) / 2)
+                row["slow effect"] = float((v["rules"] - v["slowoff"] + v["heldoff"] - v["kt"]) / 2)
+            else:
+                row["held effect"] = row["slow effect"] = float("nan")
+            coarser = prev is not None and prev != 0.0 and not math.isnan(prev)
+            row["gap ratio"] = abs(gap) / abs(prev) if coarser else float("nan")
+            prev = gap
+            rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def effects_table(config=None) -> pd.DataFrame:
+    """Table ``ch03/scheme_effects``: :func:`scheme_effects` of the 1-D analogue (:func:`line_rows`)
+    and of the 2-D qm16 runs (:func:`study_rows`), coarse grids first."""
+    line, _ = line_rows()
+    study = study_rows(config)
+    parts = [scheme_effects(line, "dx_mm", "1-D analogue") if len(line) else pd.DataFrame(),
+             scheme_effects(study[study["base"] == "qm16"], "nx", "2-D qm16") if len(study) else pd.DataFrame()]
+    parts = [p for p in parts if len(p)]
+    return pd.concat(parts, ignore_index=True) if parts else pd.DataFrame()
+
+
+def effects_inputs(config) -> list[str]:
+    """Inputs of :func:`effects_table`: the study runs, the committed summaries, and the generated 1-D
+    table when the config runs the 1-D study."""
+    return (study_inputs(config) + summary_inputs()
+            + ([str(LINE_TABLE)] if line_dxs(config) else line_inputs(config)))
+
+
 def save_summary(df: pd.DataFrame, rel: Path, what: str, commit: str | None = None) -> Path:
     """Write a study table as a committed summary (:data:`STUDY_SUMMARY`, :data:`LINE_SUMMARY`)
     under the repository root, with a provenance header: what made it, the commit of the code
