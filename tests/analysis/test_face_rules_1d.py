@@ -141,3 +141,18 @@ def test_scheme_effects_are_the_factorial_main_effects():
     assert dep.loc["250 x 75", "held effect"] == pytest.approx(0.1)
     assert dep.loc["250 x 75", "slow effect"] == pytest.approx(0.0, abs=1e-12)
     assert "crest [mm]" not in set(out["quantity"])  # no crest column: no crest rows
+
+
+def test_scheme_note_gives_the_rules_effect_on_the_run_grid(monkeypatch):
+    """The qm16 comparison rows quote the face rules' effect on their own grid: the range over the
+    schemes run there and both rules minus standard KT; nothing for a grid the study has not run."""
+    import pandas as pd
+
+    rows = pd.DataFrame([{"base": "qm16", "scheme": "rules", "nx": 250, "ny": 75, "period_s": 4.66, "deposit_mm": 5.57},
+                         {"base": "qm16", "scheme": "kt", "nx": 250, "ny": 75, "period_s": 4.22, "deposit_mm": 5.03},
+                         {"base": "qm85", "scheme": "kt", "nx": 250, "ny": 75, "H_mm": 7.9}])
+    monkeypatch.setattr(fr_an, "study_rows", lambda config=None: rows)
+    note = fr_an.scheme_note(250, "period")
+    assert "4.22-4.66 s over 2 schemes" in note and "standard KT +0.44 s" in note
+    assert "5.03-5.57 mm" in fr_an.scheme_note(250, "deposit") and "+0.54 mm" in fr_an.scheme_note(250, "deposit")
+    assert fr_an.scheme_note(1000, "period") == ""

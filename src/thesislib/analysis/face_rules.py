@@ -206,7 +206,8 @@ def study_measure(d: dict) -> dict:
     qm85-type runs (inflow stopped) by their schedule."""
     p = params_of(d)
     out = {"nx": p.nx, "ny": p.ny, "held_face": p.held_face, "slow_face": p.slow_face,
-           "wall_s": float(d["info"].get("wall_s_this_session", float("nan")))}
+           "wall_s": float(d["info"].get("wall_s_this_session", float("nan"))),
+           "threads": float(d["info"].get("threads", float("nan")))}
     t_stop = next((t for t, qm in p.schedule if qm == 0.0), math.inf)
     if math.isinf(t_stop):
         t = np.asarray(d["probe_t"], dtype=np.float64)
@@ -348,6 +349,25 @@ def effects_table(config=None) -> pd.DataFrame:
     return pd.concat(parts, ignore_index=True) if parts else pd.DataFrame()
 
 
+def scheme_note(nx: int, quantity: str, config=None) -> str:
+    """A clause for a comparison row of the default qm16 run on a grid of ``nx`` cells: how much the
+    face rules move ``quantity`` (a key of :data:`EFFECT_QUANTITIES`) on that grid in the scheme study
+    (:func:`scheme_effects` of the 2-D qm16 runs); empty when the study has no run on that grid."""
+    study = study_rows(config)
+    if not len(study):
+        return ""
+    eff = scheme_effects(study[study["base"] == "qm16"], "nx", "2-D qm16")
+    col, unit = EFFECT_QUANTITIES[quantity]
+    sel = eff[(eff["nx"] == nx) & (eff["quantity"] == f"{quantity} [{unit}]")] if len(eff) else eff
+    if not len(sel):
+        return ""
+    r = sel.iloc[0]
+    w0, w1 = STUDY_WINDOW
+    return (f"; face rules (scheme study on this grid, {w0:g}-{w1:g} s): {r['min']:.2f}-{r['max']:.2f} {unit} over "
+            f"{len(r['schemes'].split())} schemes, both rules minus standard KT {r['rules - kt']:+.2f} {unit} "
+            "(table ch03/scheme_effects)")
+
+
 def effects_inputs(config) -> list[str]:
     """Inputs of :func:`effects_table`: the study runs, the committed summaries, and the generated 1-D
     table when the config runs the 1-D study."""
@@ -355,10 +375,11 @@ def effects_inputs(config) -> list[str]:
             + ([str(LINE_TABLE)] if line_dxs(config) else line_inputs(config)))
 
 
-def save_summary(df: pd.DataFrame, rel: Path, what: str, commit: str | None = None) -> Path:
+def save_summary(df: pd.DataFrame, rel: Path, what: str, commit: str | None = None,
+                 wall: str = "wall-clock seconds of each run (1 thread, shared 2-core machine)") -> Path:
     """Write a study table as a committed summary (:data:`STUDY_SUMMARY`, :data:`LINE_SUMMARY`)
     under the repository root, with a provenance header: what made it, the commit of the code
-    that ran (default: this source tree's), the date."""
+    that ran (default: this source tree's), the date, and what the column ``wall_s`` measures."""
     import datetime
     import platform
 
@@ -366,6 +387,6 @@ def save_summary(df: pd.DataFrame, rel: Path, what: str, commit: str | None = No
     path.parent.mkdir(parents=True, exist_ok=True)
     head = (f"# {what}\n# commit {commit or results.git_revision()}, written "
             f"{datetime.datetime.now(datetime.timezone.utc):%Y-%m-%d %H:%M} UTC on {platform.machine()} "
-            f"({platform.system()}); wall_s: wall-clock seconds of each run (1 thread, shared 2-core machine)\n")
+            f"({platform.system()}); wall_s: {wall}\n")
     path.write_text(head + df.to_csv(index=False))
     return path
