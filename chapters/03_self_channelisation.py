@@ -701,18 +701,10 @@ else:
 # reference, and every scheme undershoots it.
 
 # %%
-if len(line):
-    for dx_mm, g in line.groupby("dx_mm"):
-        ps, ds = g["period_s"], g["deposit_mm"]
-        print(f"1-D, dx = {dx_mm:g} mm: period {ps.min():.3f}-{ps.max():.3f} s "
-              f"(spread {100 * (ps.max() - ps.min()) / ps.mean():.1f} %), deposit {ds.min():.3f}-{ds.max():.3f} mm")
+effects = fr_an.effects_table()  # table ch03/scheme_effects
+if len(effects):
+    display(effects.drop(columns=["nx"]).round(4))
 if len(study):
-    for (base, grid), g in study.groupby(["base", "grid"]):
-        if base == "qm16":
-            ps = g["period_s"]
-            print(f"2-D qm16, {grid} grid: period {ps.min():.2f}-{ps.max():.2f} s (spread "
-                  f"{100 * (ps.max() - ps.min()) / ps.mean():.0f} %), deposit {g['deposit_mm'].min():.2f}-"
-                  f"{g['deposit_mm'].max():.2f} mm over the schemes {list(g['scheme'])}")
-        else:
-            print(f"2-D qm85, {grid} grid: largest rate of change of the deposit's thickness, continued 2 s "
-                  "[um/s]:", {k: float(f"{v:.3g}") for k, v in zip(g["scheme"], g["dh_dt_um_s"])})
+    for grid, g in study[study["base"] == "qm85"].groupby("grid"):
+        print(f"2-D qm85, {grid} grid: largest rate of change of the deposit's thickness, continued 2 s "
+              "[um/s]:", {k: float(f"{v:.3g}") for k, v in zip(g["scheme"], g["dh_dt_um_s"])})

@@ -128,6 +128,7 @@ def test_scheme_effects_are_the_factorial_main_effects():
     out = fr_an.scheme_effects(pd.DataFrame(rows), "nx", "2-D")
     per = out[out["quantity"] == "period [s]"].set_index("grid")
     assert list(per.index) == ["250 x 75", "500 x 150", "1000 x 300"]
+    assert per.loc["500 x 150", "case"] == "2-D, 500 x 150, period" and out["case"].is_unique
     assert per.loc["250 x 75", "rules - kt"] == pytest.approx(a + b + c)
     assert per.loc["250 x 75", "held effect"] == pytest.approx(a + c / 2)
     assert per.loc["250 x 75", "slow effect"] == pytest.approx(b + c / 2)

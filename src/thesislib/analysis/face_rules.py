@@ -301,14 +301,15 @@ EFFECT_QUANTITIES = {"period": ("period_s", "s"), "deposit": ("deposit_mm", "mm"
 
 def scheme_effects(df: pd.DataFrame, by: str, label: str) -> pd.DataFrame:
     """How much the face rules move each measured quantity, per grid: one row per value of ``by``
-    (the grid: ``nx`` of the 2-D study rows, with ``ny``; ``dx_mm`` of the 1-D ones) and per quantity of
-    :data:`EFFECT_QUANTITIES`.  Columns: the schemes present, the smallest and largest value over
-    them and the spread (largest minus smallest) in % of their mean; ``rules - kt``, both rules
-    minus the standard KT speeds; and, where all four schemes were run (a two-level factorial
-    design), the main effect of each rule, the mean change when it is switched on with the other
-    rule either on or off: held = ((rules - heldoff) + (slowoff - kt)) / 2, slow = ((rules - slowoff)
-    + (heldoff - kt)) / 2; ``gap ratio``, |rules - kt| on this grid over that on the next coarser
-    grid (below 1: the rules' effect shrinks under refinement)."""
+    (the grid: ``nx`` of the 2-D study rows, with ``ny``; ``dx_mm`` of the 1-D ones) and per
+    quantity of :data:`EFFECT_QUANTITIES`.  Columns: ``case`` ("<label>, <grid>, <quantity>", a
+    unique key); the schemes present, the smallest and largest value over them and the spread
+    (largest minus smallest) in % of their mean; ``rules - kt``, both rules minus the standard KT
+    speeds; where all four schemes were run (a two-level factorial design), the main effect of
+    each rule, the mean change when it is switched on with the other rule either on or off:
+    held = ((rules - heldoff) + (slowoff - kt)) / 2, slow = ((rules - slowoff) + (heldoff - kt)) / 2;
+    ``gap ratio``, |rules - kt| on this grid over that on the next coarser grid (below 1: the
+    rules' effect shrinks under refinement)."""
     rows = []
     if not len(df):
         return pd.DataFrame(rows)
@@ -320,7 +321,8 @@ def scheme_effects(df: pd.DataFrame, by: str, label: str) -> pd.DataFrame:
             v = g.set_index("scheme")[col]
             nx = int(g["nx"].iloc[0])
             grid = f"{nx} x {int(g['ny'].iloc[0])}" if "ny" in g else f"dx = {key:g} mm ({nx} cells)"
-            row = {"model": label, "grid": grid, "nx": nx, "quantity": f"{name} [{unit}]",
+            row = {"case": f"{label}, {grid}, {name}", "model": label, "grid": grid, "nx": nx,
+                   "quantity": f"{name} [{unit}]",
                    "schemes": " ".join(k for k in SCHEMES if k in v.index),
                    "min": float(v.min()), "max": float(v.max()),
                    "spread_pct": float(100 * (v.max() - v.min()) / v.mean())}
