@@ -139,6 +139,15 @@ def _cmd_summarise(args) -> int:
         check_writable([Path(args.out)])
         ch04_cone2d.save_study_summary(cfg, args.config, args.out)
         return 0
+    if args.chapter == "scheme_study":
+        from .analysis import face_rules
+
+        want = face_rules.STUDY_SUMMARY
+        if not Path(args.out).as_posix().endswith(want.as_posix()):
+            raise UsageError(f"--out must be {want} for the scheme study, got {args.out}")
+        check_writable([Path(args.out)])
+        face_rules.save_study_summary(cfg, args.config, args.out)
+        return 0
     res = reproduced.resolution_of(cfg)
     if res not in reproduced.SUMMARISED:
         raise UsageError(f"--config must select a resolution of {', '.join(reproduced.SUMMARISED)} "
@@ -206,10 +215,12 @@ def build_parser() -> argparse.ArgumentParser:
         s.set_defaults(handler=handler)
 
     s = sub.add_parser("summarise", help="the committed summary of a chapter's runs at grid2x or paper resolution")
-    s.add_argument("chapter", choices=["ch03", "ch04", "ch05", "cone2d_study"],
-                   help="a chapter, or cone2d_study: the 2-D cone study of config/cone2d_study.yaml")
+    s.add_argument("chapter", choices=["ch03", "ch04", "ch05", "cone2d_study", "scheme_study"],
+                   help="a chapter, or cone2d_study: the 2-D cone study of config/cone2d_study.yaml, or "
+                        "scheme_study: the chapter-3 face-rule study (its runs present, committed rows for the rest)")
     s.add_argument("--out", required=True, help="reproduced/<resolution>/<chapter>_comparison.csv "
-                                                "(reproduced/cone2d_study/ch04_cone2d_study.csv for the study)")
+                                                "(reproduced/cone2d_study/ch04_cone2d_study.csv, "
+                                                "reproduced/scheme_study/ch03_scheme_study.csv for the studies)")
     s.add_argument("--config", nargs="*", default=[], help="workflow config files (YAML), merged in order")
     s.set_defaults(handler=_cmd_summarise)
 

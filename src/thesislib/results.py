@@ -185,6 +185,14 @@ def read_info(path) -> dict:
         return json.loads(ds.attrs["info"])
 
 
+def read_revision(path) -> str:
+    """The git revision of the code that wrote a result file (its ``git_revision`` attribute; "" if absent)."""
+    import xarray as xr
+
+    with xr.open_dataset(path, engine="h5netcdf") as ds:
+        return str(ds.attrs.get("git_revision", ""))
+
+
 def _load_npz(path) -> dict:
     with np.load(path, allow_pickle=False) as z:
         d = {k: z[k] for k in z.files}

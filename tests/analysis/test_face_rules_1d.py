@@ -157,3 +157,46 @@ def test_scheme_note_gives_the_rules_effect_on_the_run_grid(monkeypatch):
     assert "4.22-4.66 s over 2 schemes" in note and "standard KT +0.44 s" in note
     assert "5.03-5.57 mm" in fr_an.scheme_note(250, "deposit") and "+0.54 mm" in fr_an.scheme_note(250, "deposit")
     assert fr_an.scheme_note(1000, "period") == ""
+
+
+def test_the_study_summary_grows_grid_by_grid_and_keeps_each_rows_revision(tmp_path, monkeypatch):
+    """save_study_summary (thesislib summarise scheme_study): rows of runs present under results/ are
+    written with the revision in their result file, rows carried over from the committed summary keep
+    theirs (from an older text header too), and a second pass keeps both; no result: one clear error."""
+    import pandas as pd
+
+    from thesislib import paths, reproduced
+
+    monkeypatch.setattr(paths, "repo_root", lambda: tmp_path)
+    monkeypatch.setattr(fr_an.results, "read_revision", lambda path: "rev_new")
+    monkeypatch.setattr(fr_an.results, "git_revision", lambda: "rev_head")
+    base = {"base": "qm16", "label": "x", "nx": 500, "ny": 150, "period_s": 4.3, "deposit_mm": 5.5}
+    old = pd.DataFrame([{"run": "ss_a", "scheme": "rules", "grid": "2x", **base},
+                        {"run": "ss_b", "scheme": "kt", "grid": "2x", **base, "period_s": 4.2}])
+    fr_an.save_summary(old, fr_an.STUDY_SUMMARY, "older summary", commit="abc1234")
+    rows = [{"run": "ss_a", "scheme": "rules", "grid": "2x", **base, "period_s": 4.35, "source": "results/"},
+            {"run": "ss_b", "scheme": "kt", "grid": "2x", **base, "period_s": 4.2, "source": str(fr_an.STUDY_SUMMARY)}]
+    monkeypatch.setattr(fr_an, "study_rows", lambda config=None: pd.DataFrame(rows))
+    out = tmp_path / fr_an.STUDY_SUMMARY
+    fr_an.save_study_summary({}, ["config/config.yaml"], out)
+    df, meta = reproduced.read_summary(out)
+    assert meta["made_by"] == {"ss_a": "rev_new", "ss_b": "abc1234"}
+    assert meta["git_revision"] == "rev_head" and meta["grids"]["ss_a"] == "500 x 150"
+    assert list(df["period_s"]) == [4.35, 4.2] and "source" not in df
+    rows[0]["source"] = str(fr_an.STUDY_SUMMARY)  # a second pass: both carried over
+    rows[1]["source"] = "results/"
+    fr_an.save_study_summary({}, ["config/config.yaml"], out)
+    assert reproduced.read_summary(out)[1]["made_by"] == {"ss_a": "rev_new", "ss_b": "rev_new"}
+    monkeypatch.setattr(fr_an, "study_rows", lambda config=None: pd.DataFrame(rows).assign(source="x"))
+    with pytest.raises(fr_an.results.MissingResultError, match="no scheme-study result"):
+        fr_an.save_study_summary({}, [], out)
+
+
+def test_summarise_scheme_study_refuses_another_path(tmp_path, capsys):
+    """`thesislib summarise scheme_study` writes only the study's own summary path: one clear line."""
+    from thesislib import cli
+
+    rc = cli.main(["summarise", "scheme_study", "--out", str(tmp_path / "summary.csv")])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert rc == 2 and len(err) == 1 and str(fr_an.STUDY_SUMMARY) in err[0]
+    assert not (tmp_path / "summary.csv").exists()

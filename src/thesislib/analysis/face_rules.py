@@ -377,6 +377,56 @@ def effects_inputs(config) -> list[str]:
             + ([str(LINE_TABLE)] if line_dxs(config) else line_inputs(config)))
 
 
+STUDY_REMAKE = ("snakemake scheme_study --cores all --configfile config/scheme_study_default.yaml "
+                "config/scheme_study_2x.yaml && thesislib summarise scheme_study --out "
+                "reproduced/scheme_study/ch03_scheme_study.csv --config config/config.yaml "
+                "config/scheme_study_default.yaml config/scheme_study_2x.yaml")
+
+
+def _legacy_revision(meta: dict) -> str:
+    """The commit named by a summary header in the older text form ("commit <rev>, written ...")."""
+    import re
+
+    for k, v in meta.items():  # (reproduced.read_summary splits a text line at its first ": ")
+        m = re.match(r"commit ([0-9a-f]{7,40})\b", f"{k}: {v}")
+        if m:
+            return m.group(1)
+    return ""
+
+
+def save_study_summary(config, configs, out) -> Path:
+    """Write the committed summary :data:`STUDY_SUMMARY` (``out``) of the 2-D study: the rows of the
+    study runs present under results/ (:func:`study_rows`), and for the study's other runs the rows
+    of the summary already committed, so that a summary grows grid by grid.  Its header records, per
+    run, the git revision that made it (``made_by``: the result file's; a row carried over keeps its
+    own), the grid, what the wall time measures, and the numerics hash of the tree that summarised
+    it; all or nothing."""
+    from .. import reproduced
+
+    df = study_rows(config)
+    have = df[df["source"] == "results/"] if len(df) else df
+    if not len(have):
+        raise results.MissingResultError("no scheme-study result under results/ch03/avalanche2d/: run "
+                                         "`snakemake scheme_study --cores all --configfile ...` first")
+    old_meta = reproduced.read_summary(summary_path())[1] if summary_path().exists() else {}
+    old_made, legacy = old_meta.get("made_by") or {}, _legacy_revision(old_meta)
+    made_by = {}
+    for _, r in df.iterrows():
+        if r["source"] == "results/":
+            made_by[r["run"]] = results.read_revision(results.result_path("ch03", "avalanche2d", r["run"]))
+        else:
+            made_by[r["run"]] = old_made.get(r["run"]) or legacy
+    meta = {"study": "ch03: scheme_study: (thesislib.analysis.face_rules.study_rows)",
+            "git_revision": results.git_revision(), "numerics_hash": reproduced.numerics_hash(),
+            "configs": [reproduced._relative(c) for c in configs], "made_by": made_by,
+            "grids": {r["run"]: f"{int(r['nx'])} x {int(r['ny'])}" for _, r in df.iterrows()},
+            "wall_s": "column wall_s: the wall-clock seconds of each run's last leg on a shared 2-core machine, "
+                      "on the number of threads in column threads (rows without it: 1 thread)",
+            "remake": STUDY_REMAKE}
+    reproduced.write_summary(out, df.drop(columns="source"), meta)
+    return Path(out)
+
+
 def save_summary(df: pd.DataFrame, rel: Path, what: str, commit: str | None = None,
                  wall: str = "wall-clock seconds of each run (1 thread, shared 2-core machine)") -> Path:
     """Write a study table as a committed summary (:data:`STUDY_SUMMARY`, :data:`LINE_SUMMARY`)
