@@ -659,10 +659,11 @@ else:
 # $W_{10\%}$; the levee creep 10 s after the inflow stops: the largest speed anywhere, in % of the
 # BVP centre velocity, how many cells still move, and the largest rate of change of $h$ when the
 # deposit is continued for 2 s under the same scheme, which also shows mass that numerical
-# diffusion moves between cells held at zero momentum).  The default workflow runs them on
-# 250 × 75; `config/scheme_study_2x.yaml` adds 500 × 150 and `config/scheme_study_thesis.yaml`
-# the thesis grid.  Rows whose result is not present here come from the committed summary
-# (column `source`).
+# diffusion moves between cells held at zero momentum).  They are not part of the default
+# workflow: `config/scheme_study_default.yaml` runs them on 250 × 75,
+# `config/scheme_study_2x.yaml` on 500 × 150 (qm16 under the four schemes, qm85 with both rules
+# and with both off) and `config/scheme_study_thesis.yaml` on the thesis grid.  Rows whose result
+# is not present here come from the committed summary `reproduced/scheme_study/` (column `source`).
 
 # %%
 study = fr_an.study_rows()
@@ -679,26 +680,44 @@ else:
     print("no scheme-study run is present: snakemake scheme_study --cores all")
 
 # %% [markdown]
+# **What each rule does, and how it converges.**  Table `ch03/scheme_effects` (printed below)
+# puts the study on each grid side by side: the range of the period, deposit and crest over the
+# schemes, both rules minus the standard KT speeds, and, where all four schemes were run (both 2-D
+# grids and every 1-D grid), the *main effect* of each rule, the mean change when it is switched on
+# with the other rule on or off; the gap ratio is |rules − KT| over that on the next coarser grid.
+#
+# * The **held-face rule** carries the scheme dependence of the 2-D waves: it lengthens the period
+#   and thickens the deposit, and both effects shrink when the grid is halved (gap ratios well below
+#   one).
+# * The **slow-face rule** does little: on 500 × 150 it moves the period by less than the standard
+#   deviation of the wave intervals (table above).
+# * The two quantities **converge from opposite sides**. With the standard speeds the period hardly
+#   moves between 250 × 75 and 500 × 150, and the period with the rules falls towards it. With the
+#   rules the deposit hardly moves, and the deposit with the standard speeds rises towards it. On a
+#   coarse grid the rules are the better scheme for the deposit and the worse one for the period.
+#
 # **The scheme decision.**  What counts is whether the converged period and deposit depend on
 # the rules.  In the 1-D analogue they do not: the spread between the four schemes, several
 # per cent on a 1 cm grid (the regression test's), shrinks under refinement, and on the finest
-# grid the periods agree to within a per cent and the deposits to a few micrometres (printed
-# below).  On the default 2-D grid, whose $\Delta x$ = 1 cm is that coarse 1-D grid, the rules
-# lengthen the period by about as much, relative to it, as on the coarse 1-D grid, and thicken
-# the deposit; that deposit difference has no 1-D counterpart (there the deposit hardly depends
-# on the scheme on any grid): it is the held-face rule's own effect, the numerical mass
-# diffusion between static cells that flattens the deposit without it.  On 500 × 150 (both
-# rules and both off were run) the gap between the two schemes' periods and deposits shrinks
-# (printed below), as in 1-D; the other two schemes on that grid and the thesis grid are
-# defined but were not run here.  The rules are what keeps the
-# qm85 levees static after the drainage (without the held-face rule the deposit is held at zero
-# momentum but its thickness keeps changing by numerical mass diffusion between cells at rest:
-# printed below), so **the default stays both rules**.
-# The trade-off: on the default grid the 16 g/s period carries a scheme dependence of the size
-# printed below, and `held_face: false, slow_face: false` (the standard KT speeds, the thesis's
-# scheme) stays available for comparison.  The thesis's own simulated period is withheld in
-# this copy and is not compared; Takagi et al.'s (2011) 11.5 s remains the experimental
-# reference, and every scheme undershoots it.
+# grid the periods agree to within a per cent and the deposits to a few micrometres.  In 2-D the
+# scheme dependence shrinks the same way from 250 × 75 to 500 × 150.  The candidate ways to keep
+# static levees without touching the flowing dynamics come down to the split above:
+# restricting the rules to faces that touch held cells *is* the held-face rule alone (scheme
+# `slowoff`, which behaves nearly like both rules), and the held-face rule is at once what holds the
+# drained qm85 deposit (without it, cells held at zero momentum still exchange mass by numerical
+# diffusion and the deposit's thickness keeps changing: the rates printed below, on both grids) and
+# the source of the coarse-grid period shift; the slow-face rule, the criterion on the flow rather
+# than on the held cells, changes neither much.  No scheme was found that keeps the first without
+# the second on a coarse grid.  Because the dependence shrinks under refinement and the rules are
+# what keeps levees exactly static at the CFL step, **the default stays both rules**.
+# The trade-off: on a given grid the 16 g/s period and deposit carry the scheme dependence of
+# the table below (the comparison rows of the period and deposit quote it for their grid), and
+# `held_face: false, slow_face: false` (the standard KT speeds, the thesis's scheme) stays
+# available.  The thesis ran the standard speeds on 1000 × 300; its period is withheld in this copy
+# and is not compared.  Whether the schemes meet on that grid is what
+# `config/scheme_study_thesis.yaml` tests (defined, not yet run: about eight times a 500 × 150 run
+# each).  Takagi et al.'s (2011) 11.5 s remains the experimental reference, and every scheme
+# undershoots it.
 
 # %%
 effects = fr_an.effects_table()  # table ch03/scheme_effects

@@ -4,6 +4,7 @@
 
 #let study = gencsv("/tables/ch03/scheme_study.csv")
 #let line = gencsv("/tables/ch03/face_rules_1d.csv")
+#let eff = gencsv("/tables/ch03/scheme_effects.csv")
 
 == The face rules and the erosion–deposition period <sec-face-rules>
 
@@ -62,13 +63,16 @@ cells held at zero momentum still exchange mass by numerical diffusion.
 The thesis's own simulated period is withheld in this copy of the thesis, so it is not
 compared here; the experimental reference stays Takagi et al.'s (2011) 11.5 s, which every
 scheme undershoots by a factor of two or more, as the thesis reports for its own simulation.
-On twice the grid, 500 × 150, the period is
-#cell(study, "ss_qm16_rules_2x", "period_s", key: "run") s with both rules and
-#cell(study, "ss_qm16_kt_2x", "period_s", key: "run") s with both off, the deposit
-#cell(study, "ss_qm16_rules_2x", "deposit_mm", key: "run") and
-#cell(study, "ss_qm16_kt_2x", "deposit_mm", key: "run") mm (the two other schemes and the thesis
-grid are defined, `config/scheme_study_2x.yaml`, `config/scheme_study_thesis.yaml`, but were not
-run here).
+On twice the grid, 500 × 150, where all four schemes were run too, the period is
+#cell(study, "ss_qm16_rules_2x", "period_s", key: "run") s with both rules,
+#cell(study, "ss_qm16_slowoff_2x", "period_s", key: "run") s with the slow-face rule off,
+#cell(study, "ss_qm16_heldoff_2x", "period_s", key: "run") s with the held-face rule off and
+#cell(study, "ss_qm16_kt_2x", "period_s", key: "run") s with both off, and the deposit
+#cell(study, "ss_qm16_rules_2x", "deposit_mm", key: "run"),
+#cell(study, "ss_qm16_slowoff_2x", "deposit_mm", key: "run"),
+#cell(study, "ss_qm16_heldoff_2x", "deposit_mm", key: "run") and
+#cell(study, "ss_qm16_kt_2x", "deposit_mm", key: "run") mm. The thesis-grid runs are
+defined (`config/scheme_study_thesis.yaml`) but have not been made.
 
 #figure(gentable(study, keep: ("run", "nx", "ny", "period_s", "period_std_s", "deposit_mm", "crest_mm",
   "arrival_s", "H_mm", "W_cm", "W10_cm", "creep_pct", "dh_dt_um_s"), size: 6pt, lenient: true,
@@ -80,22 +84,64 @@ run here).
   110 s [% of the BVP $overline(u)(0)$] and the largest rate of change of the deposit's
   thickness [µm/s] when it is continued for 2 s under the same scheme.]) <tab-fr-2d>
 
+=== What each rule does, and how it converges
+@tab-fr-effects separates the two rules. Where all four schemes were run, the main effect of a
+rule is the mean change when it is switched on, with the other rule on or off. On 250 × 75 the
+held-face rule lengthens the period by
+#cell(eff, "2-D qm16, 250 x 75, period", "held effect", key: "case", digits: 2) s and thickens the
+deposit by #cell(eff, "2-D qm16, 250 x 75, deposit", "held effect", key: "case", digits: 2) mm;
+the slow-face rule by #cell(eff, "2-D qm16, 250 x 75, period", "slow effect", key: "case", digits: 2) s
+and #cell(eff, "2-D qm16, 250 x 75, deposit", "slow effect", key: "case", digits: 2) mm. On
+500 × 150 the held-face rule's effects fall to
+#cell(eff, "2-D qm16, 500 x 150, period", "held effect", key: "case", digits: 2) s and
+#cell(eff, "2-D qm16, 500 x 150, deposit", "held effect", key: "case", digits: 2) mm, and the
+slow-face rule moves the period by
+#cell(eff, "2-D qm16, 500 x 150, period", "slow effect", key: "case", digits: 1) s, less than the
+spread of the wave intervals. Both rules together minus the standard speeds fall by the factors
+#cell(eff, "2-D qm16, 500 x 150, period", "gap ratio", key: "case", digits: 2) (period) and
+#cell(eff, "2-D qm16, 500 x 150, deposit", "gap ratio", key: "case", digits: 2) (deposit) when the
+grid is halved. The two quantities converge from opposite sides. The period with the standard
+speeds hardly moves between the grids, and the period with the rules falls towards it. The deposit
+with the rules hardly moves, and the deposit with the standard speeds rises towards it. On a coarse
+grid the rules are the better scheme for the deposit and the worse one for the period.
+
+#figure(gentable(eff, keep: ("model", "grid", "quantity", "schemes", "min", "max", "spread_pct",
+  "rules - kt", "held effect", "slow effect", "gap ratio"), size: 6pt, lenient: true,
+  widths: (1.2fr, 2.4fr, 1.1fr, 2fr) + (0.8fr,) * 7),
+  caption: [The face rules' effect per grid (`tables/ch03/scheme_effects.csv`): range of the
+  period [s], deposit and crest [mm] over the schemes run, its spread in % of the mean, both rules
+  minus the standard KT speeds, the main effect of each rule where all four schemes were run, and
+  the ratio of |rules − KT| to that on the next coarser grid.]) <tab-fr-effects>
+
 === The default scheme
 What counts is whether the converged period and deposit depend on the rules. In the 1-D
 analogue they do not: the spread between the schemes, several per cent on a 1 cm grid, shrinks
 under refinement, and on $Delta x = 0.625$ mm the four periods agree to within a per cent and the
 deposits, #cell(line, "rules 0.625 mm", "deposit_mm", key: "case", digits: 4) mm with both rules
 and #cell(line, "kt 0.625 mm", "deposit_mm", key: "case", digits: 4) mm with both off, to a few
-micrometres. On the default 2-D grid, whose $Delta x = 1$ cm is that coarse 1-D grid, the rules
-lengthen the period (above) by about as much, relative to it, as on the coarse 1-D grid, and
-thicken the deposit, from #cell(study, "ss_qm16_kt_default", "deposit_mm", key: "run") mm
-(both off) to #cell(study, "ss_qm16_rules_default", "deposit_mm", key: "run") mm (both rules).
-The deposit difference has no 1-D counterpart (there the deposit hardly depends on the scheme on
-any grid): it is the held-face rule's own effect, the numerical mass diffusion between static
-cells that flattens the deposit without it. Whether the 2-D period differences collapse under
-refinement as in 1-D is what the 500 × 150 pair of @tab-fr-2d tests; the thesis-grid runs are
-defined and not made. Since the rules are what keeps the levees and deposits static at the CFL
-step, and the converged 1-D state does not depend on them, *the default stays both rules*. The
-trade-off: on the default grid the 16 g/s period carries the scheme dependence of @tab-fr-2d, a
-property of the grid; `held_face: false, slow_face: false` (the standard KT speeds of the
-thesis) stays available for comparison.
+micrometres. In 2-D the scheme dependence shrinks the same way from 250 × 75 to 500 × 150
+(@tab-fr-effects). The candidate ways to keep the levees static without touching the flowing
+dynamics come down to the split of @tab-fr-effects. Restricting the rules to faces that touch
+held cells is the held-face rule alone (scheme `slowoff`), which behaves nearly like both rules.
+The held-face rule is at once what holds the drained qm85 deposit and the source of the
+coarse-grid period shift. Continued for 2 s after the drainage on 500 × 150, the deposit's
+thickness changes at most at #cell(study, "ss_qm85_rules_2x", "dh_dt_um_s", key: "run") µm/s with
+both rules and at #cell(study, "ss_qm85_kt_2x", "dh_dt_um_s", key: "run") µm/s with both off.
+The slow-face rule, a criterion on the flow rather than on the held cells, changes neither much.
+No scheme was found that keeps the first effect without the second on a coarse grid. The rules
+also bring the moving width at 91 s closer to the steady theory's
+#cell(study, "ss_qm85_rules_2x", "W_bvp_cm", key: "run") cm on both grids:
+#cell(study, "ss_qm85_rules_default", "W_cm", key: "run") and
+#cell(study, "ss_qm85_rules_2x", "W_cm", key: "run") cm with both rules,
+#cell(study, "ss_qm85_kt_default", "W_cm", key: "run") and
+#cell(study, "ss_qm85_kt_2x", "W_cm", key: "run") cm with both off (on 250 × 75 and 500 × 150).
+The scheme dependence shrinks under refinement, and the rules are what keeps levees exactly static
+at the CFL step, so *the default stays both rules*. The trade-off: on a given grid the 16 g/s
+period and deposit carry the scheme dependence of @tab-fr-effects, and the comparison rows of the
+period and deposit quote it for their grid. `held_face: false, slow_face: false`, the standard KT
+speeds of the thesis, stays available for comparison. With them the period is
+#cell(study, "ss_qm16_kt_default", "period_s", key: "run") s on 250 × 75 and
+#cell(study, "ss_qm16_kt_2x", "period_s", key: "run") s on 500 × 150. The thesis's own value on
+1000 × 300 is withheld in this copy. Whether the schemes meet on that grid is what
+`config/scheme_study_thesis.yaml` tests; it is defined and has not been run (each run costs about
+eight times a 500 × 150 run).
