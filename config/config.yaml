@@ -82,9 +82,11 @@ ch03:
   # The face-rule scheme study (numerics.core.face_speeds; chapter-3 notebook, scheme study): run
   # ss_<base>_<scheme>_<grid> is the base run above with the overrides of `base:`, the switches of
   # the scheme and the grid of `grid_sizes:` (results/ch03/avalanche2d/ss_*.nc, table
-  # ch03/scheme_study).  `grids:` lists what the workflow runs: the default grid here (8 runs,
-  # 3-6 min each on 2 cores); config/scheme_study_2x.yaml adds 500 x 150 (30-60 min each),
-  # config/scheme_study_thesis.yaml the thesis grid 1000 x 300 (hours each, not yet run).
+  # ch03/scheme_study).  `grids:` lists what the workflow runs: nothing here; the overlays
+  # config/scheme_study_default.yaml (250 x 75, 8 runs, 4-5 min each on one thread),
+  # config/scheme_study_2x.yaml (500 x 150, 6 runs; measured on 2 threads of a 2-core machine:
+  # 13 min per qm16 run, 9 min per qm85 run) and config/scheme_study_thesis.yaml (1000 x 300,
+  # estimated at 8 times that: about 1.7 h per qm16 run; not yet run).
   scheme_study:
     schemes:
       rules: {held_face: true, slow_face: true}      # both rules: the default scheme
