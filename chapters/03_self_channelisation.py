@@ -722,8 +722,8 @@ else:
 # %%
 effects = fr_an.effects_table()  # table ch03/scheme_effects
 if len(effects):
-    display(effects.drop(columns=["nx"]).round(4))
+    display(effects.drop(columns=["case", "nx"]).set_index(["model", "grid", "quantity"]).round(4))
 if len(study):
-    for grid, g in study[study["base"] == "qm85"].groupby("grid"):
-        print(f"2-D qm85, {grid} grid: largest rate of change of the deposit's thickness, continued 2 s "
-              "[um/s]:", {k: float(f"{v:.3g}") for k, v in zip(g["scheme"], g["dh_dt_um_s"])})
+    for nx, g in study[study["base"] == "qm85"].groupby("nx"):
+        print(f"2-D qm85, {nx} x {int(g['ny'].iloc[0])}: largest rate of change of the deposit's thickness, "
+              "continued 2 s [um/s]:", {k: float(f"{v:.3g}") for k, v in zip(g["scheme"], g["dh_dt_um_s"])})
