@@ -28,6 +28,20 @@ def test_committed_summaries_are_not_stale():
             assert key in meta, (p, key)
 
 
+def test_committed_study_summaries_are_not_stale():
+    """The committed summaries of the studies beyond the thesis (the chapter-3 face-rule study, the
+    chapter-4 2-D cone study) were made, or summarised, by the numerics sources of this commit; when
+    this fails, remake the study with the command in its header (``remake``)."""
+    from thesislib.analysis import ch04_cone2d, face_rules
+
+    current = reproduced.numerics_hash(ROOT)
+    for rel in (face_rules.STUDY_SUMMARY, ch04_cone2d.STUDY_SUMMARY):
+        _, meta = reproduced.read_summary(ROOT / rel)
+        assert meta["numerics_hash"] == current, f"{rel} is stale (the numerics changed since): {meta['remake']}"
+        for key in ("study", "git_revision", "configs", "grids", "wall_s", "remake"):
+            assert key in meta, (rel, key)
+
+
 def test_numerics_hash_changes_with_a_numerics_source(tmp_path):
     for src in reproduced.NUMERICS_SOURCES:
         (tmp_path / src).parent.mkdir(parents=True, exist_ok=True)
