@@ -227,7 +227,8 @@ def table_derived(config=None) -> pd.DataFrame:
                 "theory (thesislib.channel), the thesis's statements and the quoted data.")
 def table_simulation_comparison(config=None) -> pd.DataFrame:
     # a row per user-digitised point of figs 3.10 and 3.12 (data/digitised/, when present)
-    rows = comparison("ch03", config)
+    # the qm16 period and deposit rows quote the face rules' effect on their grid (scheme study)
+    rows = anfr.with_scheme_notes(comparison("ch03", config), config)
     # the face-rule scheme study (rows per scheme and grid) and a row per user-digitised point of
     # figs 3.10 and 3.12 (data/digitised/, when present)
     extra = anfr.comparison_rows(config) + an_dig.comparison_rows(CH03_DIGITISED, config)

@@ -157,6 +157,16 @@ def test_scheme_note_gives_the_rules_effect_on_the_run_grid(monkeypatch):
     assert "4.22-4.66 s over 2 schemes" in note and "standard KT +0.44 s" in note
     assert "5.03-5.57 mm" in fr_an.scheme_note(250, "deposit") and "+0.54 mm" in fr_an.scheme_note(250, "deposit")
     assert fr_an.scheme_note(1000, "period") == ""
+    table = pd.DataFrame([
+        {"quantity": "erosion-deposition wave period [s], x = 1.25 m, y = 0", "run": "qm16", "grid": "250 x 75",
+         "note": "median"},
+        {"quantity": "deposit (trough) thickness between waves [mm], after 150 s", "run": "qm16",
+         "grid": "250 x 75", "note": "p10"},
+        {"quantity": "front arrival at x = 1.25 m, y = 0 [s]", "run": "qm16", "grid": "250 x 75", "note": "a"},
+        {"quantity": "erosion-deposition wave period [s], x = 1.25 m, y = 0", "run": "qm16", "grid": "1000 x 300",
+         "note": "fine"}])
+    noted = fr_an.with_scheme_notes(table)
+    assert noted["note"].tolist() == ["median" + note, "p10" + fr_an.scheme_note(250, "deposit"), "a", "fine"]
 
 
 def test_the_study_summary_grows_grid_by_grid_and_keeps_each_rows_revision(tmp_path, monkeypatch):

@@ -362,8 +362,6 @@ def comparison_rows(runs: dict) -> list[dict]:
             ]
     d = runs.get("qm16")
     if d is not None:
-        from . import face_rules  # (imports this module)
-
         mat = params_of(d).material
         t, h = probe_series(d)
         per = wave_period(t, h)
@@ -373,8 +371,7 @@ def comparison_rows(runs: dict) -> list[dict]:
                  "thesis's simulated period withheld in this copy; Takagi et al. (2011) experiment: about 11.5 s",
                  takagi, per["period"], f"median of {per['n_waves']} intervals after {per['t_from']:g} s; mean "
                  f"{per['period_mean']:.2f} +- {per['period_std']:.2f} s. "
-                 "The thesis also finds its period 'significantly' shorter than 11.5 s"
-                 + face_rules.scheme_note(params_of(d).nx, "period")),
+                 "The thesis also finds its period 'significantly' shorter than 11.5 s"),
             _row("front arrival at x = 1.25 m, y = 0 [s]", "qm16", d,
                  "78 s (fig 3.19 caption); 'approximately 90 s' (text)", 78.0, arrival_time(t, h),
                  "the thesis gives two values; the arrival depends on the grid "
@@ -382,8 +379,7 @@ def comparison_rows(runs: dict) -> list[dict]:
             _row("deposit (trough) thickness between waves [mm], after 150 s", "qm16", d,
                  f"'just over [withheld]', between h_stop = {fr.h_stop(mat) * MM:.2f} "
                  f"and h* = {fr.h_star(mat) * MM:.2f} mm",
-                 float(fr.h_stop(mat)) * MM, per["trough"] * MM,
-                 "10th percentile of h(t)" + face_rules.scheme_note(params_of(d).nx, "deposit")),
+                 float(fr.h_stop(mat)) * MM, per["trough"] * MM, "10th percentile of h(t)"),
             _row("total thickness at the wave crests [mm], after 150 s", "qm16", d, "'approximately 8 mm'", 8.0,
                  per["crest"] * MM, f"90th percentile; highest {per['crest_max'] * MM:.2f} mm"),
         ]

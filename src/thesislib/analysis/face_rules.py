@@ -370,6 +370,24 @@ def scheme_note(nx: int, quantity: str, config=None) -> str:
             "(table ch03/scheme_effects)")
 
 
+#: the qm16 rows of ``ch03/simulation_comparison`` (by the start of their quantity) that
+#: :func:`with_scheme_notes` annotates, and the quantity of :data:`EFFECT_QUANTITIES` they measure
+NOTED_ROWS = {"erosion-deposition wave period": "period", "deposit (trough) thickness": "deposit"}
+
+
+def with_scheme_notes(rows: pd.DataFrame, config=None) -> pd.DataFrame:
+    """The rows of ``ch03/simulation_comparison`` with :func:`scheme_note` appended to the note of the
+    qm16 period and deposit rows (:data:`NOTED_ROWS`) for the grid of their run."""
+    if not len(rows) or "quantity" not in rows:
+        return rows
+    out = rows.copy()
+    for i, r in out.iterrows():
+        key = next((v for k, v in NOTED_ROWS.items() if str(r["quantity"]).startswith(k)), None)
+        if key and r.get("run") == "qm16" and " x " in str(r.get("grid", "")):
+            out.at[i, "note"] = f"{r['note']}{scheme_note(int(str(r['grid']).split(' x ')[0]), key, config)}"
+    return out
+
+
 def effects_inputs(config) -> list[str]:
     """Inputs of :func:`effects_table`: the study runs, the committed summaries, and the generated 1-D
     table when the config runs the 1-D study."""
