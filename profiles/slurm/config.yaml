@@ -4,18 +4,24 @@
 # notebooks and summaries are short single-core jobs.  Checkpoints every 2 minutes mean a job
 # that hits its runtime limit resumes where it stopped when resubmitted (`--rerun-incomplete`).
 #
-# Sizes for the thesis resolution (config/paper.yaml).  The runtimes are ESTIMATES until the
-# paper runs have been made: cell updates per second from `thesislib bench` on a 2-core machine
-# (2-D: 2.2e7/s on 2 threads, 1.2e7/s on one; 1-D: 1.1e7-1.4e7/s on one thread) times cells times
-# steps (the time step scales with the smallest cell: 4x the default grid's steps for the 2-D
-# thesis grid, 10x for the 1-D one), with a factor 2 margin:
-#   avalanche2d 1000 x 300: qm85 ~1 h, flux_change ~1.6 h, qm16 ~1.8 h, mangeney2007 ~0.5 h on 2 cores;
-#   rollwaves1d 50 000 cells: 0.7-1.1 h on one core (docs/performance.md);  cone nr = 2000: under 10 s;
-#   cone2d 508 x 768: ~20x the default 212 x 256 run's 2 CPU minutes, ~40 min;  dambreak: seconds.
-# The wall time of every run made is recorded in its result file (info: wall_s_total, summed over
-# checkpoint restarts) and in the headers of the committed summaries reproduced/paper/*.csv: set
-# the runtimes from those once they exist.  Memory: the 2-D runs keep their output frames
-# (qm16: 90 frames x 3 fields x 300 000 cells in float32 = 0.32 GB) until the result is written.
+# Sizes for the thesis resolution (config/paper.yaml).  Measured where the runs have been made,
+# scaled from measured runs on finer-than-default grids otherwise (a run's cost scales with cells
+# times steps; the step with the smallest cell), on the project's 2-core machine:
+#   cone nr = 2000 (measured, reproduced/paper/ch04_comparison.csv): 1-13 s per run, 139 s for all 33;
+#   avalanche2d 500 x 150 (measured, reproduced/scheme_study/ch03_scheme_study.csv, 2 threads):
+#     qm16 to 200 s 764 s, qm85 (110 s) 510-527 s; the thesis grid 1000 x 300 has 4 times the cells
+#     and twice the steps, so about 8 times that: qm16 (300 s) ~2.5 h, qm85 ~1.2 h on 2 threads;
+#   rollwaves1d 10 000 cells (measured, reproduced/grid2x/ch05_comparison.csv, one thread):
+#     93-151 s per run of 1.3e5-1.9e5 steps (random_phi08, 2.2e5 steps: 96 s for its last leg,
+#     1665 s summed over restarts); 50 000 cells: 5 times the cells and steps, about 0.7-1.2 h
+#     per run on one thread;
+#   cone2d 508 x 512 (measured, reproduced/cone2d_study/, one thread): about 22 min per 30-s run;
+#     508 x 768: ~35 min;  dambreak: seconds.
+# The runtimes below leave a factor 2-4 over these.  The wall time of every run is recorded in its
+# result file (info: wall_s_total, summed over checkpoint restarts) and in the headers of the
+# committed summaries reproduced/paper/*.csv: set the runtimes from those once they exist.  Memory:
+# the 2-D runs keep their output frames (qm16: 90 frames x 3 fields x 300 000 cells in float32 =
+# 0.32 GB) until the result is written.
 executor: slurm
 jobs: 100
 cores: 256          # at most this many cores requested from the scheduler at once (and the cap on a job's threads)
