@@ -585,10 +585,12 @@ if "mangeney2007" in runs:
 #   scaling with the time step, and it capped the step at $10^{-4}$ s.  Here
 #   static cells are exactly static at the CFL step (about 6 times larger), and
 #   the flank cells that slump during the drainage come to rest (creep check
-#   above) on the default grid.  On a finer 500 × 150 grid (run by hand) some
-#   outer-flank cells keep a frozen, non-zero momentum after the drainage, at
-#   most 0.3 µm/s (4e-4 % of the channel velocity), with a thickness that no
-#   longer changes, instead of exactly zero: a small open defect of the solver.
+#   above) on the default grid.  On a finer 500 × 150 grid some outer-flank
+#   cells keep a small non-zero momentum after the drainage instead of exactly
+#   zero: a small open defect of the solver (scheme study below: 10 s after the
+#   inflow stops the largest speed is about 2e-3 % of the channel velocity, and
+#   the deposit's thickness changes at a fraction of a µm/s, against tens of
+#   µm/s with the standard KT speeds).
 # * **Moving width.** Cells at the channel edge where the BVP velocity is below
 #   ~1 % of the centre value are held static, so the moving width is a cell or so
 #   narrower than the BVP width on the default grid; the interpolated
@@ -600,13 +602,40 @@ if "mangeney2007" in runs:
 #   longer than the [withheld] period that emerges from the simulations",
 #   attributed to the depth-averaged model's description of the failure of the
 #   pile at the source).  The thesis gives two front arrival times at 1.25 m
-#   (78 s in the caption, "approximately 90 s" in the text).
+#   (78 s in the caption, "approximately 90 s" in the text).  On a given grid
+#   the period and the deposit also depend on the face rules of the scheme; their
+#   rows quote the range over the schemes on their grid (scheme study below).
 
 # %%
-sim_cmp = pd.DataFrame(an3.comparison_rows(runs))
+from thesislib.analysis import face_rules as fr_an  # noqa: E402
+
+sim_cmp = fr_an.with_scheme_notes(pd.DataFrame(an3.comparison_rows(runs)))
 if small:
     print("qm85 rows come from the SMALL VERSION (grid 80 x 30, 1 m chute): not a test of the theory")
 display(sim_cmp)
+
+# %% [markdown]
+# **Under grid refinement.**  The same rows on twice the default grid (500 × 150; the Mangeney et
+# al. run on 440 × 200) and on the thesis grid come from the committed summaries
+# `reproduced/grid2x/ch03_comparison.csv` and `reproduced/paper/ch03_comparison.csv` where these
+# runs have been made (their headers record the commit, grid and wall time); table
+# `ch03/convergence` puts each value on the three grids side by side, with the relative change
+# from grid to grid and the observed order where three grids allow it.
+
+# %%
+from thesislib import reproduced  # noqa: E402
+from thesislib import tables as thesis_tables  # noqa: E402
+
+if not small and not missing:  # every run is present: the convergence table from them and the summaries
+    display(thesis_tables.get("ch03", "convergence").func(config=cfg))
+else:
+    for res in reproduced.SUMMARISED:
+        got = reproduced.load_summary(res, "ch03")
+        if got is None:
+            print(f"no committed {res} summary of chapter 3 yet")
+            continue
+        print(f"{res} (reproduced/{res}/ch03_comparison.csv, made by {got[1]['git_revision'][:7]}):")
+        display(got[0][["quantity", "run", "grid", "reference value", "computed", "rel. diff"]])
 
 # %% [markdown]
 # ### The face rules of the scheme and the erosion-deposition period (scheme study)
@@ -637,8 +666,6 @@ display(sim_cmp)
 # `tests/analysis/test_face_rules_1d.py` records the state each scheme reaches on a 1 cm grid.
 
 # %%
-from thesislib.analysis import face_rules as fr_an  # noqa: E402
-
 line, line_src = fr_an.line_rows()
 if len(line):
     print(f"1-D analogue, q = {fr_an.LINE_Q:g} m^2/s (from {line_src}):")
