@@ -613,6 +613,8 @@ sim_cmp = fr_an.with_scheme_notes(pd.DataFrame(an3.comparison_rows(runs)))
 if small:
     print("qm85 rows come from the SMALL VERSION (grid 80 x 30, 1 m chute): not a test of the theory")
 display(sim_cmp)
+for _, r in sim_cmp[sim_cmp["quantity"].str.startswith(tuple(fr_an.NOTED_ROWS))].iterrows():
+    print(f"{r['quantity']} ({r['grid']}): {r['note']}")
 
 # %% [markdown]
 # **Under grid refinement.**  The same rows on twice the default grid (500 × 150; the Mangeney et
@@ -626,8 +628,10 @@ display(sim_cmp)
 from thesislib import reproduced  # noqa: E402
 from thesislib import tables as thesis_tables  # noqa: E402
 
-if not small and not missing:  # every run is present: the convergence table from them and the summaries
-    display(thesis_tables.get("ch03", "convergence").func(config=cfg))
+# every run is present, at the default resolution: the convergence table from them and the summaries
+if not small and not missing and cfg.get("resolution", "default") == "default":
+    with pd.option_context("display.float_format", "{:.4g}".format):
+        display(thesis_tables.get("ch03", "convergence").func(config=cfg))
 else:
     for res in reproduced.SUMMARISED:
         got = reproduced.load_summary(res, "ch03")
