@@ -124,29 +124,27 @@ def _cmd_table(args) -> int:
     return 0
 
 
+#: the studies beyond the thesis with a committed summary: name -> (module of thesislib.analysis with
+#: STUDY_SUMMARY and save_study_summary(config, configs, out), what it is)
+_STUDIES = {"cone2d_study": ("ch04_cone2d", "the cone2d study"), "scheme_study": ("face_rules", "the scheme study")}
+
+
 def _cmd_summarise(args) -> int:
     """``reproduced/<resolution>/<chapter>_comparison.csv``: the chapter's comparison rows from the
     results of a grid2x or paper config, with what made them (thesislib.reproduced)."""
     from . import reproduced, results, tables
 
     cfg = load_config(args.config)
-    if args.chapter == "cone2d_study":
-        from .analysis import ch04_cone2d
+    if args.chapter in _STUDIES:
+        import importlib
 
-        want = ch04_cone2d.STUDY_SUMMARY
+        module, what = _STUDIES[args.chapter]
+        study = importlib.import_module(f".analysis.{module}", __package__)
+        want = study.STUDY_SUMMARY
         if not Path(args.out).as_posix().endswith(want.as_posix()):
-            raise UsageError(f"--out must be {want} for the cone2d study, got {args.out}")
+            raise UsageError(f"--out must be {want} for {what}, got {args.out}")
         check_writable([Path(args.out)])
-        ch04_cone2d.save_study_summary(cfg, args.config, args.out)
-        return 0
-    if args.chapter == "scheme_study":
-        from .analysis import face_rules
-
-        want = face_rules.STUDY_SUMMARY
-        if not Path(args.out).as_posix().endswith(want.as_posix()):
-            raise UsageError(f"--out must be {want} for the scheme study, got {args.out}")
-        check_writable([Path(args.out)])
-        face_rules.save_study_summary(cfg, args.config, args.out)
+        study.save_study_summary(cfg, args.config, args.out)
         return 0
     res = reproduced.resolution_of(cfg)
     if res not in reproduced.SUMMARISED:
@@ -215,7 +213,7 @@ def build_parser() -> argparse.ArgumentParser:
         s.set_defaults(handler=handler)
 
     s = sub.add_parser("summarise", help="the committed summary of a chapter's runs at grid2x or paper resolution")
-    s.add_argument("chapter", choices=["ch03", "ch04", "ch05", "cone2d_study", "scheme_study"],
+    s.add_argument("chapter", choices=["ch03", "ch04", "ch05", *_STUDIES],
                    help="a chapter, or cone2d_study: the 2-D cone study of config/cone2d_study.yaml, or "
                         "scheme_study: the chapter-3 face-rule study (its runs present, committed rows for the rest)")
     s.add_argument("--out", required=True, help="reproduced/<resolution>/<chapter>_comparison.csv "
