@@ -609,7 +609,8 @@ if "mangeney2007" in runs:
 # %%
 from thesislib.analysis import face_rules as fr_an  # noqa: E402
 
-sim_cmp = fr_an.with_scheme_notes(pd.DataFrame(an3.comparison_rows(runs)))
+study = fr_an.study_rows()  # the scheme study's rows (shown in its section below)
+sim_cmp = fr_an.with_scheme_notes(pd.DataFrame(an3.comparison_rows(runs)), study)
 if small:
     print("qm85 rows come from the SMALL VERSION (grid 80 x 30, 1 m chute): not a test of the theory")
 display(sim_cmp)
@@ -697,7 +698,6 @@ else:
 # is not present here come from the committed summary `reproduced/scheme_study/` (column `source`).
 
 # %%
-study = fr_an.study_rows()
 if len(study):
     q16 = study[study["base"] == "qm16"]
     if len(q16):

@@ -228,10 +228,11 @@ def table_derived(config=None) -> pd.DataFrame:
 def table_simulation_comparison(config=None) -> pd.DataFrame:
     # a row per user-digitised point of figs 3.10 and 3.12 (data/digitised/, when present)
     # the qm16 period and deposit rows quote the face rules' effect on their grid (scheme study)
-    rows = anfr.with_scheme_notes(comparison("ch03", config), config)
+    study = anfr.study_rows(config)  # once: it continues the qm85 deposits of the study runs present
+    rows = anfr.with_scheme_notes(comparison("ch03", config), study)
     # the face-rule scheme study (rows per scheme and grid) and a row per user-digitised point of
     # figs 3.10 and 3.12 (data/digitised/, when present)
-    extra = anfr.comparison_rows(config) + an_dig.comparison_rows(CH03_DIGITISED, config)
+    extra = anfr.comparison_rows(config, study) + an_dig.comparison_rows(CH03_DIGITISED, config)
     if extra:
         rows = pd.concat([rows, pd.DataFrame(extra)], ignore_index=True)
     return reproduced.thesis_grid_column("ch03", rows, config)

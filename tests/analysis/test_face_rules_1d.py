@@ -144,7 +144,7 @@ def test_scheme_effects_are_the_factorial_main_effects():
     assert "crest [mm]" not in set(out["quantity"])  # no crest column: no crest rows
 
 
-def test_scheme_note_gives_the_rules_effect_on_the_run_grid(monkeypatch):
+def test_scheme_note_gives_the_rules_effect_on_the_run_grid():
     """The qm16 comparison rows quote the face rules' effect on their own grid: the range over the
     schemes run there and both rules minus standard KT; nothing for a grid the study has not run."""
     import pandas as pd
@@ -152,11 +152,12 @@ def test_scheme_note_gives_the_rules_effect_on_the_run_grid(monkeypatch):
     rows = pd.DataFrame([{"base": "qm16", "scheme": "rules", "nx": 250, "ny": 75, "period_s": 4.66, "deposit_mm": 5.57},
                          {"base": "qm16", "scheme": "kt", "nx": 250, "ny": 75, "period_s": 4.22, "deposit_mm": 5.03},
                          {"base": "qm85", "scheme": "kt", "nx": 250, "ny": 75, "H_mm": 7.9}])
-    monkeypatch.setattr(fr_an, "study_rows", lambda config=None: rows)
-    note = fr_an.scheme_note(250, "period")
+    eff = fr_an.qm16_effects(rows)
+    note = fr_an.scheme_note(250, "period", eff)
     assert "4.22-4.66 s over 2 schemes" in note and "standard KT +0.44 s" in note
-    assert "5.03-5.57 mm" in fr_an.scheme_note(250, "deposit") and "+0.54 mm" in fr_an.scheme_note(250, "deposit")
-    assert fr_an.scheme_note(1000, "period") == ""
+    dep = fr_an.scheme_note(250, "deposit", eff)
+    assert "5.03-5.57 mm" in dep and "+0.54 mm" in dep
+    assert fr_an.scheme_note(1000, "period", eff) == "" and fr_an.scheme_note(250, "period", pd.DataFrame()) == ""
     table = pd.DataFrame([
         {"quantity": "erosion-deposition wave period [s], x = 1.25 m, y = 0", "run": "qm16", "grid": "250 x 75",
          "note": "median"},
@@ -165,8 +166,8 @@ def test_scheme_note_gives_the_rules_effect_on_the_run_grid(monkeypatch):
         {"quantity": "front arrival at x = 1.25 m, y = 0 [s]", "run": "qm16", "grid": "250 x 75", "note": "a"},
         {"quantity": "erosion-deposition wave period [s], x = 1.25 m, y = 0", "run": "qm16", "grid": "1000 x 300",
          "note": "fine"}])
-    noted = fr_an.with_scheme_notes(table)
-    assert noted["note"].tolist() == ["median" + note, "p10" + fr_an.scheme_note(250, "deposit"), "a", "fine"]
+    noted = fr_an.with_scheme_notes(table, rows)
+    assert noted["note"].tolist() == ["median" + note, "p10" + dep, "a", "fine"]
 
 
 def test_the_study_summary_grows_grid_by_grid_and_keeps_each_rows_revision(tmp_path, monkeypatch):

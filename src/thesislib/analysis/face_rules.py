@@ -255,14 +255,15 @@ def study_rows(config=None) -> pd.DataFrame:
     return df.reset_index(drop=True)
 
 
-def comparison_rows(config=None) -> list[dict]:
+def comparison_rows(config=None, study: pd.DataFrame | None = None) -> list[dict]:
     """Rows of ``ch03/simulation_comparison`` from the scheme study (:func:`study_rows`): the qm16
     period and deposit, and the qm85 levee creep, per scheme and grid (the same columns as
     :func:`.ch03.comparison_rows`; the reference is Takagi et al. (2011) for the period, h_stop for
-    the deposit, 1 % of the channel velocity for the creep)."""
+    the deposit, 1 % of the channel velocity for the creep); ``study``: the study rows when the
+    caller has them already."""
     from .. import data
 
-    df = study_rows(config)
+    df = study_rows(config) if study is None else study
     if not len(df):
         return []
     mat = SAND_TAKAGI2011
@@ -346,21 +347,22 @@ def effects_table(config=None) -> pd.DataFrame:
     line, _ = line_rows()
     study = study_rows(config)
     parts = [scheme_effects(line, "dx_mm", "1-D analogue") if len(line) else pd.DataFrame(),
-             scheme_effects(study[study["base"] == "qm16"], "nx", "2-D qm16") if len(study) else pd.DataFrame()]
+             qm16_effects(study)]
     parts = [p for p in parts if len(p)]
     return pd.concat(parts, ignore_index=True) if parts else pd.DataFrame()
 
 
-def scheme_note(nx: int, quantity: str, config=None) -> str:
+def qm16_effects(study: pd.DataFrame) -> pd.DataFrame:
+    """:func:`scheme_effects` of the 2-D qm16 rows of the study rows ``study`` (:func:`study_rows`)."""
+    return scheme_effects(study[study["base"] == "qm16"], "nx", "2-D qm16") if len(study) else pd.DataFrame()
+
+
+def scheme_note(nx: int, quantity: str, effects: pd.DataFrame) -> str:
     """A clause for a comparison row of the default qm16 run on a grid of ``nx`` cells: how much the
-    face rules move ``quantity`` (a key of :data:`EFFECT_QUANTITIES`) on that grid in the scheme study
-    (:func:`scheme_effects` of the 2-D qm16 runs); empty when the study has no run on that grid."""
-    study = study_rows(config)
-    if not len(study):
-        return ""
-    eff = scheme_effects(study[study["base"] == "qm16"], "nx", "2-D qm16")
+    face rules move ``quantity`` (a key of :data:`EFFECT_QUANTITIES`) on that grid, from ``effects``
+    (:func:`qm16_effects`); empty when the study has no run on that grid."""
     col, unit = EFFECT_QUANTITIES[quantity]
-    sel = eff[(eff["nx"] == nx) & (eff["quantity"] == f"{quantity} [{unit}]")] if len(eff) else eff
+    sel = effects[(effects["nx"] == nx) & (effects["quantity"] == f"{quantity} [{unit}]")] if len(effects) else effects
     if not len(sel):
         return ""
     r = sel.iloc[0]
@@ -375,16 +377,18 @@ def scheme_note(nx: int, quantity: str, config=None) -> str:
 NOTED_ROWS = {"erosion-deposition wave period": "period", "deposit (trough) thickness": "deposit"}
 
 
-def with_scheme_notes(rows: pd.DataFrame, config=None) -> pd.DataFrame:
+def with_scheme_notes(rows: pd.DataFrame, study: pd.DataFrame) -> pd.DataFrame:
     """The rows of ``ch03/simulation_comparison`` with :func:`scheme_note` appended to the note of the
-    qm16 period and deposit rows (:data:`NOTED_ROWS`) for the grid of their run."""
+    qm16 period and deposit rows (:data:`NOTED_ROWS`) for the grid of their run; ``study``: the
+    study rows (:func:`study_rows`)."""
     if not len(rows) or "quantity" not in rows:
         return rows
+    effects = qm16_effects(study)
     out = rows.copy()
     for i, r in out.iterrows():
         key = next((v for k, v in NOTED_ROWS.items() if str(r["quantity"]).startswith(k)), None)
         if key and r.get("run") == "qm16" and " x " in str(r.get("grid", "")):
-            out.at[i, "note"] = f"{r['note']}{scheme_note(int(str(r['grid']).split(' x ')[0]), key, config)}"
+            out.at[i, "note"] = f"{r['note']}{scheme_note(int(str(r['grid']).split(' x ')[0]), key, effects)}"
     return out
 
 
