@@ -205,6 +205,7 @@ rule notebook:
         warm="build/numba_warm.stamp",
         mathjax="build/chapters/mathjax",
         results=SIMULATIONS,  # notebooks read the simulation results when present
+        tables=lambda wildcards: thesis_tables.notebook_inputs(wildcards.nb),  # and these generated tables
     output:
         ipynb="build/notebooks/{nb}.ipynb",
         html="build/chapters/{nb}.html",

@@ -128,3 +128,24 @@ def test_thesis_resolution_config_overrides_the_default():
     merged = load_config([str(ROOT / "config/config.yaml"), str(ROOT / "config/paper.yaml")])
     p = run_params(merged, "avalanche2d", "qm85")
     assert (p["nx"], p["ny"]) == (1000, 300)
+
+
+def test_notebooks_wait_for_the_tables_they_read():
+    # the chapter-3 notebook reads tables/ch03/face_rules_1d.csv (analysis.face_rules.line_rows) when it
+    # exists: the notebook job must list it as an input, or a render can run before the table is made and
+    # show the committed summary instead
+    from thesislib.analysis import face_rules
+
+    assert str(face_rules.LINE_TABLE) in tables.notebook_inputs("03_self_channelisation")
+    assert tables.notebook_inputs("05_bidisperse_roll_waves") == []
+    res = subprocess.run(
+        [sys.executable, "-m", "snakemake", "-n", "--forceall", "--cores", "1",
+         "build/chapters/03_self_channelisation.html"],
+        cwd=ROOT, capture_output=True, text=True, timeout=300,
+    )
+    assert res.returncode == 0, res.stderr
+    text = res.stdout + res.stderr
+    jobs = text.split("\nrule ")
+    nb_job = next(j for j in jobs if j.startswith("notebook:"))
+    assert str(face_rules.LINE_TABLE) in nb_job.split("output:")[0]
+    assert any(j.startswith("table:") and f"output: {face_rules.LINE_TABLE}" in j for j in jobs)

@@ -286,6 +286,18 @@ def comparison(chapter: str, config=None) -> pd.DataFrame:
     raise ValueError(f"chapter must be one of {', '.join(reproduced.COMPARISONS)}, got {chapter!r}")
 
 
+# the generated tables a chapter notebook reads (when present; else the committed summary they are made
+# from): inputs of the workflow's notebook rule, so that a render never runs before them
+NOTEBOOK_READS = {"ch03": [("ch03", "face_rules_1d")]}
+
+
+def notebook_inputs(notebook: str) -> list[str]:
+    """Snakemake targets of the generated tables the chapter notebook ``notebook`` (e.g.
+    ``03_self_channelisation``) reads: :data:`NOTEBOOK_READS` of its chapter."""
+    chapter = "ch" + notebook.split("_", 1)[0]
+    return [f"tables/{c}/{n}.csv" for c, n in NOTEBOOK_READS.get(chapter, []) if (c, n) in _TABLES]
+
+
 def comparison_inputs(chapter: str, config) -> list:
     """Snakemake targets of the runs :func:`comparison` reads."""
     if chapter == "ch03":
