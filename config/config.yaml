@@ -104,7 +104,9 @@ ch03:
     grids: {}
     # the 1-D analogue of qm16 (table ch03/face_rules_1d): every scheme on each dx [mm] (~25 min on one
     # core), when `line_dx_mm:` is set (config/scheme_study_default.yaml); without it the table is the
-    # committed summary reproduced/scheme_study/ch03_face_rules_1d.csv
+    # committed summary reproduced/scheme_study/ch03_face_rules_1d.csv (remade by `thesislib summarise
+    # face_rules_1d --out reproduced/scheme_study/ch03_face_rules_1d.csv --config config/config.yaml
+    # config/scheme_study_default.yaml`, which runs them)
 
 # Chapter 4 axisymmetric cone runs (figs 4.7, 4.8): one Snakemake job each,
 # results/ch04/cone/<run>.nc.  Any field of thesislib.models.cone.ConeParams may

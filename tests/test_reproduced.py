@@ -40,6 +40,12 @@ def test_committed_study_summaries_are_not_stale():
         assert meta["numerics_hash"] == current, f"{rel} is stale (the numerics changed since): {meta['remake']}"
         for key in ("study", "git_revision", "configs", "grids", "wall_s", "remake"):
             assert key in meta, (rel, key)
+    # the 1-D analogue of the face-rule study (its runs are made by the summarise command itself)
+    _, meta = reproduced.read_summary(ROOT / face_rules.LINE_SUMMARY)
+    assert meta.get("numerics_hash") == current, \
+        f"{face_rules.LINE_SUMMARY} is stale (the numerics changed since): {face_rules.LINE_REMAKE}"
+    for key in ("study", "git_revision", "configs", "dx_mm", "wall_s", "remake"):
+        assert key in meta, (face_rules.LINE_SUMMARY, key)
 
 
 def test_numerics_hash_changes_with_a_numerics_source(tmp_path):

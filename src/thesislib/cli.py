@@ -124,9 +124,11 @@ def _cmd_table(args) -> int:
     return 0
 
 
-#: the studies beyond the thesis with a committed summary: name -> (module of thesislib.analysis with
-#: STUDY_SUMMARY and save_study_summary(config, configs, out), what it is)
-_STUDIES = {"cone2d_study": ("ch04_cone2d", "the cone2d study"), "scheme_study": ("face_rules", "the scheme study")}
+#: the studies beyond the thesis with a committed summary: name -> (module of thesislib.analysis, the
+#: name there of its path and of its writer ``save(config, configs, out)``, what it is)
+_STUDIES = {"cone2d_study": ("ch04_cone2d", "STUDY_SUMMARY", "save_study_summary", "the cone2d study"),
+            "scheme_study": ("face_rules", "STUDY_SUMMARY", "save_study_summary", "the scheme study"),
+            "face_rules_1d": ("face_rules", "LINE_SUMMARY", "save_line_summary", "the 1-D face-rule study")}
 
 
 def _cmd_summarise(args) -> int:
@@ -138,13 +140,13 @@ def _cmd_summarise(args) -> int:
     if args.chapter in _STUDIES:
         import importlib
 
-        module, what = _STUDIES[args.chapter]
+        module, path_name, save_name, what = _STUDIES[args.chapter]
         study = importlib.import_module(f".analysis.{module}", __package__)
-        want = study.STUDY_SUMMARY
+        want = getattr(study, path_name)
         if not Path(args.out).as_posix().endswith(want.as_posix()):
             raise UsageError(f"--out must be {want} for {what}, got {args.out}")
         check_writable([Path(args.out)])
-        study.save_study_summary(cfg, args.config, args.out)
+        getattr(study, save_name)(cfg, args.config, args.out)
         return 0
     res = reproduced.resolution_of(cfg)
     if res not in reproduced.SUMMARISED:
@@ -215,10 +217,12 @@ def build_parser() -> argparse.ArgumentParser:
     s = sub.add_parser("summarise", help="the committed summary of a chapter's runs at grid2x or paper resolution")
     s.add_argument("chapter", choices=["ch03", "ch04", "ch05", *_STUDIES],
                    help="a chapter, or cone2d_study: the 2-D cone study of config/cone2d_study.yaml, or "
-                        "scheme_study: the chapter-3 face-rule study (its runs present, committed rows for the rest)")
+                        "scheme_study: the chapter-3 face-rule study (its runs present, committed rows for the rest), "
+                        "or face_rules_1d: its 1-D analogue (runs it, about 25 min on one core)")
     s.add_argument("--out", required=True, help="reproduced/<resolution>/<chapter>_comparison.csv "
                                                 "(reproduced/cone2d_study/ch04_cone2d_study.csv, "
-                                                "reproduced/scheme_study/ch03_scheme_study.csv for the studies)")
+                                                "reproduced/scheme_study/ch03_scheme_study.csv, "
+                                                "reproduced/scheme_study/ch03_face_rules_1d.csv for the studies)")
     s.add_argument("--config", nargs="*", default=[], help="workflow config files (YAML), merged in order")
     s.set_defaults(handler=_cmd_summarise)
 

@@ -211,3 +211,41 @@ def test_summarise_scheme_study_refuses_another_path(tmp_path, capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert rc == 2 and len(err) == 1 and str(fr_an.STUDY_SUMMARY) in err[0]
     assert not (tmp_path / "summary.csv").exists()
+
+
+def test_the_line_summary_records_what_made_it_and_reads_back(tmp_path, monkeypatch, capsys):
+    """save_line_summary (thesislib summarise face_rules_1d): the rows of line_table on the config's dx,
+    with the revision, numerics hash, configs and dx in the header; line_study and line_rows read it back
+    (the header lines only); a config without line_dx_mm: one clear line, nothing written."""
+    import pandas as pd
+
+    from thesislib import cli, paths, reproduced
+
+    monkeypatch.setattr(paths, "repo_root", lambda: tmp_path)
+    monkeypatch.setattr(fr_an.results, "git_revision", lambda: "rev_head")
+    seen = {}
+
+    def fake_table(dxs):
+        seen["dxs"] = dxs
+        return pd.DataFrame([{"case": "rules 2.5 mm", "scheme": "rules", "label": "a # b", "dx_mm": 2.5,
+                              "period_s": 1.5, "wall_s": 1.0}])
+
+    monkeypatch.setattr(fr_an, "line_table", fake_table)
+    out = tmp_path / fr_an.LINE_SUMMARY
+    cfg = {"ch03": {"scheme_study": {"line_dx_mm": [2.5, 1.25]}}}
+    fr_an.save_line_summary(cfg, ["config/config.yaml"], out)
+    assert seen["dxs"] == (2.5e-3, 1.25e-3)
+    df, meta = reproduced.read_summary(out)
+    assert meta["git_revision"] == "rev_head" and meta["dx_mm"] == [2.5, 1.25]
+    assert meta["numerics_hash"] == reproduced.numerics_hash() and meta["remake"] == fr_an.LINE_REMAKE
+    assert df["label"].tolist() == ["a # b"] and df["period_s"].tolist() == [1.5]
+    got = fr_an.line_study({"ch03": {"scheme_study": {"grids": {}}}})  # a config without line_dx_mm
+    assert got["label"].tolist() == ["a # b"] and got["source"].tolist() == [str(fr_an.LINE_SUMMARY)]
+    rows, src = fr_an.line_rows()
+    assert src == str(fr_an.LINE_SUMMARY) and rows["period_s"].tolist() == [1.5]
+    out.unlink()
+    plain = tmp_path / "plain.yaml"
+    plain.write_text("ch03:\n  scheme_study:\n    grids: {}\n")
+    rc = cli.main(["summarise", "face_rules_1d", "--out", str(out), "--config", str(plain)])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert rc == 2 and len(err) == 1 and "line_dx_mm" in err[0] and not out.exists()

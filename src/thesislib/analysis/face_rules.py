@@ -119,8 +119,9 @@ def line_study(config=None) -> pd.DataFrame:
         out = line_table(dxs)
         out["source"] = "computed"
         return out
-    path = paths.repo_root() / LINE_SUMMARY
-    out = pd.read_csv(path, comment="#")
+    from .. import reproduced
+
+    out = reproduced.read_summary(paths.repo_root() / LINE_SUMMARY)[0]
     out["source"] = str(LINE_SUMMARY)
     return out
 
@@ -160,10 +161,13 @@ def line_table(dxs=(2.5e-3, 1.25e-3, 6.25e-4), schemes=tuple(SCHEMES), t_end: fl
 def line_rows() -> tuple[pd.DataFrame, str]:
     """The 1-D convergence table and where it comes from: the generated ``tables/ch03/face_rules_1d.csv``
     when present, else the committed summary :data:`LINE_SUMMARY` (an empty frame when neither exists)."""
-    for rel in (LINE_TABLE, LINE_SUMMARY):
-        path = paths.repo_root() / rel
-        if path.exists():
-            return pd.read_csv(path, comment="#"), str(rel)
+    from .. import reproduced
+
+    table, summary = paths.repo_root() / LINE_TABLE, paths.repo_root() / LINE_SUMMARY
+    if table.exists():
+        return pd.read_csv(table, comment="#"), str(LINE_TABLE)
+    if summary.exists():
+        return reproduced.read_summary(summary)[0], str(LINE_SUMMARY)
     return pd.DataFrame(), ""
 
 
@@ -446,6 +450,36 @@ def save_study_summary(config, configs, out) -> Path:
                       "on the number of threads in column threads (rows without it: 1 thread)",
             "remake": STUDY_REMAKE}
     reproduced.write_summary(out, df.drop(columns="source"), meta)
+    return Path(out)
+
+
+LINE_REMAKE = ("thesislib summarise face_rules_1d --out reproduced/scheme_study/ch03_face_rules_1d.csv "
+               "--config config/config.yaml config/scheme_study_default.yaml")
+
+
+def save_line_summary(config, configs, out) -> Path:
+    """Write the committed summary :data:`LINE_SUMMARY` (``out``) of the 1-D study: the runs of
+    :func:`line_table` on :func:`line_dxs` of the config (every scheme on each dx, one thread, about
+    25 min), with the git revision and numerics hash of the tree that ran them, the configs, the dx
+    and what the wall time measures in its header; all or nothing."""
+    import datetime
+
+    from .. import reproduced
+
+    dxs = line_dxs(config)
+    if not dxs:
+        raise ValueError("the config sets no ch03: scheme_study: line_dx_mm: (the dx of the 1-D study); "
+                         "use --config config/config.yaml config/scheme_study_default.yaml")
+    t0 = time.perf_counter()
+    df = line_table(dxs)
+    meta = {"study": "ch03: scheme_study: line_dx_mm: (thesislib.analysis.face_rules.line_table)",
+            "git_revision": results.git_revision(), "numerics_hash": reproduced.numerics_hash(),
+            "configs": [reproduced._relative(c) for c in configs], "dx_mm": [dx * MM for dx in dxs],
+            "written_utc": f"{datetime.datetime.now(datetime.timezone.utc):%Y-%m-%d %H:%M}",
+            "wall_s": "column wall_s: the wall-clock seconds of each run on one thread of a shared 2-core "
+                      f"machine; {time.perf_counter() - t0:.0f} s in all",
+            "remake": LINE_REMAKE}
+    reproduced.write_summary(out, df, meta)
     return Path(out)
 
 
