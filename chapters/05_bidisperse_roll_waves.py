@@ -545,6 +545,32 @@ pde_table = an5.pde_comparison(pde)
 pde_table
 
 # %% [markdown]
+# **Under grid refinement.**  The same comparison on 10 000 cells ($\Delta x$ = 0.5 mm) and on
+# the thesis's 50 000 cells ($\Delta x$ = 0.1 mm) comes from the committed summaries
+# `reproduced/grid2x/ch05_comparison.csv` and `reproduced/paper/ch05_comparison.csv` (their
+# headers record the commit, config, grid and wall time of every run); table `ch05/convergence`
+# puts each value on the three grids side by side, with the relative change from grid to grid
+# and the observed order $p$ of $f(n) = f_* + C n^{-p}$ where three grids give one (the grids
+# are not refined by one ratio: $n$ = 5000, 10 000, 50 000).
+
+# %%
+from thesislib import reproduced  # noqa: E402
+from thesislib import tables as thesis_tables  # noqa: E402
+
+if not computed_here and config.get("resolution", "default") == "default":
+    conv = thesis_tables.get("ch05", "convergence").func(config=config)
+    with pd.option_context("display.float_format", "{:.4g}".format, "display.max_columns", None):
+        display(conv)
+else:  # results computed here or another resolution: the committed summaries as they are
+    for res in reproduced.SUMMARISED:
+        got = reproduced.load_summary(res, "ch05")
+        if got is None:
+            print(f"no committed {res} summary of chapter 5 yet")
+            continue
+        print(f"{res} (reproduced/{res}/ch05_comparison.csv, made by {got[1]['git_revision'][:7]}):")
+        display(got[0])
+
+# %% [markdown]
 # **Rows for the comparison table of section 7** (default configuration; the
 # computed table above gives the values of the active configuration):
 #
