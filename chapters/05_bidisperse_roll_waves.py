@@ -554,6 +554,8 @@ pde_table
 # are not refined by one ratio: $n$ = 5000, 10 000, 50 000).
 
 # %%
+from IPython.display import display  # noqa: E402
+
 from thesislib import reproduced  # noqa: E402
 from thesislib import tables as thesis_tables  # noqa: E402
 

@@ -159,3 +159,18 @@ def test_comparable_value_reads_a_mean_with_its_spread():
     assert reproduced.comparable_value(0.25) == 0.25 and reproduced.comparable_value("4.317") == 4.317
     for text in ("(input)", "~0.2", "", None):
         assert math.isnan(reproduced.comparable_value(text))
+
+
+def test_summary_record_names_the_revision_of_each_run_and_of_the_summariser(monkeypatch):
+    """A summary may be written by a later commit than the one that ran its results (same numerics):
+    the header keeps both, the runs' revisions under made_by."""
+    from thesislib import results
+
+    monkeypatch.setattr(results, "git_revision", lambda: "rev_summariser")
+    runs = {"a01": {"params": {"nx": 50000}, "wall_s_total": 10.0},
+            "a05": {"params": {"nx": 50000}, "wall_s_this_session": 5.0}}
+    meta = reproduced.summary_record("ch05", {"resolution": "paper"}, ["config/paper.yaml"], runs,
+                                     {"a01": "rev_a", "a05": "rev_b"})
+    assert meta["git_revision"] == "rev_summariser" and meta["made_by"] == {"a01": "rev_a", "a05": "rev_b"}
+    assert meta["grids"] == {"a01": "nx = 50000", "a05": "nx = 50000"} and meta["wall_s_total"] == 15.0
+    assert "made_by" not in reproduced.summary_record("ch05", {"resolution": "paper"}, [], runs)

@@ -158,8 +158,10 @@ def _cmd_summarise(args) -> int:
         raise UsageError(f"--out must be {want} for chapter {args.chapter} at resolution {res}, got {out}")
     check_writable([out])
     df = tables.comparison(args.chapter, cfg)
-    runs = {Path(t).stem: results.read_info(t) for t in tables.comparison_inputs(args.chapter, cfg)}
-    reproduced.write_summary(out, df, reproduced.summary_record(args.chapter, cfg, args.config, runs))
+    targets = tables.comparison_inputs(args.chapter, cfg)
+    runs = {Path(t).stem: results.read_info(t) for t in targets}
+    made_by = {Path(t).stem: results.read_revision(t) for t in targets}
+    reproduced.write_summary(out, df, reproduced.summary_record(args.chapter, cfg, args.config, runs, made_by))
     return 0
 
 

@@ -132,8 +132,10 @@ def is_stale(meta: dict, root: Path | None = None) -> bool:
     return meta.get("numerics_hash") != numerics_hash(root)
 
 
-def summary_record(chapter: str, config: dict, configs, runs: dict) -> dict:
-    """The header of a chapter summary: what made it (``runs``: run name -> result ``info``)."""
+def summary_record(chapter: str, config: dict, configs, runs: dict, made_by: dict | None = None) -> dict:
+    """The header of a chapter summary: what made it (``runs``: run name -> result ``info``;
+    ``made_by``: run name -> the git revision of the code that ran it, when known).  ``git_revision``
+    is the revision of the tree that summarised the runs."""
     from .results import git_revision
 
     res = resolution_of(config)
@@ -142,6 +144,7 @@ def summary_record(chapter: str, config: dict, configs, runs: dict) -> dict:
         "chapter": chapter,
         "resolution": res,
         "git_revision": git_revision(),
+        **({"made_by": dict(made_by)} if made_by else {}),
         "numerics_hash": numerics_hash(),
         "configs": [_relative(c) for c in configs],
         "grids": {r: _grid(info) for r, info in runs.items()},

@@ -158,7 +158,9 @@ def pde_comparison(runs: dict) -> pd.DataFrame:
     skipped).  Periodic runs: the last wave at t = 20 s against the wave with the inflow flux and the
     forcing frequency.  Random runs: tracked front speeds (mean and standard deviation over waves),
     median front spacing and median wave amplitude at the probe, against the wave with the inflow
-    flux and that spacing, and the measured speeds/amplitudes (data/ch5_rollwave_experiments.csv)."""
+    flux and that spacing, and the measured speeds/amplitudes (data/ch5_rollwave_experiments.csv).
+    The PDE column carries one digit more than the theory columns, so that the convergence table
+    (:func:`thesislib.reproduced.convergence_rows`) sees the change from grid to grid."""
     rows = []
 
     def row(run, q, pde, theory, exp="", note=""):
@@ -171,11 +173,11 @@ def pde_comparison(runs: dict) -> pd.DataFrame:
         d = runs[r]
         c = last_wave_comparison(d)
         g = sim_grid_label(d)
-        row(r, "wave speed [m/s]", f"{c['speed']:.4f}", f"{c['theory_speed']:.4f}", "", g)
-        row(r, "wavelength [m]", f"{c['wavelength']:.4f}", f"{c['theory_wavelength']:.4f}")
-        row(r, "crest h- [mm]", f"{c['h_max'] * MM:.3f}", f"{c['theory_h_max'] * MM:.3f}")
-        row(r, "trough h+ [mm]", f"{c['h_min'] * MM:.3f}", f"{c['theory_h_min'] * MM:.3f}")
-        row(r, "mean phi over the wave", f"{c['mean_phi']:.4f}", f"{c['theory_mean_phi']:.4f}", "",
+        row(r, "wave speed [m/s]", f"{c['speed']:.5f}", f"{c['theory_speed']:.4f}", "", g)
+        row(r, "wavelength [m]", f"{c['wavelength']:.5f}", f"{c['theory_wavelength']:.4f}")
+        row(r, "crest h- [mm]", f"{c['h_max'] * MM:.4f}", f"{c['theory_h_max'] * MM:.3f}")
+        row(r, "trough h+ [mm]", f"{c['h_min'] * MM:.4f}", f"{c['theory_h_min'] * MM:.3f}")
+        row(r, "mean phi over the wave", f"{c['mean_phi']:.5f}", f"{c['theory_mean_phi']:.4f}", "",
             f"ODE class: {c['theory_kind']}")
     exp_v = experiment_speeds()
     exp_a = experiment_amplitudes()
@@ -191,11 +193,11 @@ def pde_comparison(runs: dict) -> pd.DataFrame:
         sel = t >= (p.spacetime_start or 0.0)
         amp = probe_wave_amplitudes(t[sel], d["probe_v"][sel, 0, 0])
         e = exp_v.get(p.phi0)
-        row(r, "wave speed [m/s]", f"{v.mean():.3f} +- {v.std():.3f} ({v.size} waves)", f"{w.speed:.3f}",
+        row(r, "wave speed [m/s]", f"{v.mean():.4f} +- {v.std():.3f} ({v.size} waves)", f"{w.speed:.3f}",
             f"{e[0]:.2f} +- {e[1]:.3f}" if e else "", sim_grid_label(d))
-        row(r, "median front spacing [m]", f"{lam:.3f}", "(input)", "~0.2")
+        row(r, "median front spacing [m]", f"{lam:.4f}", "(input)", "~0.2")
         ea = exp_a.get(p.phi0)
-        row(r, "median amplitude at x = 3.25 m [mm]", f"{np.median(amp) * MM:.2f}" if amp.size else "",
+        row(r, "median amplitude at x = 3.25 m [mm]", f"{np.median(amp) * MM:.3f}" if amp.size else "",
             f"{w.amplitude * MM:.2f}", f"~{ea * MM:g}" if ea else "")
     return pd.DataFrame(rows)
 
