@@ -35,7 +35,9 @@
 //  keep:    optional list of column names to show (all if none); a name the CSV lacks is an error,
 //           unless `lenient` (then the names present are shown, or every column if none is)
 //  where:   optional function (row as a dictionary column -> text) -> bool selecting rows
-//  widths:  column widths (default: equal fractions)
+//  widths:  column widths: a dictionary column name -> width (a column it does not name: 1fr), or an
+//           array with one width per shown column (another length is an error); default: equal
+//           fractions
 #let gentable(data, keep: none, where: none, widths: none, size: 7pt, digits: 4, lenient: false) = {
   let all = rows(data)
   let head = all.at(0)
@@ -60,7 +62,13 @@
   set text(size: size)
   set par(justify: false)
   table(
-    columns: if widths == none { (1.6fr,) + (1fr,) * (n - 1) } else { widths },
+    columns: if widths == none { (1.6fr,) + (1fr,) * (n - 1) }
+      else if type(widths) == dictionary { idx.map(i => widths.at(head.at(i), default: 1fr)) }
+      else {
+        assert(widths.len() == n, message: "gentable: " + str(widths.len()) + " widths for " + str(n)
+          + " columns (" + idx.map(i => head.at(i)).join(", ") + ")")
+        widths
+      },
     inset: (x: 3pt, y: 2.5pt),
     stroke: (x, y) => if y == 0 { (bottom: 0.6pt) } else { (bottom: 0.2pt + luma(200)) },
     align: left,

@@ -124,3 +124,20 @@ def test_a_source_that_does_not_compile_is_one_line(paper_root, tmp_path, capsys
     assert err.startswith("thesislib: error: paper/main.typ does not compile: unknown variable: no_such_function")
     assert "paper/main.typ:" in err and err.count("\n") == 0
     assert not out.exists()
+
+
+def test_gentable_widths_follow_the_columns(tmp_path):
+    """A widths array of another length than the shown columns is an error (Typst would otherwise
+    flow the cells into the wrong columns); a dictionary of widths by column name fits any columns."""
+    import typst
+
+    (tmp_path / "paper").mkdir()
+    shutil.copy(ROOT / "paper" / "lib.typ", tmp_path / "paper" / "lib.typ")
+    (tmp_path / "t.csv").write_text("# provenance\na,b,c\n1,2,3\n")
+    doc = tmp_path / "paper" / "t.typ"
+    head = '#import "/paper/lib.typ": *\n'
+    doc.write_text(head + '#gentable(gencsv("/t.csv"), widths: ("a": 2fr, "z": 1fr))\n')
+    assert typst.compile(str(doc), root=str(tmp_path))[:4] == b"%PDF"
+    doc.write_text(head + '#gentable(gencsv("/t.csv"), widths: (1fr, 2fr))\n')
+    with pytest.raises(Exception, match="gentable: 2 widths for 3 columns"):
+        typst.compile(str(doc), root=str(tmp_path))

@@ -121,7 +121,12 @@ thesis's statements and the quoted experiments; the grid of each value is in the
 #show figure: set block(breakable: true)
 #figure(
   gentable(gencsv("/tables/ch03/simulation_comparison.csv"), size: 6pt, digits: 4,
-    widths: (2.1fr, 1fr, 0.6fr, 1.9fr, 0.7fr, 0.7fr, 0.7fr, 2.5fr)),
+    widths: ("quantity": 2.1fr, "run": 1fr, "grid": 0.6fr, "thesis / reference": 1.9fr, "reference value": 0.7fr,
+      "computed": 0.7fr, "computed (thesis grid)": 0.7fr, "rel. diff": 0.7fr, "note": 2.5fr),
+    keep: ("quantity", "run", "grid", "thesis / reference", "reference value", "computed",
+      "computed (thesis grid)", "rel. diff", "note"), lenient: true),
   caption: [Chapter 3 section 4: the 2-D runs against the steady theory, the thesis and the
-  data (`tables/ch03/simulation_comparison.csv`; `rel. diff` = computed / reference − 1).],
+  data (`tables/ch03/simulation_comparison.csv`; `rel. diff` = computed / reference − 1).
+  `computed (thesis grid)`: the same runs on 1000 × 300, from the committed summary
+  `reproduced/paper/ch03_comparison.csv` (empty where it has not been made).],
 ) <tab-ch3-sim>

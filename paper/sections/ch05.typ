@@ -77,6 +77,11 @@ flux and forcing frequency (periodic runs) or front spacing (random runs), and t
 with the measured speeds and amplitudes.
 
 #figure(gentable(gencsv("/tables/ch05/pde_wave_comparison.csv"), size: 6.5pt,
-    widths: (0.9fr, 1.6fr, 1.1fr, 1fr, 0.8fr, 2.2fr)),
+    widths: ("run": 0.9fr, "quantity": 1.6fr, "PDE": 1.1fr, "PDE (thesis grid)": 1.1fr,
+      "inviscid travelling wave": 1fr, "experiment": 0.8fr, "note": 2.2fr),
+    keep: ("run", "quantity", "PDE", "PDE (thesis grid)", "inviscid travelling wave", "experiment", "note"),
+    lenient: true),
   caption: [Section 6: PDE runs against the inviscid travelling waves and the experiments
-  (`tables/ch05/pde_wave_comparison.csv`).]) <tab-ch5-pde>
+  (`tables/ch05/pde_wave_comparison.csv`; grid in column `note`). `PDE (thesis grid)`: the same
+  runs on the thesis's 50 000 cells, from the committed summary `reproduced/paper/ch05_comparison.csv`
+  (empty where it has not been made).]) <tab-ch5-pde>

@@ -97,7 +97,10 @@ experimental waves were still growing at the end of the chute).
 
 #figure(gentable(gencsv("/tables/ch05/pde_wave_comparison.csv"), size: 6.5pt,
     where: r => r.at("run", default: "").starts-with("random"),
-    widths: (0.9fr, 1.6fr, 1.1fr, 1fr, 0.8fr, 2.2fr)),
+    widths: ("run": 0.9fr, "quantity": 1.6fr, "PDE": 1.1fr, "PDE (thesis grid)": 1.1fr,
+      "inviscid travelling wave": 1fr, "experiment": 0.8fr, "note": 2.2fr),
+    keep: ("run", "quantity", "PDE", "PDE (thesis grid)", "inviscid travelling wave", "experiment", "note"),
+    lenient: true),
   caption: [The random-inflow runs against the travelling waves and the measured speeds and
   amplitudes (rows of `tables/ch05/pde_wave_comparison.csv`).]) <tab-speeds>
 
@@ -115,7 +118,10 @@ refinement (@sec-face-rules); the rows of @tab-period quote them for their grid.
 
 #figure(gentable(gencsv("/tables/ch03/simulation_comparison.csv"), size: 6pt,
     where: r => r.at("run", default: "") == "qm16",
-    widths: (2.1fr, 1fr, 0.6fr, 1.9fr, 0.7fr, 0.7fr, 0.7fr, 2.5fr)),
+    widths: ("quantity": 2.1fr, "run": 1fr, "grid": 0.6fr, "thesis / reference": 1.9fr, "reference value": 0.7fr,
+      "computed": 0.7fr, "computed (thesis grid)": 0.7fr, "rel. diff": 0.7fr, "note": 2.5fr),
+    keep: ("quantity", "run", "grid", "thesis / reference", "reference value", "computed",
+      "computed (thesis grid)", "rel. diff", "note"), lenient: true),
   caption: [The 16 g/s run (rows of `tables/ch03/simulation_comparison.csv`).]) <tab-period>
 
 #include "/paper/sections/face_rules.typ"
