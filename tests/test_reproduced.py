@@ -174,3 +174,53 @@ def test_summary_record_names_the_revision_of_each_run_and_of_the_summariser(mon
     assert meta["git_revision"] == "rev_summariser" and meta["made_by"] == {"a01": "rev_a", "a05": "rev_b"}
     assert meta["grids"] == {"a01": "nx = 50000", "a05": "nx = 50000"} and meta["wall_s_total"] == 15.0
     assert "made_by" not in reproduced.summary_record("ch05", {"resolution": "paper"}, [], runs)
+
+
+def _rows(runs, value):
+    return pd.DataFrame([{"run": r, "quantity": q, "PDE": value} for r in runs for q in ("speed", "length")])
+
+
+def test_a_summary_grows_run_by_run(monkeypatch):
+    """merge_runs (thesislib summarise --partial): the runs summarised now replace their committed rows,
+    the other committed runs keep theirs with their revision, grid and wall time, rows follow the
+    chapter's run order, and runs in neither are listed as missing."""
+    monkeypatch.setattr(reproduced, "numerics_hash", lambda root=None: "h1")
+    order = ("a01", "a05", "random_phi08", "random_phi04")
+    meta_now = {"git_revision": "rev2", "numerics_hash": "h1", "made_by": {"a05": "rev2"},
+                "grids": {"a05": "nx = 50000"}, "wall_s": {"a05": 30.0}, "wall_s_total": 30.0}
+    old = (_rows(["random_phi04", "a05"], "old"),
+           {"git_revision": "rev1", "numerics_hash": "h1", "grids": {"a05": "nx = 50000", "random_phi04": "nx = 50000"},
+            "wall_s": {"a05": 10.0, "random_phi04": 20.0}})
+    df, meta = reproduced.merge_runs(_rows(["a05"], "new"), meta_now, old, order)
+    assert df["run"].tolist() == ["a05", "a05", "random_phi04", "random_phi04"]
+    assert df["PDE"].tolist() == ["new", "new", "old", "old"]
+    assert meta["made_by"] == {"a05": "rev2", "random_phi04": "rev1"}
+    assert meta["wall_s"] == {"a05": 30.0, "random_phi04": 20.0} and meta["wall_s_total"] == 50.0
+    assert meta["missing"] == ["a01", "random_phi08"] and meta["git_revision"] == "rev2"
+    # the first sitting: no committed summary
+    df, meta = reproduced.merge_runs(_rows(["a05"], "new"), meta_now, None, order)
+    assert df["run"].tolist() == ["a05", "a05"] and meta["missing"] == ["a01", "random_phi08", "random_phi04"]
+    # complete: nothing missing
+    full = {**meta_now, "grids": {r: "" for r in order}, "wall_s": {r: 1.0 for r in order}}
+    _, meta = reproduced.merge_runs(_rows(order, "new"), full, old, order)
+    assert "missing" not in meta
+    # committed rows of other numerics cannot be kept
+    stale = (old[0], {**old[1], "numerics_hash": "h0"})
+    with pytest.raises(ValueError, match="stale"):
+        reproduced.merge_runs(_rows(["a05"], "new"), meta_now, stale, order)
+
+
+def test_a_result_on_another_grid_is_refused():
+    reproduced.check_grid("a01", {"params": {"nx": 50000}}, {"nx": 50000, "A": 0.1})
+    with pytest.raises(ValueError, match=r"'a01'.*nx = 5000 \(config: 50000\)"):
+        reproduced.check_grid("a01", {"params": {"nx": 5000}}, {"nx": 50000})
+
+
+def test_summarise_partial_is_refused_for_chapter_4(tmp_path, capsys):
+    from thesislib import cli
+
+    out = tmp_path / "reproduced/paper/ch04_comparison.csv"
+    rc = cli.main(["summarise", "ch04", "--partial", "--config", str(ROOT / "config/config.yaml"),
+                   str(ROOT / "config/paper.yaml"), "--out", str(out)])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert rc == 2 and len(err) == 1 and "--partial" in err[0] and not out.exists()

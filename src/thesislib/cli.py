@@ -134,7 +134,7 @@ _STUDIES = {"cone2d_study": ("ch04_cone2d", "STUDY_SUMMARY", "save_study_summary
 def _cmd_summarise(args) -> int:
     """``reproduced/<resolution>/<chapter>_comparison.csv``: the chapter's comparison rows from the
     results of a grid2x or paper config, with what made them (thesislib.reproduced)."""
-    from . import reproduced, results, tables
+    from . import paths, reproduced, results, tables
 
     cfg = load_config(args.config)
     if args.chapter in _STUDIES:
@@ -157,11 +157,34 @@ def _cmd_summarise(args) -> int:
     if out.as_posix() != want.as_posix() and not out.as_posix().endswith("/" + want.as_posix()):
         raise UsageError(f"--out must be {want} for chapter {args.chapter} at resolution {res}, got {out}")
     check_writable([out])
-    df = tables.comparison(args.chapter, cfg)
     targets = tables.comparison_inputs(args.chapter, cfg)
-    runs = {Path(t).stem: results.read_info(t) for t in targets}
-    made_by = {Path(t).stem: results.read_revision(t) for t in targets}
-    reproduced.write_summary(out, df, reproduced.summary_record(args.chapter, cfg, args.config, runs, made_by))
+    if args.partial:
+        if args.chapter not in tables.RUN_ROWS:
+            raise UsageError(f"--partial is for chapters {', '.join(tables.RUN_ROWS)} (rows by run); "
+                             f"summarise {args.chapter} from all its runs")
+        targets = [t for t in targets if (paths.repo_root() / t).exists()]
+        if not targets:
+            raise UsageError(f"--partial: no result of chapter {args.chapter} under results/; run some first")
+    from .simulate import run_params
+
+    model = reproduced.MODEL_OF[args.chapter]
+    runs = {}
+    for t in targets:
+        info = results.read_info(paths.repo_root() / t)
+        if Path(t).stem in tables.RUN_ROWS.get(args.chapter, ()):
+            reproduced.check_grid(Path(t).stem, info, run_params(cfg, model, Path(t).stem))
+        runs[Path(t).stem] = info
+    made_by = {Path(t).stem: results.read_revision(paths.repo_root() / t) for t in targets}
+    meta = reproduced.summary_record(args.chapter, cfg, args.config, runs, made_by)
+    if args.partial:
+        df = tables.comparison(args.chapter, cfg, runs=list(runs))
+        df, meta = reproduced.merge_runs(df, meta, reproduced.load_summary(res, args.chapter),
+                                         tables.RUN_ROWS[args.chapter])
+        meta["remake"] = reproduced.PARTIAL_REMAKE.format(chapter=args.chapter, config=reproduced.CONFIG_FILE[res],
+                                                          target=want)
+    else:
+        df = tables.comparison(args.chapter, cfg)
+    reproduced.write_summary(out, df, meta)
     return 0
 
 
@@ -226,6 +249,9 @@ def build_parser() -> argparse.ArgumentParser:
                                                 "reproduced/scheme_study/ch03_scheme_study.csv, "
                                                 "reproduced/scheme_study/ch03_face_rules_1d.csv for the studies)")
     s.add_argument("--config", nargs="*", default=[], help="workflow config files (YAML), merged in order")
+    s.add_argument("--partial", action="store_true",
+                   help="chapters 3 and 5: summarise the runs present under results/ and keep the committed "
+                        "rows of the others (a summary that grows run by run over several sittings)")
     s.set_defaults(handler=_cmd_summarise)
 
     s = sub.add_parser("movie", help="a GIF of one 2-D cone run (results/ch04/cone2d/<run>.nc)")

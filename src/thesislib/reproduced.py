@@ -154,6 +154,60 @@ def summary_record(chapter: str, config: dict, configs, runs: dict, made_by: dic
     }
 
 
+PARTIAL_REMAKE = "thesislib summarise {chapter} --partial --config config/config.yaml {config} --out {target}"
+GRID_KEYS = ("nx", "ny", "nr")  # the grid parameters a result must share with the config to be summarised
+
+
+def check_grid(run: str, info: dict, expected: dict) -> None:
+    """Refuse a result made on another grid than the config's run (e.g. a default-resolution result
+    under results/ when summarising the paper config): one line naming the run and both grids."""
+    got = info.get("params", {})
+    bad = {k: (got.get(k), expected[k]) for k in GRID_KEYS if k in expected and got.get(k) != expected[k]}
+    if bad:
+        diff = ", ".join(f"{k} = {a} (config: {b})" for k, (a, b) in bad.items())
+        raise ValueError(f"result of run {run!r} was made on another grid than the config's: {diff}; "
+                         f"run it with this config first")
+
+
+def merge_runs(new: pd.DataFrame, meta: dict, old, order) -> tuple[pd.DataFrame, dict]:
+    """A chapter summary that grows run by run (``thesislib summarise <chapter> --partial``).
+
+    ``new``, ``meta``: the rows and header (:func:`summary_record`) of the runs summarised now;
+    ``old``: the committed summary ``(table, header)`` or None; ``order``: the chapter's runs.  The
+    result holds the new rows and, for every other run, the committed rows with their header
+    entries (``made_by``, ``grids``, ``wall_s``; ``made_by`` falls back to the old summary's
+    ``git_revision``), ordered by ``order``; ``missing`` lists the runs in neither.  A stale
+    committed summary (other numerics) cannot lend its rows: ValueError."""
+    now = list(meta.get("grids", {}))
+    keep = pd.DataFrame(columns=new.columns)
+    made_by, grids, walls = dict(meta.get("made_by") or {}), dict(meta["grids"]), dict(meta["wall_s"])
+    if old is not None:
+        old_df, old_meta = old
+        kept = [r for r in dict.fromkeys(old_df["run"].astype(str)) if r not in now]
+        if kept and old_meta.get("numerics_hash") != meta["numerics_hash"]:
+            raise ValueError(f"the committed summary is stale (made by other numerics): its rows of {kept} "
+                             f"cannot be kept; summarise every run again")
+        keep = old_df[old_df["run"].astype(str).isin(kept)]
+        for r in kept:
+            made_by[r] = (old_meta.get("made_by") or {}).get(r) or old_meta.get("git_revision", "")
+            grids[r] = (old_meta.get("grids") or {}).get(r, "")
+            walls[r] = (old_meta.get("wall_s") or {}).get(r)
+    out = pd.concat([d for d in (new, keep) if len(d)], ignore_index=True) if len(keep) else new.copy()
+    rank = {r: i for i, r in enumerate(order)}
+    out = out.iloc[sorted(range(len(out)), key=lambda i: rank.get(str(out["run"].iloc[i]), len(rank)))]
+    out = out.reset_index(drop=True)
+    have = set(out["run"].astype(str))
+    merged = dict(meta)
+    merged.update({"made_by": {r: made_by[r] for r in order if r in made_by},
+                   "grids": {r: grids[r] for r in order if r in grids},
+                   "wall_s": {r: walls[r] for r in order if r in walls}})
+    merged["wall_s_total"] = float(sum(w for w in merged["wall_s"].values() if w is not None))
+    missing = [r for r in order if r not in have]
+    if missing:
+        merged["missing"] = missing
+    return out, merged
+
+
 def _relative(path) -> str:
     """A config path relative to the repository root where it lies inside it."""
     p = Path(path)

@@ -272,17 +272,22 @@ table_pde_wave_comparison.inputs = lambda config: comparison_inputs("ch05", conf
 
 
 # ------------------------------------------------------------------ resolutions and convergence
-def comparison(chapter: str, config=None) -> pd.DataFrame:
+#: the runs of the chapter comparisons whose rows carry their run's name (a summary may grow run by run)
+RUN_ROWS = {"ch03": an3.SIM_RUNS, "ch05": an5.PDE_RUNS}
+
+
+def comparison(chapter: str, config=None, runs=None) -> pd.DataFrame:
     """The chapter's comparison rows at the config's own resolution, without the thesis-grid
     column: what ``reproduced/<resolution>/<chapter>_comparison.csv`` holds
-    (:mod:`thesislib.reproduced`).  Chapter 4: the r_crit sweep and the two measured fluxes."""
+    (:mod:`thesislib.reproduced`).  Chapter 4: the r_crit sweep and the two measured fluxes.
+    ``runs``: chapters 3 and 5, the rows of these runs only (default: every run, :data:`RUN_ROWS`)."""
     if chapter == "ch03":
-        return pd.DataFrame(an3.comparison_rows({r: an3.load_run(r) for r in an3.SIM_RUNS}))
+        return pd.DataFrame(an3.comparison_rows({r: an3.load_run(r) for r in (runs or an3.SIM_RUNS)}))
     if chapter == "ch04":
         runs = an4.sweep_runs(config) + an4.measured_flux_runs(config)
         return an4.rcrit_fingers_rows(an4.sweep(config, runs=runs))
     if chapter == "ch05":
-        return an5.pde_comparison({r: an5.load_sim(r) for r in an5.PDE_RUNS})
+        return an5.pde_comparison({r: an5.load_sim(r) for r in (runs or an5.PDE_RUNS)})
     raise ValueError(f"chapter must be one of {', '.join(reproduced.COMPARISONS)}, got {chapter!r}")
 
 
