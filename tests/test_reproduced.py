@@ -166,7 +166,7 @@ def test_summary_record_names_the_revision_of_each_run_and_of_the_summariser(mon
     the header keeps both, the runs' revisions under made_by."""
     from thesislib import results
 
-    monkeypatch.setattr(results, "git_revision", lambda: "rev_summariser")
+    monkeypatch.setattr(results, "git_revision", lambda ignore=(): "rev_summariser")
     runs = {"a01": {"params": {"nx": 50000}, "wall_s_total": 10.0},
             "a05": {"params": {"nx": 50000}, "wall_s_this_session": 5.0}}
     meta = reproduced.summary_record("ch05", {"resolution": "paper"}, ["config/paper.yaml"], runs,

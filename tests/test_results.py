@@ -97,3 +97,30 @@ def test_result_path_and_missing_run(tmp_path, monkeypatch):
     assert str(results.result_path("ch04", "cone", "q37", relative=True)) == "results/ch04/cone/q37.nc"
     with pytest.raises(results.MissingResultError, match="snakemake results/ch04/cone/q37.nc"):
         results.load_run("ch04", "cone", "q37")
+
+
+def test_revision_ignores_only_the_named_files(tmp_path):
+    """results.revision_of: -dirty with a changed tracked file, unless that file is ignored (a committed
+    summary being remade, removed first by Snakemake); another change still counts."""
+    import subprocess
+
+    from thesislib import results
+
+    def git(*a):
+        subprocess.run(["git", "-C", str(tmp_path), *a], check=True, capture_output=True)
+
+    git("init", "-q")
+    (tmp_path / "reproduced").mkdir()
+    (tmp_path / "reproduced" / "s.csv").write_text("a\n")
+    (tmp_path / "code.py").write_text("x = 1\n")
+    git("add", "-A")
+    git("-c", "user.name=t", "-c", "user.email=t@t", "commit", "-qm", "init")
+    rev = results.revision_of(tmp_path)
+    assert len(rev) == 40
+    (tmp_path / "reproduced" / "s.csv").unlink()
+    assert results.revision_of(tmp_path) == rev + "-dirty"
+    assert results.revision_of(tmp_path, ignore=["reproduced/s.csv"]) == rev
+    assert results.revision_of(tmp_path, ignore=[tmp_path / "reproduced" / "s.csv"]) == rev
+    assert results.revision_of(tmp_path, ignore=["/elsewhere/s.csv"]) == rev + "-dirty"
+    (tmp_path / "code.py").write_text("x = 2\n")
+    assert results.revision_of(tmp_path, ignore=["reproduced/s.csv"]) == rev + "-dirty"

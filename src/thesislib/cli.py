@@ -175,7 +175,7 @@ def _cmd_summarise(args) -> int:
             reproduced.check_grid(Path(t).stem, info, run_params(cfg, model, Path(t).stem))
         runs[Path(t).stem] = info
     made_by = {Path(t).stem: results.read_revision(paths.repo_root() / t) for t in targets}
-    meta = reproduced.summary_record(args.chapter, cfg, args.config, runs, made_by)
+    meta = reproduced.summary_record(args.chapter, cfg, args.config, runs, made_by, out=out)
     if args.partial:
         df = tables.comparison(args.chapter, cfg, runs=list(runs))
         df, meta = reproduced.merge_runs(df, meta, reproduced.load_summary(res, args.chapter),

@@ -132,10 +132,12 @@ def is_stale(meta: dict, root: Path | None = None) -> bool:
     return meta.get("numerics_hash") != numerics_hash(root)
 
 
-def summary_record(chapter: str, config: dict, configs, runs: dict, made_by: dict | None = None) -> dict:
+def summary_record(chapter: str, config: dict, configs, runs: dict, made_by: dict | None = None,
+                   out=None) -> dict:
     """The header of a chapter summary: what made it (``runs``: run name -> result ``info``;
     ``made_by``: run name -> the git revision of the code that ran it, when known).  ``git_revision``
-    is the revision of the tree that summarised the runs."""
+    is the revision of the tree that summarised the runs (a change of the summary ``out`` itself does not
+    make it dirty)."""
     from .results import git_revision
 
     res = resolution_of(config)
@@ -143,7 +145,7 @@ def summary_record(chapter: str, config: dict, configs, runs: dict, made_by: dic
     return {
         "chapter": chapter,
         "resolution": res,
-        "git_revision": git_revision(),
+        "git_revision": git_revision(ignore=[out] if out else ()),
         **({"made_by": dict(made_by)} if made_by else {}),
         "numerics_hash": numerics_hash(),
         "configs": [_relative(c) for c in configs],

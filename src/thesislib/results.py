@@ -64,13 +64,31 @@ def result_path(chapter: str, model: str, run: str, *, relative: bool = False) -
     return repo_root() / rel
 
 
-def git_revision() -> str:
-    """``git rev-parse HEAD`` of the source tree (``-dirty`` with uncommitted changes), else ``unknown``."""
-    here = Path(__file__).resolve().parent
+def git_revision(ignore=()) -> str:
+    """``git rev-parse HEAD`` of the source tree (``-dirty`` with uncommitted changes), else ``unknown``.
+
+    ``ignore``: files whose change does not count, given absolute or relative to the repository root
+    (a committed summary being remade: Snakemake removes a job's output before the job runs)."""
+    return revision_of(Path(__file__).resolve().parent, ignore)
+
+
+def revision_of(here, ignore=()) -> str:
+    """:func:`git_revision` of the git work tree holding the folder ``here``."""
     try:
         rev = subprocess.run(["git", "-C", str(here), "rev-parse", "HEAD"], capture_output=True, text=True,
                              timeout=10, check=True).stdout.strip()
-        dirty = subprocess.run(["git", "-C", str(here), "status", "--porcelain", "--untracked-files=no"],
+        spec = []
+        if ignore:
+            top = Path(subprocess.run(["git", "-C", str(here), "rev-parse", "--show-toplevel"], capture_output=True,
+                                      text=True, timeout=10, check=True).stdout.strip()).resolve()
+            for p in ignore:
+                q = Path(p) if Path(p).is_absolute() else top / p
+                try:
+                    spec.append(f":(top,exclude){q.resolve().relative_to(top).as_posix()}")
+                except ValueError:  # outside the repository: its change cannot make the tree dirty
+                    pass
+        dirty = subprocess.run(["git", "-C", str(here), "status", "--porcelain", "--untracked-files=no"]
+                               + (["--", ":/", *spec] if spec else []),
                                capture_output=True, text=True, timeout=10, check=True).stdout.strip()
     except (OSError, subprocess.SubprocessError):
         return "unknown"

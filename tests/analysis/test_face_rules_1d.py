@@ -180,7 +180,7 @@ def test_the_study_summary_grows_grid_by_grid_and_keeps_each_rows_revision(tmp_p
 
     monkeypatch.setattr(paths, "repo_root", lambda: tmp_path)
     monkeypatch.setattr(fr_an.results, "read_revision", lambda path: "rev_new")
-    monkeypatch.setattr(fr_an.results, "git_revision", lambda: "rev_head")
+    monkeypatch.setattr(fr_an.results, "git_revision", lambda ignore=(): "rev_head")
     base = {"base": "qm16", "label": "x", "nx": 500, "ny": 150, "period_s": 4.3, "deposit_mm": 5.5}
     old = pd.DataFrame([{"run": "ss_a", "scheme": "rules", "grid": "2x", **base},
                         {"run": "ss_b", "scheme": "kt", "grid": "2x", **base, "period_s": 4.2}])
@@ -222,7 +222,7 @@ def test_the_line_summary_records_what_made_it_and_reads_back(tmp_path, monkeypa
     from thesislib import cli, paths, reproduced
 
     monkeypatch.setattr(paths, "repo_root", lambda: tmp_path)
-    monkeypatch.setattr(fr_an.results, "git_revision", lambda: "rev_head")
+    monkeypatch.setattr(fr_an.results, "git_revision", lambda ignore=(): "rev_head")
     seen = {}
 
     def fake_table(dxs):

@@ -376,7 +376,7 @@ def study_record(config, configs, names) -> dict:
 
     infos = {n: results.load_run(CHAPTER, MODEL, n)["info"] for n in names}
     return {"study": "ch04: cone2d_study: (thesislib.analysis.ch04_cone2d.study_rows)",
-            "git_revision": results.git_revision(), "numerics_hash": reproduced.numerics_hash(),
+            "git_revision": results.git_revision(ignore=[STUDY_SUMMARY]), "numerics_hash": reproduced.numerics_hash(),
             "configs": [reproduced._relative(c) for c in configs],
             "grids": {n: f"{i['params']['nr']} x {i['params']['ntheta']}" for n, i in infos.items()},
             "wall_s": {n: _wall({"info": i}) for n, i in infos.items()},

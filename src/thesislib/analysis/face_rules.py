@@ -443,7 +443,7 @@ def save_study_summary(config, configs, out) -> Path:
         else:
             made_by[r["run"]] = old_made.get(r["run"]) or legacy
     meta = {"study": "ch03: scheme_study: (thesislib.analysis.face_rules.study_rows)",
-            "git_revision": results.git_revision(), "numerics_hash": reproduced.numerics_hash(),
+            "git_revision": results.git_revision(ignore=[out]), "numerics_hash": reproduced.numerics_hash(),
             "configs": [reproduced._relative(c) for c in configs], "made_by": made_by,
             "grids": {r["run"]: f"{int(r['nx'])} x {int(r['ny'])}" for _, r in df.iterrows()},
             "wall_s": "column wall_s: the wall-clock seconds of each run's last leg on a shared 2-core machine, "
@@ -473,7 +473,7 @@ def save_line_summary(config, configs, out) -> Path:
     t0 = time.perf_counter()
     df = line_table(dxs)
     meta = {"study": "ch03: scheme_study: line_dx_mm: (thesislib.analysis.face_rules.line_table)",
-            "git_revision": results.git_revision(), "numerics_hash": reproduced.numerics_hash(),
+            "git_revision": results.git_revision(ignore=[out]), "numerics_hash": reproduced.numerics_hash(),
             "configs": [reproduced._relative(c) for c in configs], "dx_mm": [dx * MM for dx in dxs],
             "written_utc": f"{datetime.datetime.now(datetime.timezone.utc):%Y-%m-%d %H:%M}",
             "wall_s": "column wall_s: the wall-clock seconds of each run on one thread of a shared 2-core "
