@@ -447,7 +447,8 @@ pd.DataFrame(
 # (iv) The default grid is 5000 cells ($\Delta x$ = 1 mm, 270 cells per 2 Hz
 # wave). At 20 s the last wave's wavelength is within 0.2 % of the
 # $\Delta x$ = 0.5 mm run, and its amplitude within 1.6 %. `config/paper.yaml`
-# runs the thesis's 50 000 cells.
+# runs the thesis's 50 000 cells; the convergence table after the comparison of
+# section 8 puts the three grids side by side.
 #
 # This notebook loads `results/ch05/rollwaves1d/<run>.nc` when present and
 # otherwise computes the runs of the active configuration here (under
@@ -585,7 +586,7 @@ else:  # results computed here or another resolution: the committed summaries as
 # | simulated wave speed, $\bar\phi_0 = 0.4$, random inflow | not stated | 0.31 ± 0.01 m/s | slightly below the measured 0.34 ± 0.02 m/s |
 # | ordering of speeds between mixtures | slower with more large grains | same | agrees |
 # | amplitude at $x$ = 3.25 m | smaller for $\bar\phi_0 = 0.4$, both larger than the experiments | 3.4 and 2.2 mm (medians) vs ~1 and ~0.5 mm | agrees with the thesis's remark |
-# | numerical method | WENO + RKC, 50 000 cells | KT minmod + SSP-RK2, 5000 cells (paper config: 50 000) | grid study above |
+# | numerical method | WENO + RKC, 50 000 cells | KT minmod + SSP-RK2, 5000 cells (paper config: 50 000) | convergence table above (5000, 10 000, 50 000 cells) |
 # | random perturbation | "random sum of Fourier modes" | 16 seeded sines, 0.5–3 Hz, $\lvert h_1\rvert \le 1$ | the thesis's modes are not stated |
 
 # %% [markdown]
