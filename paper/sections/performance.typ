@@ -5,13 +5,14 @@
 x86_64 virtual machine without a GPU, with the numba caches built by `thesislib warm` first, for
 the code before the architecture refactor (before one driver advanced every model) and after
 it, measured one after the other on the same idle machine; the 2-D keys are on the thesis grid
-1000 × 300 with a developed 85 g/s channel. The last rows are wall-clock times of the workflow
-and of the test suite on the same machine. The numbers are those of the repository's README;
+1000 × 300 with a developed 85 g/s channel. The last rows are wall-clock times of the workflow,
+of the test suite and of the two chapter-5 runs made so far at the thesis's resolution, on the
+same kind of machine, each with its date. The numbers are those of the repository's README;
 `paper/performance.csv` carries them with their date and commits. The 2-D step is set by the
 CFL condition alone, several times the thesis's cap of $10^(-4)$ s (row `avalanche2d_dt_over_1e-4`),
 because the exact static friction keeps the levees static at any step (@sec-ch02). The 1-D
 models are serial; Snakemake runs two of their jobs at a time.
 
 #figure(gentable(gencsv("/paper/performance.csv"), size: 7.5pt, widths: (3.4fr, 0.9fr, 0.9fr)),
-  caption: [Measured cost of the solvers (`thesislib bench` keys) and of the workflow, before and
-  after the refactor (2-core VM, 2026-12-15; `paper/performance.csv`).]) <tab-perf>
+  caption: [Measured cost of the solvers (`thesislib bench` keys, before and after the refactor,
+  2-core VM, 2026-12-15) and wall-clock times of the workflow (`paper/performance.csv`).]) <tab-perf>

@@ -11,10 +11,12 @@
 #   avalanche2d 500 x 150 (measured, reproduced/scheme_study/ch03_scheme_study.csv, 2 threads):
 #     qm16 to 200 s 764 s, qm85 (110 s) 510-527 s; the thesis grid 1000 x 300 has 4 times the cells
 #     and twice the steps, so about 8 times that: qm16 (300 s) ~2.5 h, qm85 ~1.2 h on 2 threads;
-#   rollwaves1d 10 000 cells (measured, reproduced/grid2x/ch05_comparison.csv, one thread):
-#     93-151 s per run of 1.3e5-1.9e5 steps (random_phi08, 2.2e5 steps: 96 s for its last leg,
-#     1665 s summed over restarts); 50 000 cells: 5 times the cells and steps, about 0.7-1.2 h
-#     per run on one thread;
+#   rollwaves1d 50 000 cells (measured, reproduced/paper/ch05_comparison.csv, one thread, two runs
+#     side by side on the 2-core machine): a01 4529 s (663 927 steps), a05 4728 s (711 103 steps),
+#     6.6-6.8 ms per step; random_phi08 and random_phi04 (about 1.1e6 and 1.0e6 steps, 10-11.5
+#     times their 5000-cell runs) about 2 h each at that cost (estimate; not finished yet).  At
+#     nx >= 20 000 the model runs its parallel kernels, whose results do not depend on the thread
+#     count (tests/models/test_rollwaves1d.py), so more threads may be set here;
 #   cone2d 508 x 512 (measured, reproduced/cone2d_study/, one thread): about 22 min per 30-s run;
 #     508 x 768: ~35 min;  dambreak: seconds.
 # The runtimes below leave a factor 2-4 over these.  The wall time of every run is recorded in its
