@@ -634,13 +634,10 @@ if not small and not missing and cfg.get("resolution", "default") == "default":
     with pd.option_context("display.float_format", "{:.4g}".format):
         display(thesis_tables.get("ch03", "convergence").func(config=cfg))
 else:
-    for res in reproduced.SUMMARISED:
-        got = reproduced.load_summary(res, "ch03")
-        if got is None:
-            print(f"no committed {res} summary of chapter 3 yet")
-            continue
-        print(f"{res} (reproduced/{res}/ch03_comparison.csv, made by {got[1]['git_revision'][:7]}):")
-        display(got[0][["quantity", "run", "grid", "reference value", "computed", "rel. diff"]])
+    for line, table in reproduced.committed_summaries("ch03"):
+        print(line)
+        if table is not None:
+            display(table[["quantity", "run", "grid", "reference value", "computed", "rel. diff"]])
 
 # %% [markdown]
 # ### The face rules of the scheme and the erosion-deposition period (scheme study)

@@ -565,13 +565,10 @@ if not computed_here and config.get("resolution", "default") == "default":
     with pd.option_context("display.float_format", "{:.4g}".format, "display.max_columns", None):
         display(conv)
 else:  # results computed here or another resolution: the committed summaries as they are
-    for res in reproduced.SUMMARISED:
-        got = reproduced.load_summary(res, "ch05")
-        if got is None:
-            print(f"no committed {res} summary of chapter 5 yet")
-            continue
-        print(f"{res} (reproduced/{res}/ch05_comparison.csv, made by {got[1]['git_revision'][:7]}):")
-        display(got[0])
+    for line, table in reproduced.committed_summaries("ch05"):
+        print(line)
+        if table is not None:
+            display(table)
 
 # %% [markdown]
 # **Rows for the comparison table of section 7** (default configuration; the

@@ -224,3 +224,13 @@ def test_summarise_partial_is_refused_for_chapter_4(tmp_path, capsys):
                    str(ROOT / "config/paper.yaml"), "--out", str(out)])
     err = capsys.readouterr().err.strip().splitlines()
     assert rc == 2 and len(err) == 1 and "--partial" in err[0] and not out.exists()
+
+
+def test_committed_summaries_name_each_resolution(tmp_path, monkeypatch):
+    _fake_summaries(tmp_path, monkeypatch, {"paper": _table([1.0, 2.0, 3.0])})
+    (tmp_path / "reproduced/paper/ch03_comparison.csv").write_text(
+        '# git_revision: "abcdef0123"\n' + _table([1.0, 2.0, 3.0]).to_csv(index=False))
+    got = reproduced.committed_summaries("ch03")
+    assert [line for line, _ in got] == ["no committed grid2x summary of chapter 3 yet",
+                                        "paper (reproduced/paper/ch03_comparison.csv, made by abcdef0):"]
+    assert got[0][1] is None and got[1][1]["computed"].tolist() == [1.0, 2.0, 3.0]

@@ -127,6 +127,21 @@ def load_summary(resolution: str, chapter: str):
     return read_summary(p) if p.exists() else None
 
 
+def committed_summaries(chapter: str) -> list[tuple[str, pd.DataFrame | None]]:
+    """For each committed resolution (:data:`SUMMARISED`): a line saying which summary of the chapter
+    it is and which commit made it (or that none is committed yet), and its table (None if absent);
+    what a chapter notebook shows when it cannot build the convergence table."""
+    out = []
+    for res in SUMMARISED:
+        got = load_summary(res, chapter)
+        if got is None:
+            out.append((f"no committed {res} summary of chapter {chapter[2:].lstrip('0')} yet", None))
+        else:
+            rel = summary_path(res, chapter, relative=True).as_posix()
+            out.append((f"{res} ({rel}, made by {str(got[1].get('git_revision', ''))[:7]}):", got[0]))
+    return out
+
+
 def is_stale(meta: dict, root: Path | None = None) -> bool:
     """True when the numerics sources changed since the summary was made."""
     return meta.get("numerics_hash") != numerics_hash(root)
