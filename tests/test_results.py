@@ -122,5 +122,8 @@ def test_revision_ignores_only_the_named_files(tmp_path):
     assert results.revision_of(tmp_path, ignore=["reproduced/s.csv"]) == rev
     assert results.revision_of(tmp_path, ignore=[tmp_path / "reproduced" / "s.csv"]) == rev
     assert results.revision_of(tmp_path, ignore=["/elsewhere/s.csv"]) == rev + "-dirty"
+    # a simulation's result: a summary under reproduced/ does not count, a source change does
+    assert results.revision_of(tmp_path, ignore=results.RESULT_REVISION_IGNORE) == rev
     (tmp_path / "code.py").write_text("x = 2\n")
     assert results.revision_of(tmp_path, ignore=["reproduced/s.csv"]) == rev + "-dirty"
+    assert results.revision_of(tmp_path, ignore=results.RESULT_REVISION_IGNORE) == rev + "-dirty"

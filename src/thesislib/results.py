@@ -64,11 +64,18 @@ def result_path(chapter: str, model: str, run: str, *, relative: bool = False) -
     return repo_root() / rel
 
 
+# what a simulation's result never reads, so that its change does not make the result's revision
+# "-dirty": the committed summaries (written by ``thesislib summarise`` in the same clone while other
+# runs go on there)
+RESULT_REVISION_IGNORE = ("reproduced",)
+
+
 def git_revision(ignore=()) -> str:
     """``git rev-parse HEAD`` of the source tree (``-dirty`` with uncommitted changes), else ``unknown``.
 
-    ``ignore``: files whose change does not count, given absolute or relative to the repository root
-    (a committed summary being remade: Snakemake removes a job's output before the job runs)."""
+    ``ignore``: files or folders whose change does not count, given absolute or relative to the
+    repository root (a committed summary being remade: Snakemake removes a job's output before the job
+    runs; :data:`RESULT_REVISION_IGNORE` for a simulation's result)."""
     return revision_of(Path(__file__).resolve().parent, ignore)
 
 
@@ -133,7 +140,7 @@ def to_dataset(arrays: dict, info: dict, schema: dict, *, model: str = ""):
         "params": json.dumps(info.get("params", {}), sort_keys=True),
         "info": json.dumps(info, sort_keys=True),
         "thesislib_version": __version__,
-        "git_revision": git_revision(),
+        "git_revision": git_revision(ignore=RESULT_REVISION_IGNORE),
     }
     return xr.Dataset(data_vars=data, coords=coords, attrs=attrs)
 
