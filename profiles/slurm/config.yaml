@@ -9,19 +9,22 @@
 # times steps; the step with the smallest cell), on the project's 2-core machine:
 #   cone nr = 2000 (measured, reproduced/paper/ch04_comparison.csv): 1-13 s per run, 139 s for all 33;
 #   avalanche2d 500 x 150 (measured, reproduced/scheme_study/ch03_scheme_study.csv, 2 threads):
-#     qm16 to 200 s 764 s, qm85 (110 s) 510-527 s; the thesis grid 1000 x 300 has 4 times the cells
-#     and twice the steps, so about 8 times that: qm16 (300 s) ~2.5 h, qm85 ~1.2 h on 2 threads;
-#   rollwaves1d 50 000 cells (measured, reproduced/paper/ch05_comparison.csv, one thread, two runs
-#     side by side on the 2-core machine): a01 4529 s (663 927 steps), a05 4728 s (711 103 steps),
-#     6.6-6.8 ms per step; random_phi08 and random_phi04 (about 1.1e6 and 1.0e6 steps, 10-11.5
-#     times their 5000-cell runs) about 2 h each at that cost (estimate; not finished yet).  At
-#     nx >= 20 000 the model runs its parallel kernels, whose results do not depend on the thread
-#     count (tests/models/test_rollwaves1d.py), so more threads may be set here;
+#     qm16 to 200 s 764 s, qm85 (110 s) 510-527 s;  1000 x 300, the thesis grid (measured,
+#     reproduced/paper/ch03_comparison.csv): qm85 2918 s (237 006 steps; one thread to t = 50 s,
+#     then 2), mangeney2007 (400 x 300) 1418 s on one thread; qm85 cost 3.7 times its 500 x 150 run
+#     (792 s), not the 8 times assumed before, so qm16 (300 s) and flux_change (200 s) about 1-1.5 h
+#     on 2 threads (not yet measured);
+#   rollwaves1d 50 000 cells (measured, reproduced/paper/ch05_comparison.csv): a01 4529 s
+#     (663 927 steps) and a05 4728 s (711 103 steps) side by side, one thread each, on a busy machine (6.6-6.8 ms per
+#     step), random_phi08 2807 s (1 098 242 steps, 2.6 ms per step, beside one other run),
+#     random_phi04 4153 s on 2 threads.  At nx >= 20 000 the model runs its parallel kernels, whose
+#     results do not depend on the thread count (tests/models/test_rollwaves1d.py), so more threads
+#     may be set here;
 #   cone2d 508 x 512 (measured, reproduced/cone2d_study/, one thread): about 22 min per 30-s run;
 #     508 x 768: ~35 min;  dambreak: seconds.
 # The runtimes below leave a factor 2-4 over these.  The wall time of every run is recorded in its
 # result file (info: wall_s_total, summed over checkpoint restarts) and in the headers of the
-# committed summaries reproduced/paper/*.csv: set the runtimes from those once they exist.  Memory:
+# committed summaries reproduced/paper/*.csv, from which the runtimes here are set.  Memory:
 # the 2-D runs keep their output frames (qm16: 90 frames x 3 fields x 300 000 cells in float32 =
 # 0.32 GB) until the result is written.
 executor: slurm
