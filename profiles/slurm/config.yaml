@@ -12,8 +12,8 @@
 #     qm16 to 200 s 764 s, qm85 (110 s) 510-527 s;  1000 x 300, the thesis grid (measured,
 #     reproduced/paper/ch03_comparison.csv): qm85 2918 s (237 006 steps; one thread to t = 50 s,
 #     then 2), mangeney2007 (400 x 300) 1418 s on one thread; qm85 cost 3.7 times its 500 x 150 run
-#     (792 s), not the 8 times assumed before, so qm16 (300 s) and flux_change (200 s) about 1-1.5 h
-#     on 2 threads (not yet measured);
+#     (792 s), not the 8 times assumed before; qm16 3931 s on 2 threads (552 687 steps, 3.9 times its
+#     500 x 150 run); flux_change (200 s) by the same ratio about 1.1 h (not yet measured);
 #   rollwaves1d 50 000 cells (measured, reproduced/paper/ch05_comparison.csv): a01 4529 s
 #     (663 927 steps) and a05 4728 s (711 103 steps) side by side, one thread each, on a busy machine (6.6-6.8 ms per
 #     step), random_phi08 2807 s (1 098 242 steps, 2.6 ms per step, beside one other run),
