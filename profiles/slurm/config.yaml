@@ -24,7 +24,7 @@
 #     508 x 768: ~35 min;  dambreak: seconds.
 # The runtimes below leave a factor 2-4 over these.  The wall time of every run is recorded in its
 # result file (info: wall_s_total, summed over checkpoint restarts) and in the headers of the
-# committed summaries reproduced/paper/*.csv, from which the runtimes here are set.  Memory:
+# committed summaries reproduced/paper/*.csv; the runtimes here are 4-7 times the longest measured run.  Memory:
 # the 2-D runs keep their output frames (qm16: 90 frames x 3 fields x 300 000 cells in float32 =
 # 0.32 GB) until the result is written.
 executor: slurm
