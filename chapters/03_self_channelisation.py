@@ -640,6 +640,25 @@ else:
             display(table[["quantity", "run", "grid", "reference value", "computed", "rel. diff"]])
 
 # %% [markdown]
+# **The qm85 section lies in the channel's development region.**  The comparison rows take the
+# channel at the run's first probe, x = 1.75 m.  The BVP is the x-invariant channel, and the
+# simulated one is still developing there: behind the source the centre velocity and thickness
+# fall steadily along the chute towards the BVP while the mass flux stays at 85 g/s
+# (`an3.development_rows`, printed below for the run present here).  Measured on the result files
+# at t = 91 s, the excess of u_c over the BVP's u(0) is, from x = 1.0 m to 1.75 m and 2.4 m:
+# 8.0, 1.0 and 0.31 % on 250 × 75, and 7.5, 1.5 and 0.20 % on the thesis's 1000 × 300 (H: 1.37,
+# 0.18, 0.07 % and 1.30, 0.25, 0.03 %; W_10 % at 2.4 m 11.60 and 11.53 cm, BVP 11.54 cm).
+# So the rise of u_c at x = 1.75 m under refinement (+1.0, +1.2, +1.5 % on the three grids, table
+# `ch03/convergence`) is the development length changing with the grid, not a departure from the
+# BVP: further downstream the finer grid is the closer one.
+
+# %%
+if "qm85" in runs and not small:
+    with pd.option_context("display.float_format", "{:.4g}".format):
+        print(an3.grid_label(runs["qm85"]), "- the channel along the chute at t = 91 s:")
+        display(an3.development_rows(runs["qm85"], 91.0, an3.params_of(runs["qm85"]).schedule[0][1]))
+
+# %% [markdown]
 # ### The face rules of the scheme and the erosion-deposition period (scheme study)
 #
 # Two rules of the central scheme keep the levees exactly static at the CFL step

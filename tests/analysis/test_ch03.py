@@ -58,3 +58,29 @@ def test_inviscid_glass_rows_follow_from_3_9_and_3_11():
             assert (1500.0 * row[f"{H} [mm]"] * 1e-3 * row[f"u_steady({H}) [cm/s]"] * 1e-2
                     * row[f"W({H}) [cm]"] * 1e-2) == pytest.approx(0.012, rel=1e-12)
     assert b["W(h*)/W(h_start) [-]"] == pytest.approx(t1["W(h*)/W(h_start) [-]"], rel=1e-12)
+
+
+def test_development_rows_measure_the_excess_over_the_bvp_along_the_chute():
+    # a synthetic run whose sections are the BVP channel (85 g/s, sand) with the velocity scaled by
+    # 1 + a (2.4 - x) and the thickness by 1 + b (2.4 - x): the rows give back a (2.4 - x) and
+    # b (2.4 - x) in per cent, nothing at x = 2.4 m, and W_10 % is that of the BVP (a scaling of u)
+    from thesislib.materials import SAND_TAKAGI2011 as sand
+
+    sol = cs.steady_theory(sand, 0.085)
+    ny = 301
+    y = (np.arange(ny) - ny // 2) * 1e-3  # a cell centre on y = 0, where the BVP u peaks
+    x = 0.9975 + 0.01 * np.arange(150)
+    a, b = 0.05, 0.01
+    u0 = np.interp(y, sol.y, sol.u, left=0.0, right=0.0)
+    fu = 1 + a * (2.4 - x)[:, None]
+    fh = 1 + b * (2.4 - x)[:, None]
+    h = np.where(np.abs(y) <= sol.W / 2, sol.H, 1e-3)[None, :] * fh
+    hu = h * u0[None, :] * fu
+    d = {"x": x, "y": y, "t": np.array([91.0]), "h": h[None], "hu": hu[None],
+         "info": {"params": {"h_dry": 1e-6}}}
+    rows = cs.development_rows(d, 91.0, 0.085, xs=(1.0, 1.75, 2.4), material=sand)
+    xc = rows["x_m"].to_numpy()
+    assert xc == pytest.approx([0.9975, 1.7475, 2.3975], abs=1e-9)  # the nearest cell columns
+    assert rows["u_c_excess_pct"].to_numpy() == pytest.approx(100 * a * (2.4 - xc), rel=1e-9, abs=1e-9)
+    assert rows["H_excess_pct"].to_numpy() == pytest.approx(100 * b * (2.4 - xc), rel=1e-9, abs=1e-9)
+    assert rows["W10_cm"].to_numpy() == pytest.approx(rows["W10_bvp_cm"].to_numpy(), rel=2e-3)

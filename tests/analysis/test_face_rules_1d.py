@@ -189,15 +189,21 @@ def test_the_study_summary_grows_grid_by_grid_and_keeps_each_rows_revision(tmp_p
             {"run": "ss_b", "scheme": "kt", "grid": "2x", **base, "period_s": 4.2, "source": str(fr_an.STUDY_SUMMARY)}]
     monkeypatch.setattr(fr_an, "study_rows", lambda config=None: pd.DataFrame(rows))
     out = tmp_path / fr_an.STUDY_SUMMARY
+    # the config's study has a third run, not made yet: listed under `missing`
+    names = {"ss_a": ("qm16", "rules", "2x"), "ss_b": ("qm16", "kt", "2x"), "ss_c": ("qm16", "kt", "thesis")}
+    monkeypatch.setattr(fr_an, "study_names", lambda config=None: names)
     fr_an.save_study_summary({}, ["config/config.yaml"], out)
     df, meta = reproduced.read_summary(out)
+    assert meta["missing"] == ["ss_c"]
     assert meta["made_by"] == {"ss_a": "rev_new", "ss_b": "abc1234"}
     assert meta["git_revision"] == "rev_head" and meta["grids"]["ss_a"] == "500 x 150"
     assert list(df["period_s"]) == [4.35, 4.2] and "source" not in df
     rows[0]["source"] = str(fr_an.STUDY_SUMMARY)  # a second pass: both carried over
     rows[1]["source"] = "results/"
+    names.pop("ss_c")  # every run of the study has a row: no `missing` entry
     fr_an.save_study_summary({}, ["config/config.yaml"], out)
     assert reproduced.read_summary(out)[1]["made_by"] == {"ss_a": "rev_new", "ss_b": "rev_new"}
+    assert "missing" not in reproduced.read_summary(out)[1]
     monkeypatch.setattr(fr_an, "study_rows", lambda config=None: pd.DataFrame(rows).assign(source="x"))
     with pytest.raises(fr_an.results.MissingResultError, match="no scheme-study result"):
         fr_an.save_study_summary({}, [], out)

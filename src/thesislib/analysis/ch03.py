@@ -204,8 +204,11 @@ def steady_theory(material, QM: float, n: int = 401):
 
 def channel_comparison(d: dict, t: float, QM: float) -> dict:
     """Computed H, W, W_10 %, u_c at the section at time t against the steady BVP for Q_M."""
-    mat = params_of(d).material
-    sec = section(d, t)
+    return channel_comparison_of(section(d, t), params_of(d).material, QM)
+
+
+def channel_comparison_of(sec: dict, mat, QM: float) -> dict:
+    """:func:`channel_comparison` of a section ``sec`` (:func:`section`) of a run of material ``mat``."""
     sol = steady_theory(mat, QM)
     yb = np.linspace(-0.5 * sol.W, 0.5 * sol.W, 4001)
     ub = np.interp(yb, sol.y, sol.u)
@@ -217,6 +220,26 @@ def channel_comparison(d: dict, t: float, QM: float) -> dict:
         "u_c": float(sec["u"].max()), "u_c_bvp": sol.u_centre,
         "flux": float(np.sum(sec["hu"])) * float(sec["y"][1] - sec["y"][0]) * mat.rho,
     }
+
+
+DEVELOPMENT_X = (1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.4)  # sections along the chute [m] (ch03 notebook)
+
+
+def development_rows(d: dict, t: float, QM: float, xs=DEVELOPMENT_X, material=None) -> pd.DataFrame:
+    """The steady channel along the chute: :func:`channel_comparison` at the cell columns nearest
+    each x in ``xs`` at time ``t`` (centre velocity u_c, centre thickness H, W_10 %, mass flux),
+    with the excess of u_c and H over the BVP for ``QM`` in per cent (``material``: the run's by
+    default).  The BVP is the x-invariant channel; these rows show how far downstream of the
+    source a section must lie to approach it."""
+    mat = params_of(d).material if material is None else material
+    rows = []
+    for x in xs:
+        c = channel_comparison_of(section(d, t, x=x), mat, QM)
+        rows.append({"x_m": c["x"], "t_s": c["t"], "u_c_m_s": c["u_c"],
+                     "u_c_excess_pct": (c["u_c"] / c["u_c_bvp"] - 1) * 100, "H_mm": c["H"] * MM,
+                     "H_excess_pct": (c["H"] / c["H_bvp"] - 1) * 100, "W10_cm": c["W10"] * CM,
+                     "W10_bvp_cm": c["W10_bvp"] * CM, "flux_g_s": c["flux"] * G_PER_S})
+    return pd.DataFrame(rows)
 
 
 FLUX_PROFILE_TIMES = (100.0, 150.0, 200.0)  # steady states for the fluxes of the schedule just before

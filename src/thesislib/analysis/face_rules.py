@@ -404,9 +404,9 @@ def effects_inputs(config) -> list[str]:
 
 
 STUDY_REMAKE = ("snakemake scheme_study --cores all --configfile config/scheme_study_default.yaml "
-                "config/scheme_study_2x.yaml && thesislib summarise scheme_study --out "
-                "reproduced/scheme_study/ch03_scheme_study.csv --config config/config.yaml "
-                "config/scheme_study_default.yaml config/scheme_study_2x.yaml")
+                "config/scheme_study_2x.yaml config/scheme_study_thesis.yaml && thesislib summarise "
+                "scheme_study --out reproduced/scheme_study/ch03_scheme_study.csv --config config/config.yaml "
+                "config/scheme_study_default.yaml config/scheme_study_2x.yaml config/scheme_study_thesis.yaml")
 
 
 def _legacy_revision(meta: dict) -> str:
@@ -425,8 +425,8 @@ def save_study_summary(config, configs, out) -> Path:
     study runs present under results/ (:func:`study_rows`), and for the study's other runs the rows
     of the summary already committed, so that a summary grows grid by grid.  Its header records, per
     run, the git revision that made it (``made_by``: the result file's; a row carried over keeps its
-    own), the grid, what the wall time measures, and the numerics hash of the tree that summarised
-    it; all or nothing."""
+    own), the grid, what the wall time measures, the numerics hash of the tree that summarised
+    it, and under ``missing`` the study runs of ``config`` that have no row yet; all or nothing."""
     from .. import reproduced
 
     df = study_rows(config)
@@ -449,6 +449,9 @@ def save_study_summary(config, configs, out) -> Path:
             "wall_s": "column wall_s: the wall-clock seconds of each run's last leg on a shared 2-core machine, "
                       "on the number of threads in column threads (rows without it: 1 thread)",
             "remake": STUDY_REMAKE}
+    missing = [name for name in study_names(config) if name not in set(df["run"])]
+    if missing:
+        meta["missing"] = missing
     reproduced.write_summary(out, df.drop(columns="source"), meta)
     return Path(out)
 
