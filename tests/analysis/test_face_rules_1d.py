@@ -158,6 +158,16 @@ def test_scheme_note_gives_the_rules_effect_on_the_run_grid():
     dep = fr_an.scheme_note(250, "deposit", eff)
     assert "5.03-5.57 mm" in dep and "+0.54 mm" in dep
     assert fr_an.scheme_note(1000, "period", eff) == "" and fr_an.scheme_note(250, "period", pd.DataFrame()) == ""
+    # a grid with one scheme run: its value, no range over schemes and no rules-minus-KT difference
+    one = fr_an.qm16_effects(pd.DataFrame([{"base": "qm16", "scheme": "kt", "nx": 1000, "ny": 300, "period_s": 4.2,
+                                            "deposit_mm": 5.4}]))
+    only = fr_an.scheme_note(1000, "period", one)
+    assert "only both off (standard KT) run, 4.20 s" in only and "over" not in only and "nan" not in only
+    # two schemes without both rules and KT: the range, no difference
+    two = fr_an.qm16_effects(pd.DataFrame([{"base": "qm16", "scheme": s, "nx": 500, "ny": 150, "period_s": p,
+                                            "deposit_mm": 5.4} for s, p in (("rules", 4.35), ("slowoff", 4.34))]))
+    pair = fr_an.scheme_note(500, "period", two)
+    assert "4.34-4.35 s over 2 schemes" in pair and "standard KT" not in pair and "nan" not in pair
     table = pd.DataFrame([
         {"quantity": "erosion-deposition wave period [s], x = 1.25 m, y = 0", "run": "qm16", "grid": "250 x 75",
          "note": "median"},

@@ -371,9 +371,15 @@ def scheme_note(nx: int, quantity: str, effects: pd.DataFrame) -> str:
         return ""
     r = sel.iloc[0]
     w0, w1 = STUDY_WINDOW
+    schemes = r["schemes"].split()
+    if len(schemes) < 2:  # one scheme run on this grid: its value, no range and no difference
+        label = SCHEME_LABELS.get(schemes[0], schemes[0])
+        return (f"; face rules (scheme study on this grid, {w0:g}-{w1:g} s): only {label} run, "
+                f"{r['min']:.2f} {unit} (table ch03/scheme_effects)")
+    gap = r["rules - kt"]
+    diff = f", both rules minus standard KT {gap:+.2f} {unit}" if math.isfinite(gap) else ""
     return (f"; face rules (scheme study on this grid, {w0:g}-{w1:g} s): {r['min']:.2f}-{r['max']:.2f} {unit} over "
-            f"{len(r['schemes'].split())} schemes, both rules minus standard KT {r['rules - kt']:+.2f} {unit} "
-            "(table ch03/scheme_effects)")
+            f"{len(schemes)} schemes{diff} (table ch03/scheme_effects)")
 
 
 #: the qm16 rows of ``ch03/simulation_comparison`` (by the start of their quantity) that
