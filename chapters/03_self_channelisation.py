@@ -761,10 +761,21 @@ else:
 # the table below (the comparison rows of the period and deposit quote it for their grid), and
 # `held_face: false, slow_face: false` (the standard KT speeds, the thesis's scheme) stays
 # available.  The thesis ran the standard speeds on 1000 × 300; its period is withheld in this copy
-# and is not compared.  Whether the schemes meet on that grid is what
-# `config/scheme_study_thesis.yaml` tests (defined, not yet run: about eight times a 500 × 150 run
-# each).  Takagi et al.'s (2011) 11.5 s remains the experimental reference, and every scheme
-# undershoots it.
+# and is not compared.
+#
+# **On the thesis grid** the study has one run so far (`config/scheme_study_thesis.yaml`: standard
+# KT, 363 390 steps in 5153 s on one thread beside another run; the table above): period 4.26 s
+# over 22 waves (interval standard deviation 0.03 s), deposit 5.48 mm, crest 7.29 mm.  With the
+# standard speeds the period does not converge monotonically (4.22, 4.18, 4.26 s on the three
+# grids), while the deposit rises towards that of the rules (5.03, 5.45, 5.48 mm).  The
+# thesis-configuration run `qm16` (1000 × 300 with both rules, to 300 s; its 150–300 s period,
+# 4.33 s, is in the comparison table) measured over the study's window on its result file
+# (`fr_an.study_measure`) gives 4.29 s and a deposit of 5.55 mm: 0.03 s (0.8 %) and 0.06 mm above
+# standard KT, against 0.17 s and 0.08 mm on 500 × 150 and 0.44 s and 0.53 mm on 250 × 75.  It is
+# not a study run (other output times, so not the same trajectory), and the thesis-grid study runs
+# with the rules are still to be made.  On the thesis grid the two schemes' periods already differ
+# by about one standard deviation of the wave intervals.  Takagi et al.'s (2011) 11.5 s remains
+# the experimental reference, and every scheme undershoots it.
 
 # %%
 effects = fr_an.effects_table()  # table ch03/scheme_effects

@@ -85,8 +85,9 @@ ch03:
   # ch03/scheme_study).  `grids:` lists what the workflow runs: nothing here; the overlays
   # config/scheme_study_default.yaml (250 x 75, 8 runs, 4-5 min each on one thread),
   # config/scheme_study_2x.yaml (500 x 150, 6 runs; measured on 2 threads of a 2-core machine:
-  # 13 min per qm16 run, 9 min per qm85 run) and config/scheme_study_thesis.yaml (1000 x 300,
-  # estimated at 8 times that: about 1.7 h per qm16 run; not yet run).
+  # 13 min per qm16 run, 9 min per qm85 run) and config/scheme_study_thesis.yaml (1000 x 300;
+  # measured: the standard-KT qm16 run 86 min on one thread beside another run; the other five
+  # not yet run).
   scheme_study:
     schemes:
       rules: {held_face: true, slow_face: true}      # both rules: the default scheme

@@ -71,8 +71,13 @@ On twice the grid, 500 × 150, where all four schemes were run too, the period i
 #cell(study, "ss_qm16_rules_2x", "deposit_mm", key: "run"),
 #cell(study, "ss_qm16_slowoff_2x", "deposit_mm", key: "run"),
 #cell(study, "ss_qm16_heldoff_2x", "deposit_mm", key: "run") and
-#cell(study, "ss_qm16_kt_2x", "deposit_mm", key: "run") mm. The thesis-grid runs are
-defined (`config/scheme_study_thesis.yaml`) but have not been made.
+#cell(study, "ss_qm16_kt_2x", "deposit_mm", key: "run") mm. On the thesis grid, 1000 × 300
+(`config/scheme_study_thesis.yaml`), one study run has been made so far, with the standard KT
+speeds: period #cell(study, "ss_qm16_kt_thesis", "period_s", key: "run") s, deposit
+#cell(study, "ss_qm16_kt_thesis", "deposit_mm", key: "run") mm, crest
+#cell(study, "ss_qm16_kt_thesis", "crest_mm", key: "run") mm. With the standard speeds the period
+does not converge monotonically over the three grids, while the deposit rises towards that of the
+rules.
 
 #figure(gentable(study, keep: ("run", "nx", "ny", "period_s", "period_std_s", "deposit_mm", "crest_mm",
   "arrival_s", "H_mm", "W_cm", "W10_cm", "creep_pct", "dh_dt_um_s"), size: 6pt, lenient: true,
@@ -140,8 +145,13 @@ at the CFL step, so *the default stays both rules*. The trade-off: on a given gr
 period and deposit carry the scheme dependence of @tab-fr-effects, and the comparison rows of the
 period and deposit quote it for their grid. `held_face: false, slow_face: false`, the standard KT
 speeds of the thesis, stays available for comparison. With them the period is
-#cell(study, "ss_qm16_kt_default", "period_s", key: "run") s on 250 × 75 and
-#cell(study, "ss_qm16_kt_2x", "period_s", key: "run") s on 500 × 150. The thesis's own value on
-1000 × 300 is withheld in this copy. Whether the schemes meet on that grid is what
-`config/scheme_study_thesis.yaml` tests; it is defined and has not been run (each run costs about
-eight times a 500 × 150 run).
+#cell(study, "ss_qm16_kt_default", "period_s", key: "run") s on 250 × 75,
+#cell(study, "ss_qm16_kt_2x", "period_s", key: "run") s on 500 × 150 and
+#cell(study, "ss_qm16_kt_thesis", "period_s", key: "run") s on 1000 × 300, where the thesis's own
+value is withheld in this copy. The thesis-configuration run with both rules on 1000 × 300 (to
+300 s; its period over 150–300 s is in @tab-ch3-sim) gives, measured over the study's 100–200 s
+on its result file, 4.29 s and a deposit of 5.55 mm: 0.03 s (0.8 %) and 0.06 mm above the standard
+speeds, against 0.17 s and 0.08 mm on 500 × 150 and 0.44 s and 0.53 mm on 250 × 75. It is not a
+study run (other output times, so not the same trajectory), and the thesis-grid study runs with the
+rules are still to be made, but on the thesis grid the two periods already differ by about one
+standard deviation of the wave intervals.

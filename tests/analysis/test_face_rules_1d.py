@@ -161,6 +161,7 @@ def test_scheme_note_gives_the_rules_effect_on_the_run_grid():
     # a grid with one scheme run: its value, no range over schemes and no rules-minus-KT difference
     one = fr_an.qm16_effects(pd.DataFrame([{"base": "qm16", "scheme": "kt", "nx": 1000, "ny": 300, "period_s": 4.2,
                                             "deposit_mm": 5.4}]))
+    assert one["spread_pct"].isna().all() and (one["min"] == one["max"]).all()  # no spread over one scheme
     only = fr_an.scheme_note(1000, "period", one)
     assert "only both off (standard KT) run, 4.20 s" in only and "over" not in only and "nan" not in only
     # two schemes without both rules and KT: the range, no difference

@@ -314,7 +314,7 @@ def scheme_effects(df: pd.DataFrame, by: str, label: str) -> pd.DataFrame:
     each rule, the mean change when it is switched on with the other rule either on or off:
     held = ((rules - heldoff) + (slowoff - kt)) / 2, slow = ((rules - slowoff) + (heldoff - kt)) / 2;
     ``gap ratio``, |rules - kt| on this grid over that on the next coarser grid (below 1: the
-    rules' effect shrinks under refinement)."""
+    rules' effect shrinks under refinement).  A grid with one scheme run has no spread (NaN)."""
     rows = []
     if not len(df):
         return pd.DataFrame(rows)
@@ -330,7 +330,7 @@ def scheme_effects(df: pd.DataFrame, by: str, label: str) -> pd.DataFrame:
                    "quantity": f"{name} [{unit}]",
                    "schemes": " ".join(k for k in SCHEMES if k in v.index),
                    "min": float(v.min()), "max": float(v.max()),
-                   "spread_pct": float(100 * (v.max() - v.min()) / v.mean())}
+                   "spread_pct": float(100 * (v.max() - v.min()) / v.mean()) if len(v) > 1 else float("nan")}
             gap = float(v["rules"] - v["kt"]) if {"rules", "kt"} <= set(v.index) else float("nan")
             row["rules - kt"] = gap
             if set(SCHEMES) <= set(v.index):
