@@ -604,7 +604,9 @@ if "mangeney2007" in runs:
 #   pile at the source).  The thesis gives two front arrival times at 1.25 m
 #   (78 s in the caption, "approximately 90 s" in the text).  On a given grid
 #   the period and the deposit also depend on the face rules of the scheme; their
-#   rows quote the range over the schemes on their grid (scheme study below).
+#   rows quote the range over the schemes on their grid (scheme study below), and in the
+#   workflow's table `ch03/simulation_comparison` also that on the thesis grid, for its column
+#   `computed (thesis grid)`.
 
 # %%
 from thesislib.analysis import face_rules as fr_an  # noqa: E402

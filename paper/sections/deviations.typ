@@ -114,7 +114,7 @@ failure of the pile at the source. The front arrival time at $x$ = 1.25 m is giv
 thesis (78 s in the caption of fig. 3.19, "approximately 90 s" in the text), and the deposit
 between waves lies between $h_"stop"$ and $h_*$. On a given grid the period and the deposit also
 depend on the face rules of the scheme, by the amounts of @tab-fr-effects, which shrink under
-refinement (@sec-face-rules); the rows of @tab-period quote them for their grid.
+refinement (@sec-face-rules); the rows of @tab-period quote them for their grid and for the thesis grid.
 
 #figure(gentable(gencsv("/tables/ch03/simulation_comparison.csv"), size: 6pt,
     where: r => r.at("run", default: "") == "qm16",

@@ -179,6 +179,11 @@ def _config(config) -> dict:
     return paths.load_config()
 
 
+def thesis_nx(config=None) -> int:
+    """Cells along the flow of the study's thesis grid (``grid_sizes: thesis:`` of ``ch03: scheme_study:``)."""
+    return int(_config(config)["ch03"]["scheme_study"]["grid_sizes"]["thesis"][0])
+
+
 def summary_path() -> Path:
     """The committed summary of the study runs (:data:`STUDY_SUMMARY` in the repository)."""
     return paths.repo_root() / STUDY_SUMMARY
@@ -361,10 +366,11 @@ def qm16_effects(study: pd.DataFrame) -> pd.DataFrame:
     return scheme_effects(study[study["base"] == "qm16"], "nx", "2-D qm16") if len(study) else pd.DataFrame()
 
 
-def scheme_note(nx: int, quantity: str, effects: pd.DataFrame) -> str:
+def scheme_note(nx: int, quantity: str, effects: pd.DataFrame, where: str = "this grid") -> str:
     """A clause for a comparison row of the default qm16 run on a grid of ``nx`` cells: how much the
     face rules move ``quantity`` (a key of :data:`EFFECT_QUANTITIES`) on that grid, from ``effects``
-    (:func:`qm16_effects`); empty when the study has no run on that grid."""
+    (:func:`qm16_effects`); empty when the study has no run on that grid.  ``where`` names the grid
+    in the clause."""
     col, unit = EFFECT_QUANTITIES[quantity]
     sel = effects[(effects["nx"] == nx) & (effects["quantity"] == f"{quantity} [{unit}]")] if len(effects) else effects
     if not len(sel):
@@ -374,11 +380,11 @@ def scheme_note(nx: int, quantity: str, effects: pd.DataFrame) -> str:
     schemes = r["schemes"].split()
     if len(schemes) < 2:  # one scheme run on this grid: its value, no range and no difference
         label = SCHEME_LABELS.get(schemes[0], schemes[0])
-        return (f"; face rules (scheme study on this grid, {w0:g}-{w1:g} s): only {label} run, "
+        return (f"; face rules (scheme study on {where}, {w0:g}-{w1:g} s): only {label} run, "
                 f"{r['min']:.2f} {unit} (table ch03/scheme_effects)")
     gap = r["rules - kt"]
     diff = f", both rules minus standard KT {gap:+.2f} {unit}" if math.isfinite(gap) else ""
-    return (f"; face rules (scheme study on this grid, {w0:g}-{w1:g} s): {r['min']:.2f}-{r['max']:.2f} {unit} over "
+    return (f"; face rules (scheme study on {where}, {w0:g}-{w1:g} s): {r['min']:.2f}-{r['max']:.2f} {unit} over "
             f"{len(schemes)} schemes{diff} (table ch03/scheme_effects)")
 
 
@@ -387,10 +393,12 @@ def scheme_note(nx: int, quantity: str, effects: pd.DataFrame) -> str:
 NOTED_ROWS = {"erosion-deposition wave period": "period", "deposit (trough) thickness": "deposit"}
 
 
-def with_scheme_notes(rows: pd.DataFrame, study: pd.DataFrame) -> pd.DataFrame:
+def with_scheme_notes(rows: pd.DataFrame, study: pd.DataFrame, thesis_nx: int | None = None) -> pd.DataFrame:
     """The rows of ``ch03/simulation_comparison`` with :func:`scheme_note` appended to the note of the
     qm16 period and deposit rows (:data:`NOTED_ROWS`) for the grid of their run; ``study``: the
-    study rows (:func:`study_rows`)."""
+    study rows (:func:`study_rows`).  With ``thesis_nx`` (the cells along the thesis grid) the note
+    also gives the rules' effect on the thesis grid, for the column ``computed (thesis grid)``,
+    where the row's own grid is another one."""
     if not len(rows) or "quantity" not in rows:
         return rows
     effects = qm16_effects(study)
@@ -398,7 +406,11 @@ def with_scheme_notes(rows: pd.DataFrame, study: pd.DataFrame) -> pd.DataFrame:
     for i, r in out.iterrows():
         key = next((v for k, v in NOTED_ROWS.items() if str(r["quantity"]).startswith(k)), None)
         if key and r.get("run") == "qm16" and " x " in str(r.get("grid", "")):
-            out.at[i, "note"] = f"{r['note']}{scheme_note(int(str(r['grid']).split(' x ')[0]), key, effects)}"
+            nx = int(str(r["grid"]).split(" x ")[0])
+            note = scheme_note(nx, key, effects)
+            if thesis_nx and thesis_nx != nx:
+                note += scheme_note(thesis_nx, key, effects, where="the thesis grid, column computed (thesis grid)")
+            out.at[i, "note"] = f"{r['note']}{note}"
     return out
 
 
