@@ -737,9 +737,10 @@ else:
 #
 # * The **held-face rule** carries the scheme dependence of the 2-D waves: it lengthens the period
 #   and thickens the deposit, and both effects shrink when the grid is halved (gap ratios well below
-#   one).
-# * The **slow-face rule** does little: on 500 × 150 it moves the period by less than the standard
-#   deviation of the wave intervals (table above).
+#   one); on the thesis grid the period effect shrinks again (0.03 s), the deposit effect does not
+#   (0.06 mm on 500 × 150, 0.08 mm on 1000 × 300).
+# * The **slow-face rule** does little: on 500 × 150 and 1000 × 300 it moves the period by less
+#   than the standard deviation of the wave intervals (table above).
 # * The two quantities **converge from opposite sides**. With the standard speeds the period hardly
 #   moves between 250 × 75 and 500 × 150, and the period with the rules falls towards it. With the
 #   rules the deposit hardly moves, and the deposit with the standard speeds rises towards it. On a
@@ -749,12 +750,14 @@ else:
 # the rules.  In the 1-D analogue they do not: the spread between the four schemes, several
 # per cent on a 1 cm grid (the regression test's), shrinks under refinement, and on the finest
 # grid the periods agree to within a per cent and the deposits to a few micrometres.  In 2-D the
-# scheme dependence shrinks the same way from 250 × 75 to 500 × 150.  The candidate ways to keep
+# scheme dependence shrinks the same way from 250 × 75 to 500 × 150, and that of the period again on
+# 1000 × 300 (spread over the four schemes 10.6, 3.9 and 0.8 % of the mean); that of the deposit
+# does not shrink further (10.7, 1.4 and 2.0 %: 5.44-5.55 mm on the thesis grid).  The candidate ways to keep
 # static levees without touching the flowing dynamics come down to the split above:
 # restricting the rules to faces that touch held cells *is* the held-face rule alone (scheme
 # `slowoff`, which behaves nearly like both rules), and the held-face rule is at once what holds the
 # drained qm85 deposit (without it, cells held at zero momentum still exchange mass by numerical
-# diffusion and the deposit's thickness keeps changing: the rates printed below, on both grids) and
+# diffusion and the deposit's thickness keeps changing: the rates printed below, on every grid) and
 # the source of the coarse-grid period shift; the slow-face rule, the criterion on the flow rather
 # than on the held cells, changes neither much.  No scheme was found that keeps the first without
 # the second on a coarse grid.  Because the dependence shrinks under refinement and the rules are
@@ -765,19 +768,31 @@ else:
 # available.  The thesis ran the standard speeds on 1000 × 300; its period is withheld in this copy
 # and is not compared.
 #
-# **On the thesis grid** the study has one run so far (`config/scheme_study_thesis.yaml`: standard
-# KT, 363 390 steps in 5153 s on one thread beside another run; the table above): period 4.26 s
-# over 22 waves (interval standard deviation 0.03 s), deposit 5.48 mm, crest 7.29 mm.  With the
-# standard speeds the period does not converge monotonically (4.22, 4.18, 4.26 s on the three
-# grids), while the deposit rises towards that of the rules (5.03, 5.45, 5.48 mm).  The
-# thesis-configuration run `qm16` (1000 × 300 with both rules, to 300 s; its 150–300 s period,
-# 4.33 s, is in the comparison table) measured over the study's window on its result file
-# (`fr_an.study_measure`) gives 4.29 s and a deposit of 5.55 mm: 0.03 s (0.8 %) and 0.06 mm above
-# standard KT, against 0.17 s and 0.08 mm on 500 × 150 and 0.44 s and 0.53 mm on 250 × 75.  It is
-# not a study run (other output times, so not the same trajectory), and the thesis-grid study runs
-# with the rules are still to be made.  On the thesis grid the two schemes' periods already differ
-# by about one standard deviation of the wave intervals.  Takagi et al.'s (2011) 11.5 s remains
-# the experimental reference, and every scheme undershoots it.
+# **On the thesis grid** (`config/scheme_study_thesis.yaml`, 1000 × 300; 28–48 min per qm16 run on
+# 2 threads, docs/performance.md section 4) qm16 ran under all four schemes.  The period is 4.29 s
+# with both rules, 4.29 s with the slow-face rule off, 4.26 s with the held-face rule off and
+# 4.26 s with the standard KT speeds, over 22 waves with interval standard deviations of
+# 0.03–0.04 s; the deposit 5.55, 5.54, 5.44 and 5.48 mm.  Both rules minus standard KT fall from
+# 0.44 s to 0.17 s to 0.03 s (0.8 %) in the period over the three grids, about one standard
+# deviation of the wave intervals on the thesis grid; in the deposit from 0.53 to 0.08 to 0.06 mm,
+# so the deposit's scheme dependence (about 1 %; 2 % over the four schemes) hardly shrinks between
+# the two finer grids.
+# The held-face rule still carries it: its main effect is +0.03 s in the period (+0.38 and
+# +0.16 s on the coarser grids) and +0.08 mm in the deposit (+0.49 and +0.06 mm); the slow-face
+# rule's is -0.002 s and -0.02 mm.  With the standard speeds the period does not converge monotonically (4.22, 4.18,
+# 4.26 s), with both rules it falls (4.66, 4.35, 4.29 s), and the deposit with the standard speeds
+# rises towards that of the rules (5.03, 5.45, 5.48 mm against 5.57, 5.52, 5.55 mm).  The
+# thesis-configuration run `qm16` (both rules, to 300 s; its 150–300 s period, 4.33 s, is in the
+# comparison table) measured over the study's window on its result file (`fr_an.study_measure`)
+# gives the study run's 4.29 s and 5.55 mm to three digits, although its other output times make it
+# another trajectory.  For the levees, qm85 with the standard KT speeds on the thesis grid: 10 s
+# after the inflow stops 17 618 cells still move (largest speed 0.16 % of the BVP centre velocity),
+# and the deposit continued for 2 s changes its thickness at up to 33 µm/s, as on the coarser grids
+# (55 and 36 µm/s): without the held-face rule the drained levees are not static on any grid.
+# The study's qm85 run with both rules on the thesis grid is not made yet (listed as `missing` in
+# the summary's header).  The thesis's own period (standard speeds, 1000 × 300, dt ≤ 1e-4 s) is withheld in
+# this copy and is not compared.  Takagi et al.'s (2011) 11.5 s remains the experimental
+# reference, and every scheme undershoots it.
 
 # %%
 effects = fr_an.effects_table()  # table ch03/scheme_effects

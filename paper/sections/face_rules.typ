@@ -72,12 +72,21 @@ On twice the grid, 500 × 150, where all four schemes were run too, the period i
 #cell(study, "ss_qm16_slowoff_2x", "deposit_mm", key: "run"),
 #cell(study, "ss_qm16_heldoff_2x", "deposit_mm", key: "run") and
 #cell(study, "ss_qm16_kt_2x", "deposit_mm", key: "run") mm. On the thesis grid, 1000 × 300
-(`config/scheme_study_thesis.yaml`), one study run has been made so far, with the standard KT
-speeds: period #cell(study, "ss_qm16_kt_thesis", "period_s", key: "run") s, deposit
-#cell(study, "ss_qm16_kt_thesis", "deposit_mm", key: "run") mm, crest
-#cell(study, "ss_qm16_kt_thesis", "crest_mm", key: "run") mm. With the standard speeds the period
-does not converge monotonically over the three grids, while the deposit rises towards that of the
-rules.
+(`config/scheme_study_thesis.yaml`), qm16 ran under the four schemes as well: the period is
+#cell(study, "ss_qm16_rules_thesis", "period_s", key: "run") s with both rules,
+#cell(study, "ss_qm16_slowoff_thesis", "period_s", key: "run") s with the slow-face rule off,
+#cell(study, "ss_qm16_heldoff_thesis", "period_s", key: "run") s with the held-face rule off and
+#cell(study, "ss_qm16_kt_thesis", "period_s", key: "run") s with both off, and the deposit
+#cell(study, "ss_qm16_rules_thesis", "deposit_mm", key: "run"),
+#cell(study, "ss_qm16_slowoff_thesis", "deposit_mm", key: "run"),
+#cell(study, "ss_qm16_heldoff_thesis", "deposit_mm", key: "run") and
+#cell(study, "ss_qm16_kt_thesis", "deposit_mm", key: "run") mm. With the standard speeds the period
+does not converge monotonically over the three grids, with both rules it falls, and the deposit with
+the standard speeds rises towards that of the rules. With the standard speeds the drained qm85
+levees are not static on the thesis grid either: 10 s after the inflow stops
+#cell(study, "ss_qm85_kt_thesis", "moving_cells", key: "run") cells still move, and the
+deposit continued for 2 s changes its thickness at up to
+#cell(study, "ss_qm85_kt_thesis", "dh_dt_um_s", key: "run") µm/s.
 
 #figure(gentable(study, keep: ("run", "nx", "ny", "period_s", "period_std_s", "deposit_mm", "crest_mm",
   "arrival_s", "H_mm", "W_cm", "W10_cm", "creep_pct", "dh_dt_um_s"), size: 6pt, lenient: true,
@@ -148,10 +157,15 @@ speeds of the thesis, stays available for comparison. With them the period is
 #cell(study, "ss_qm16_kt_default", "period_s", key: "run") s on 250 × 75,
 #cell(study, "ss_qm16_kt_2x", "period_s", key: "run") s on 500 × 150 and
 #cell(study, "ss_qm16_kt_thesis", "period_s", key: "run") s on 1000 × 300, where the thesis's own
-value is withheld in this copy. The thesis-configuration run with both rules on 1000 × 300 (to
-300 s; its period over 150–300 s is in @tab-ch3-sim) gives, measured over the study's 100–200 s
-on its result file, 4.29 s and a deposit of 5.55 mm: 0.03 s (0.8 %) and 0.06 mm above the standard
-speeds, against 0.17 s and 0.08 mm on 500 × 150 and 0.44 s and 0.53 mm on 250 × 75. It is not a
-study run (other output times, so not the same trajectory), and the thesis-grid study runs with the
-rules are still to be made, but on the thesis grid the two periods already differ by about one
-standard deviation of the wave intervals.
+value is withheld in this copy. Both rules minus the standard speeds are
+#cell(eff, "2-D qm16, 1000 x 300, period", "rules - kt", key: "case", digits: 2) s in the period and
+#cell(eff, "2-D qm16, 1000 x 300, deposit", "rules - kt", key: "case", digits: 2) mm in the deposit on
+1000 × 300, against
+#cell(eff, "2-D qm16, 500 x 150, period", "rules - kt", key: "case", digits: 2) s and
+#cell(eff, "2-D qm16, 500 x 150, deposit", "rules - kt", key: "case", digits: 2) mm on 500 × 150 and
+#cell(eff, "2-D qm16, 250 x 75, period", "rules - kt", key: "case", digits: 2) s and
+#cell(eff, "2-D qm16, 250 x 75, deposit", "rules - kt", key: "case", digits: 2) mm on 250 × 75. On
+the thesis grid the period's gap is about one standard deviation of the wave intervals; the
+deposit's, about 1 %, hardly shrank from 500 × 150. The thesis-configuration run with both rules
+(to 300 s, other output times; its period over 150–300 s is in @tab-ch3-sim), measured over the
+study's 100–200 s on its result file, gives the study run's period and deposit to three digits.
