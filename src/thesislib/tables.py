@@ -227,7 +227,7 @@ def table_derived(config=None) -> pd.DataFrame:
                 "theory (thesislib.channel), the thesis's statements and the quoted data.")
 def table_simulation_comparison(config=None) -> pd.DataFrame:
     # a row per user-digitised point of figs 3.10 and 3.12 (data/digitised/, when present)
-    # the qm16 period and deposit rows quote the face rules' effect on their grid (scheme study)
+    # the qm16 period and deposit rows quote the face rules' effect on their grid and on the thesis grid
     study = anfr.study_rows(config)  # once: it continues the qm85 deposits of the study runs present
     rows = anfr.with_scheme_notes(comparison("ch03", config), study, thesis_nx=anfr.thesis_nx(config))
     # the face-rule scheme study (rows per scheme and grid) and a row per user-digitised point of

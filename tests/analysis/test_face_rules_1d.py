@@ -181,13 +181,11 @@ def test_scheme_note_gives_the_rules_effect_on_the_run_grid():
     assert noted["note"].tolist() == ["median" + note, "p10" + dep, "a", "fine"]
     # with the thesis grid's study runs: the default-grid rows also quote the rules' effect there (for
     # their thesis-grid column), the thesis-grid row only once
-    fine = fr_an.qm16_effects(pd.concat([rows, pd.DataFrame([
+    with_thesis = pd.concat([rows, pd.DataFrame([
         {"base": "qm16", "scheme": "rules", "nx": 1000, "ny": 300, "period_s": 4.29, "deposit_mm": 5.55},
-        {"base": "qm16", "scheme": "kt", "nx": 1000, "ny": 300, "period_s": 4.26, "deposit_mm": 5.48}])]))
-    both = fr_an.with_scheme_notes(table, pd.concat([rows, pd.DataFrame([
-        {"base": "qm16", "scheme": "rules", "nx": 1000, "ny": 300, "period_s": 4.29, "deposit_mm": 5.55},
-        {"base": "qm16", "scheme": "kt", "nx": 1000, "ny": 300, "period_s": 4.26, "deposit_mm": 5.48}])]),
-        thesis_nx=1000)
+        {"base": "qm16", "scheme": "kt", "nx": 1000, "ny": 300, "period_s": 4.26, "deposit_mm": 5.48}])])
+    fine = fr_an.qm16_effects(with_thesis)
+    both = fr_an.with_scheme_notes(table, with_thesis, thesis_nx=1000)
     thesis = fr_an.scheme_note(1000, "period", fine, where="the thesis grid, column computed (thesis grid)")
     assert "scheme study on the thesis grid" in thesis and "4.26-4.29 s over 2 schemes" in thesis
     assert "standard KT +0.03 s" in thesis
