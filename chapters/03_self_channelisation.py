@@ -585,12 +585,13 @@ if "mangeney2007" in runs:
 #   scaling with the time step, and it capped the step at $10^{-4}$ s.  Here
 #   static cells are exactly static at the CFL step (about 6 times larger), and
 #   the flank cells that slump during the drainage come to rest (creep check
-#   above) on the default grid.  On a finer 500 × 150 grid some outer-flank
-#   cells keep a small non-zero momentum after the drainage instead of exactly
-#   zero: a small open defect of the solver (scheme study below: 10 s after the
-#   inflow stops the largest speed is about 2e-3 % of the channel velocity, and
-#   the deposit's thickness changes at a fraction of a µm/s, against tens of
-#   µm/s with the standard KT speeds).
+#   above) on the default grid.  On the finer grids (500 × 150 and the thesis's
+#   1000 × 300) some outer-flank cells keep a small non-zero momentum after the
+#   drainage instead of exactly zero: a small open defect of the solver, which
+#   grows under refinement (scheme study below: 10 s after the inflow stops
+#   2 987 and 14 535 cells move, the largest at about 2e-3 % and 0.03 % of the
+#   channel velocity, and the deposit's thickness changes at up to 0.14 and
+#   2.4 µm/s, against 36 and 33 µm/s with the standard KT speeds).
 # * **Moving width.** Cells at the channel edge where the BVP velocity is below
 #   ~1 % of the centre value are held static, so the moving width is a cell or so
 #   narrower than the BVP width on the default grid; the interpolated
@@ -789,8 +790,17 @@ else:
 # after the inflow stops 17 618 cells still move (largest speed 0.16 % of the BVP centre velocity),
 # and the deposit continued for 2 s changes its thickness at up to 33 µm/s, as on the coarser grids
 # (55 and 36 µm/s): without the held-face rule the drained levees are not static on any grid.
-# The study's qm85 run with both rules on the thesis grid is not made yet (listed as `missing` in
-# the summary's header).  The thesis's own period (standard speeds, 1000 × 300, dt ≤ 1e-4 s) is withheld in
+# With both rules (the default) the thesis-grid qm85 channel at 91 s is that of the standard speeds to
+# within a cell (H 7.93 against 7.92 mm, W 12.0 cm both, W_10% 11.43 against 11.41 cm; the BVP's
+# 12.17 cm), and the drained deposit is not yet at rest 10 s after the inflow stops either: 14 535
+# cells still move, the largest at 0.026 % of the BVP centre velocity (0.16 % with the standard
+# speeds), outer-flank cells that slumped in the drainage (the thesis-configuration run, other output
+# times, gives 14 446 cells and 0.016 %).  Continued for 2 s,
+# its thickness changes at up to 2.4 µm/s, 14 times more slowly than with the standard speeds
+# (33 µm/s), but faster than on the coarser grids (1e-4 and 0.14 µm/s, with 123 and 2 987 cells moving
+# at 110 s): on a finer grid the slumped flank layers take longer to stop.  Whether they all come to
+# rest later was not run (the study stops at 110 s).
+# The thesis's own period (standard speeds, 1000 × 300, dt ≤ 1e-4 s) is withheld in
 # this copy and is not compared.  Takagi et al.'s (2011) 11.5 s remains the experimental
 # reference, and every scheme undershoots it.
 

@@ -86,8 +86,8 @@ ch03:
   # config/scheme_study_default.yaml (250 x 75, 8 runs, 4-5 min each on one thread),
   # config/scheme_study_2x.yaml (500 x 150, 6 runs; measured on 2 threads of a 2-core machine:
   # 13 min per qm16 run, 9 min per qm85 run) and config/scheme_study_thesis.yaml (1000 x 300;
-  # measured: 28-48 min per qm16 run and 33 min per qm85 run alone on 2 threads; made: all but
-  # ss_qm85_rules_thesis).
+  # measured on 2 threads: 28-48 min per qm16 run alone, 33 min for qm85 with the standard KT speeds
+  # alone and 56 min with both rules, partly beside other jobs; all made).
   scheme_study:
     schemes:
       rules: {held_face: true, slow_face: true}      # both rules: the default scheme

@@ -2,6 +2,7 @@
 
 #let steady = gencsv("/tables/ch03/derived_steady.csv")
 #let inv = gencsv("/tables/ch03/inviscid_glass.csv")
+#let study = gencsv("/tables/ch03/scheme_study.csv")
 #let sand = "sand (Takagi et al. 2011)"
 #let glass = "glass beads (Felix & Thomas 2004)"
 #let ratio(a, b) = sig(str(a / b), digits: 3)
@@ -131,8 +132,12 @@ refinement (@sec-face-rules); the rows of @tab-period quote them for their grid 
   velocity, at a rate that scaled with the step, and it capped the step at $10^(-4)$ s. Here cells
   held by friction keep exactly zero momentum at the CFL step (several times the thesis's cap: @tab-ch3-sim, @tab-perf), and on
   the default grid the levee-flank cells that slump after the inflow stops come to rest
-  (@tab-ch3-sim). Open defect: on a finer 500 × 150 grid (run by hand) some outer-flank cells keep
-  a frozen, non-zero momentum after the drainage instead of exactly zero.
+  (@tab-ch3-sim). Open defect: on the finer grids some outer-flank cells that slumped in the
+  drainage still move 10 s after the inflow stops, more of them the finer the grid: on 1000 × 300
+  #cell(study, "ss_qm85_rules_thesis", "moving_cells", key: "run") cells, and the deposit's
+  thickness changes at up to #cell(study, "ss_qm85_rules_thesis", "dh_dt_um_s", key: "run") µm/s
+  (@tab-fr-2d; #cell(study, "ss_qm85_kt_thesis", "dh_dt_um_s", key: "run") µm/s with the standard
+  speeds).
 / Channel width (ch. 3 section 4): cells at the channel edge where the steady velocity is below
   about 1 % of the centre value are held static, so the moving width is a cell or so narrower
   than the steady width; the interpolated width where $overline(u) >= 0.1 overline(u)_"max"$

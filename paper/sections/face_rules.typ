@@ -87,6 +87,14 @@ levees are not static on the thesis grid either: 10 s after the inflow stops
 #cell(study, "ss_qm85_kt_thesis", "moving_cells", key: "run") cells still move, and the
 deposit continued for 2 s changes its thickness at up to
 #cell(study, "ss_qm85_kt_thesis", "dh_dt_um_s", key: "run") µm/s.
+With both rules the thesis-grid deposit is not yet at rest 10 s after the stop either:
+#cell(study, "ss_qm85_rules_thesis", "moving_cells", key: "run") outer-flank cells that slumped in the
+drainage still move, and its thickness changes at up to
+#cell(study, "ss_qm85_rules_thesis", "dh_dt_um_s", key: "run") µm/s, more slowly than with the
+standard speeds but faster than on 500 × 150
+(#cell(study, "ss_qm85_rules_2x", "dh_dt_um_s", key: "run") µm/s) and 250 × 75
+(#cell(study, "ss_qm85_rules_default", "dh_dt_um_s", key: "run") µm/s): a small defect of the held
+levees that grows under refinement. Whether these cells come to rest later was not run.
 
 #figure(gentable(study, keep: ("run", "nx", "ny", "period_s", "period_std_s", "deposit_mm", "crest_mm",
   "arrival_s", "H_mm", "W_cm", "W10_cm", "creep_pct", "dh_dt_um_s"), size: 6pt, lenient: true,
@@ -144,11 +152,14 @@ both rules and at #cell(study, "ss_qm85_kt_2x", "dh_dt_um_s", key: "run") µm/s 
 The slow-face rule, a criterion on the flow rather than on the held cells, changes neither much.
 No scheme was found that keeps the first effect without the second on a coarse grid. The rules
 also bring the moving width at 91 s closer to the steady theory's
-#cell(study, "ss_qm85_rules_2x", "W_bvp_cm", key: "run") cm on both grids:
+#cell(study, "ss_qm85_rules_2x", "W_bvp_cm", key: "run") cm on the two coarser grids:
 #cell(study, "ss_qm85_rules_default", "W_cm", key: "run") and
 #cell(study, "ss_qm85_rules_2x", "W_cm", key: "run") cm with both rules,
 #cell(study, "ss_qm85_kt_default", "W_cm", key: "run") and
-#cell(study, "ss_qm85_kt_2x", "W_cm", key: "run") cm with both off (on 250 × 75 and 500 × 150).
+#cell(study, "ss_qm85_kt_2x", "W_cm", key: "run") cm with both off (on 250 × 75 and 500 × 150); on
+1000 × 300 the two schemes give the same channel
+(#cell(study, "ss_qm85_rules_thesis", "W_cm", key: "run") and
+#cell(study, "ss_qm85_kt_thesis", "W_cm", key: "run") cm).
 The scheme dependence shrinks under refinement, and the rules are what keeps levees exactly static
 at the CFL step, so *the default stays both rules*. The trade-off: on a given grid the 16 g/s
 period and deposit carry the scheme dependence of @tab-fr-effects, and the comparison rows of the
