@@ -762,7 +762,9 @@ else:
 # the source of the coarse-grid period shift; the slow-face rule, the criterion on the flow rather
 # than on the held cells, changes neither much.  No scheme was found that keeps the first without
 # the second on a coarse grid.  Because the dependence shrinks under refinement and the rules are
-# what keeps levees exactly static at the CFL step, **the default stays both rules**.
+# what keeps levees static at the CFL step (exactly on the default grid; after the drainage on the
+# finer grids the deposit still changes, but 14 times or more slower than with the standard speeds,
+# below), **the default stays both rules**.
 # The trade-off: on a given grid the 16 g/s period and deposit carry the scheme dependence of
 # the table below (the comparison rows of the period and deposit quote it for their grid), and
 # `held_face: false, slow_face: false` (the standard KT speeds, the thesis's scheme) stays

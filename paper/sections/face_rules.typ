@@ -160,8 +160,9 @@ also bring the moving width at 91 s closer to the steady theory's
 1000 × 300 the two schemes give the same channel
 (#cell(study, "ss_qm85_rules_thesis", "W_cm", key: "run") and
 #cell(study, "ss_qm85_kt_thesis", "W_cm", key: "run") cm).
-The scheme dependence shrinks under refinement, and the rules are what keeps levees exactly static
-at the CFL step, so *the default stays both rules*. The trade-off: on a given grid the 16 g/s
+The scheme dependence shrinks under refinement, and the rules are what keeps levees static at the
+CFL step (exactly on 250 × 75; after the drainage on the finer grids the deposit still changes, but
+at a small fraction of the rate with the standard speeds), so *the default stays both rules*. The trade-off: on a given grid the 16 g/s
 period and deposit carry the scheme dependence of @tab-fr-effects, and the comparison rows of the
 period and deposit quote it for their grid. `held_face: false, slow_face: false`, the standard KT
 speeds of the thesis, stays available for comparison. With them the period is
