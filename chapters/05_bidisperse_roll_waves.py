@@ -611,7 +611,10 @@ else:  # results computed here or another resolution: the committed summaries as
 # The runs `<run>_local` of the configuration are the four runs of section 8 with this
 # option. They are loaded when present, otherwise computed here with the active
 # configuration. The 10 000-cell runs of `config/ch05_grid2.yaml` (`<run>_nx10000`) are
-# added to the table when their result files exist.
+# added to the table when their result files exist, and the thesis grid's (50 000 cells,
+# `config/paper.yaml`) from the committed summary `reproduced/paper/ch05_coupling_comparison.csv`
+# (`thesislib summarise ch05_coupling`; its header records the commit, grid and wall time of each
+# run) when it has been made: the columns stay empty until then.
 
 # %%
 coupled = dict(pde)
@@ -623,7 +626,7 @@ for r in list(coupled):
     g2 = an5.load_optional(r + an5.GRID2_SUFFIX) if os.environ.get("THESISLIB_CH05_SMALL") != "1" else None
     if g2 is not None:
         coupled[r + an5.GRID2_SUFFIX] = g2
-coupling_table = an5.coupling_comparison(coupled)
+coupling_table = an5.with_thesis_grid(an5.coupling_comparison(coupled), an5.load_coupling_summary())
 coupling_table
 
 # %% [markdown]

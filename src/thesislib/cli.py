@@ -128,7 +128,9 @@ def _cmd_table(args) -> int:
 #: name there of its path and of its writer ``save(config, configs, out)``, what it is)
 _STUDIES = {"cone2d_study": ("ch04_cone2d", "STUDY_SUMMARY", "save_study_summary", "the cone2d study"),
             "scheme_study": ("face_rules", "STUDY_SUMMARY", "save_study_summary", "the scheme study"),
-            "face_rules_1d": ("face_rules", "LINE_SUMMARY", "save_line_summary", "the 1-D face-rule study")}
+            "face_rules_1d": ("face_rules", "LINE_SUMMARY", "save_line_summary", "the 1-D face-rule study"),
+            "ch05_coupling": ("ch05", "COUPLING_SUMMARY", "save_coupling_summary",
+                              "the coupled-friction runs at the thesis grid")}
 
 
 def _cmd_summarise(args) -> int:

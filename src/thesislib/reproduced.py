@@ -105,8 +105,9 @@ def write_summary(path, df: pd.DataFrame, meta: dict) -> None:
         Path(tmp).write_text(header + df.to_csv(index=False))
 
 
-def read_summary(path) -> tuple[pd.DataFrame, dict]:
-    """The table and the header record of a summary written by :func:`write_summary`."""
+def read_summary(path, dtype=None) -> tuple[pd.DataFrame, dict]:
+    """The table and the header record of a summary written by :func:`write_summary` (``dtype``: that
+    of :func:`pandas.read_csv`, e.g. ``str`` to keep formatted values as written, empty cells "")."""
     meta = {}
     with open(path) as f:
         for line in f:
@@ -118,7 +119,9 @@ def read_summary(path) -> tuple[pd.DataFrame, dict]:
             except json.JSONDecodeError:  # a header line that is not one of ours: kept as text
                 meta[key] = val
     # only the header lines are skipped (``comment="#"`` would also cut a value holding a #)
-    return pd.read_csv(path, skiprows=len(meta)), meta
+    if dtype is str:
+        return pd.read_csv(path, skiprows=len(meta), dtype=str, keep_default_na=False), meta
+    return pd.read_csv(path, skiprows=len(meta), dtype=dtype), meta
 
 
 def load_summary(resolution: str, chapter: str):

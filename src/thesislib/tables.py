@@ -462,17 +462,26 @@ table_cone2d_study_findings.inputs = table_cone2d_study.inputs
                 "Beyond the thesis (issue 14): the section-6 runs with the effectively monodisperse friction of phi0 "
                 "(the thesis's model) and with the friction of the local concentration phi(x, t), beside the inviscid "
                 "travelling wave of phi0 and the measured speeds, wavelength and amplitudes; 10 000-cell columns "
-                "when the config/ch05_grid2.yaml runs are present.")
+                "when the config/ch05_grid2.yaml runs are present, 50 000-cell (thesis grid) columns from the "
+                "committed summary reproduced/paper/ch05_coupling_comparison.csv.")
 def table_coupling_comparison(config=None) -> pd.DataFrame:
     runs = {r: an5.load_sim(r) for pair in an5.COUPLED_RUNS.items() for r in pair}
     for r in list(runs):
         d = an5.load_optional(r + an5.GRID2_SUFFIX)
         if d is not None:
             runs[r + an5.GRID2_SUFFIX] = d
-    return an5.coupling_comparison(runs)
+    df = an5.coupling_comparison(runs)
+    if config is not None and reproduced.resolution_of(config) == "paper":
+        return df  # its own columns are the thesis grid
+    return an5.with_thesis_grid(df, an5.load_coupling_summary())
 
 
-table_coupling_comparison.inputs = an5.sim_inputs(*(r for pair in an5.COUPLED_RUNS.items() for r in pair))
+def _coupling_inputs(config) -> list:
+    got = [an5.COUPLING_SUMMARY.as_posix()] if (reproduced.repo_root() / an5.COUPLING_SUMMARY).exists() else []
+    return list(an5.sim_inputs(*(r for pair in an5.COUPLED_RUNS.items() for r in pair))(config)) + got
+
+
+table_coupling_comparison.inputs = _coupling_inputs
 
 @register_table("ch03", "scheme_study",
                 "The face rules of the central scheme (numerics.core.face_speeds) in the 2-D runs: qm16 wave period, "

@@ -51,3 +51,86 @@ def test_probe_wave_pieces_match_probe_wave_amplitudes():
     amp = an5.probe_wave_amplitudes(t, h)
     assert len(pieces) == amp.size == 4  # upward crossings of the mean at 0.5, 1, ..., 2.5 s: 4 complete waves
     np.testing.assert_array_equal(amp, [h[a:b].max() - h[a:b].min() for a, b in pieces])
+
+
+def _table(rows):
+    """A coupling_comparison-shaped frame with the given (run, quantity, effective, local) rows."""
+    import pandas as pd
+
+    cols = ["run", "quantity", "effective", "local", "effective (10 000 cells)", "local (10 000 cells)",
+            "inviscid travelling wave (effective)", "experiment", "note"]
+    return pd.DataFrame([{**dict.fromkeys(cols, ""), "run": r, "quantity": q, "effective": e, "local": lo}
+                         for r, q, e, lo in rows], columns=cols)
+
+
+def test_with_thesis_grid_matches_rows_by_run_and_quantity():
+    """The 50 000-cell columns come from the summary row of the same run and quantity, as written
+    (strings, trailing zeros kept); a row the summary lacks gets empty cells; they follow the
+    other grids' columns; no summary: empty columns."""
+    df = _table([("a01", "wave speed [m/s]", "0.5421", "0.5390"), ("a01", "max phi", "1.0000", "0.9000"),
+                 ("a05", "wave speed [m/s]", "0.5500", "0.5400")])
+    summ = _table([("a05", "wave speed [m/s]", "0.5510", "0.5420"), ("a01", "wave speed [m/s]", "0.5430", "0.5400")])
+    out = an5.with_thesis_grid(df, (summ.astype(str), {}))
+    assert list(out["effective (50 000 cells)"]) == ["0.5430", "", "0.5510"]
+    assert list(out["local (50 000 cells)"]) == ["0.5400", "", "0.5420"]
+    cols = list(out.columns)
+    assert cols.index("effective (50 000 cells)") == cols.index("local (10 000 cells)") + 1
+    assert cols.index("local (50 000 cells)") == cols.index("effective (50 000 cells)") + 1
+    assert list(out["effective"]) == list(df["effective"])  # the default grid's own values untouched
+    empty = an5.with_thesis_grid(df, None)
+    assert set(empty["effective (50 000 cells)"]) == {""} and set(empty["local (50 000 cells)"]) == {""}
+
+
+def test_coupling_summary_refuses_another_resolution_and_missing_runs(tmp_path, monkeypatch):
+    """Only the thesis resolution is summarised (one line naming --config); at it, with no complete
+    pair under results/, the error names the command that makes them; nothing is written."""
+    from thesislib import results
+    from thesislib.config import load_config
+    from thesislib.paths import repo_root
+
+    out = tmp_path / "ch05_coupling_comparison.csv"
+    default = load_config([str(repo_root() / "config/config.yaml")])
+    with pytest.raises(ValueError, match=r"--config must be the thesis resolution .* this one is 'default'"):
+        an5.save_coupling_summary(default, ["config/config.yaml"], out)
+    paper = load_config([str(repo_root() / "config/config.yaml"), str(repo_root() / "config/paper.yaml")])
+    monkeypatch.setattr(results, "result_path", lambda c, m, r, relative=False: tmp_path / f"{r}.nc")
+    (tmp_path / "a01.nc").write_text("only one of the pair")
+    with pytest.raises(results.MissingResultError, match="no complete pair.*snakemake results/ch05"):
+        an5.save_coupling_summary(paper, ["config/config.yaml", "config/paper.yaml"], out)
+    assert not out.exists()
+
+
+def test_coupling_summary_grows_pair_by_pair(tmp_path, monkeypatch):
+    """A pair summarised now replaces its committed rows; the committed rows of the other pairs are
+    kept with their header entries (made_by, grids, wall_s), in the order of COUPLED_RUNS, and
+    ``missing`` lists the pairs with no row.  The measurements are stubbed: this tests the book-keeping."""
+    from thesislib import reproduced, results
+    from thesislib.config import load_config
+    from thesislib.paths import repo_root
+
+    paper = load_config([str(repo_root() / "config/config.yaml"), str(repo_root() / "config/paper.yaml")])
+    nx = paper["ch05"]["simulations"]["defaults"]["nx"]
+    monkeypatch.setattr(results, "result_path", lambda c, m, r, relative=False: tmp_path / f"{r}.nc")
+    monkeypatch.setattr(results, "read_info", lambda p: {"params": {"nx": nx}, "wall_s_total": 10.0})
+    monkeypatch.setattr(results, "read_revision", lambda p: f"rev-{p.stem}")
+    monkeypatch.setattr(an5, "load_sim", lambda r: {"run": r})
+    monkeypatch.setattr(an5, "coupling_comparison", lambda runs: _table(
+        [(r, "wave speed [m/s]", f"0.5{i}", f"0.4{i}") for i, r in enumerate(an5.COUPLED_RUNS) if r in runs]))
+    out = tmp_path / "summary.csv"
+    for r in ("a05", "a05_local"):
+        (tmp_path / f"{r}.nc").write_text("")
+    an5.save_coupling_summary(paper, ["config/config.yaml", "config/paper.yaml"], out)
+    df, meta = reproduced.read_summary(out, dtype=str)
+    assert list(df["run"]) == ["a05"] and meta["missing"] == ["a01", "random_phi08", "random_phi04"]
+    assert meta["grids"] == {"a05": f"nx = {nx}", "a05_local": f"nx = {nx}"}
+    for r in ("a05", "a05_local"):
+        (tmp_path / f"{r}.nc").unlink()
+    for r in ("a01", "a01_local", "random_phi04", "random_phi04_local"):
+        (tmp_path / f"{r}.nc").write_text("")
+    an5.save_coupling_summary(paper, ["config/config.yaml", "config/paper.yaml"], out)
+    df, meta = reproduced.read_summary(out, dtype=str)
+    assert list(df["run"]) == ["a01", "a05", "random_phi04"]
+    assert list(df["effective"]) == ["0.50", "0.51", "0.53"]
+    assert list(meta["made_by"]) == ["a01", "a01_local", "a05", "a05_local", "random_phi04", "random_phi04_local"]
+    assert meta["made_by"]["a05_local"] == "rev-a05_local" and meta["wall_s_total"] == 60.0
+    assert meta["missing"] == ["random_phi08"] and meta["resolution"] == "paper" and meta["chapter"] == "ch05"

@@ -12,6 +12,8 @@ spacing, section 6) and the measured speeds and amplitudes
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 
@@ -369,3 +371,100 @@ def coupling_comparison(runs: dict) -> pd.DataFrame:
                                  "inviscid travelling wave (effective)": "", "experiment": "",
                                  "note": "mean speed against the measured mean and its quoted uncertainty"})
     return pd.DataFrame(rows)
+
+
+# ---- the coupled-friction runs at the thesis grid (config/paper.yaml, 50 000 cells): a committed summary
+COUPLING_SUMMARY = Path("reproduced/paper/ch05_coupling_comparison.csv")
+COUPLING_REMAKE = ("snakemake " + " ".join(f"results/ch05/rollwaves1d/{r}.nc" for pair in COUPLED_RUNS.items()
+                                           for r in pair)
+                   + " --cores all --configfile config/paper.yaml && thesislib summarise ch05_coupling --config "
+                     "config/config.yaml config/paper.yaml --out " + COUPLING_SUMMARY.as_posix())
+#: the columns of :func:`coupling_comparison` that the summary keeps (the 10 000-cell ones are another grid)
+COUPLING_KEPT = ("run", "quantity", "effective", "local", "inviscid travelling wave (effective)", "experiment",
+                 "note")
+#: the columns that table ch05/coupling_comparison adds from the summary
+THESIS_GRID_COLUMNS = {"effective": "effective (50 000 cells)", "local": "local (50 000 cells)"}
+
+
+def save_coupling_summary(config, configs, out):
+    """Write :data:`COUPLING_SUMMARY` (``out``): the rows of :func:`coupling_comparison` (its columns
+    :data:`COUPLING_KEPT`) of the pairs ``<run>``, ``<run>_local`` whose results under results/ were
+    made with ``config`` (the thesis resolution, config/paper.yaml), and for the other pairs the rows
+    of the summary already committed (so that it grows pair by pair); the header records per run the
+    git revision, grid and wall time that made it, the numerics hash, and under ``missing`` the pairs
+    with no row yet.  ValueError (one line) for another resolution or a result on another grid;
+    MissingResultError when no pair is complete; all or nothing."""
+    from .. import reproduced
+    from ..simulate import run_params
+
+    if reproduced.resolution_of(config) != "paper":
+        raise ValueError("--config must be the thesis resolution (config/config.yaml config/paper.yaml) for "
+                         f"{COUPLING_SUMMARY}; this one is {reproduced.resolution_of(config)!r}")
+    runs, infos, made_by = {}, {}, {}
+    for r, rl in COUPLED_RUNS.items():
+        paths = {n: results.result_path(CHAPTER, MODEL, n) for n in (r, rl)}
+        if not all(p.exists() for p in paths.values()):
+            continue
+        for n, p in paths.items():
+            info = results.read_info(p)
+            reproduced.check_grid(n, info, run_params(config, MODEL, n))
+            runs[n], infos[n], made_by[n] = load_sim(n), info, results.read_revision(p)
+    if not runs:
+        raise results.MissingResultError(f"no complete pair of coupled runs under results/{CHAPTER}/{MODEL}/: "
+                                         f"make them first ({COUPLING_REMAKE.split(' && ')[0]})")
+    df = coupling_comparison(runs)[list(COUPLING_KEPT)]
+    meta = reproduced.summary_record(CHAPTER, config, configs, infos, made_by, out=out)
+    meta["remake"] = COUPLING_REMAKE
+    old = reproduced.read_summary(out) if Path(out).exists() else None
+    now = set(df["run"])
+    if old is not None:
+        old_df, old_meta = old
+        kept = [r for r in COUPLED_RUNS if r not in now and r in set(old_df["run"].astype(str))]
+        if kept and old_meta.get("numerics_hash") != meta["numerics_hash"]:
+            raise ValueError(f"{COUPLING_SUMMARY} is stale (made by other numerics): its rows of {kept} cannot be "
+                             "kept; make and summarise every pair again")
+        for r in kept:
+            for n in (r, COUPLED_RUNS[r]):
+                for key in ("made_by", "grids", "wall_s"):
+                    if n in (old_meta.get(key) or {}):
+                        meta.setdefault(key, {})[n] = old_meta[key][n]
+        df = pd.concat([df, old_df[old_df["run"].astype(str).isin(kept)]], ignore_index=True)
+        now |= set(kept)
+    rank = {r: i for i, r in enumerate(COUPLED_RUNS)}
+    df = df.iloc[sorted(range(len(df)), key=lambda i: (rank[str(df["run"].iloc[i])], i))].reset_index(drop=True)
+    order = [n for pair in COUPLED_RUNS.items() for n in pair]
+    for key in ("made_by", "grids", "wall_s"):
+        meta[key] = {n: meta[key][n] for n in order if n in meta.get(key, {})}
+    meta["wall_s_total"] = float(sum(w for w in meta["wall_s"].values() if w is not None))
+    missing = [r for r in COUPLED_RUNS if r not in now]
+    if missing:
+        meta["missing"] = missing
+    reproduced.write_summary(out, df, meta)
+    return Path(out)
+
+
+def load_coupling_summary():
+    """``(table, header)`` of the committed :data:`COUPLING_SUMMARY`, its cells as written (strings), or
+    None where it has not been made."""
+    from .. import reproduced
+
+    path = reproduced.repo_root() / COUPLING_SUMMARY
+    return reproduced.read_summary(path, dtype=str) if path.exists() else None
+
+
+def with_thesis_grid(df: pd.DataFrame, summary) -> pd.DataFrame:
+    """Table ch05/coupling_comparison ``df`` with the 50 000-cell values of each row beside its own:
+    columns :data:`THESIS_GRID_COLUMNS` from ``summary`` (the ``(table, header)`` of
+    :data:`COUPLING_SUMMARY`, or None: empty columns), matched on (run, quantity)."""
+    out = df.copy()
+    for src, col in THESIS_GRID_COLUMNS.items():
+        if summary is None or not len(out):
+            out[col] = ""
+            continue
+        ref = summary[0].astype(str).drop_duplicates(["run", "quantity"]).set_index(["run", "quantity"])[src]
+        keys = pd.MultiIndex.from_frame(out[["run", "quantity"]].astype(str))
+        out[col] = ref.reindex(keys).fillna("").to_numpy()
+    # after the other grids' columns (effective, local and their 10 000-cell twins)
+    cols = [c for c in out.columns if c not in THESIS_GRID_COLUMNS.values()]
+    at = max(i for i, c in enumerate(cols) if c.startswith(("effective", "local"))) + 1
+    return out[cols[:at] + list(THESIS_GRID_COLUMNS.values()) + cols[at:]]
