@@ -13,7 +13,8 @@
 #     reproduced/paper/ch03_comparison.csv): qm85 2918 s (237 006 steps; one thread to t = 50 s,
 #     then 2), mangeney2007 (400 x 300) 1418 s on one thread; qm85 cost 3.7 times its 500 x 150 run
 #     (792 s), not the 8 times assumed before; qm16 3931 s on 2 threads (552 687 steps, 3.9 times its
-#     500 x 150 run); flux_change (200 s) by the same ratio about 1.1 h (not yet measured);
+#     500 x 150 run); flux_change (200 s) 8349 s (439 853 steps; 2 threads and one thread, partly beside
+#     another run; about 1.6 h on 2 threads alone, docs/performance.md section 4);
 #   rollwaves1d 50 000 cells (measured, reproduced/paper/ch05_comparison.csv): a01 4529 s
 #     (663 927 steps) and a05 4728 s (711 103 steps) side by side, one thread each, on a busy machine (6.6-6.8 ms per
 #     step), random_phi08 2807 s (1 098 242 steps, 2.6 ms per step, beside one other run),
@@ -21,7 +22,8 @@
 #     results do not depend on the thread count (tests/models/test_rollwaves1d.py), so more threads
 #     may be set here;
 #   cone2d 508 x 512 (measured, reproduced/cone2d_study/, one thread): about 22 min per 30-s run;
-#     508 x 768: ~35 min;  dambreak: seconds.
+#     508 x 768: ~35 min scaled (q18's first 150 s on one thread beside another run reached t = 3.3 s:
+#     about 22 min if that rate held; not yet run to the end);  dambreak: seconds.
 # The runtimes below leave a factor 2-4 over these.  The wall time of every run is recorded in its
 # result file (info: wall_s_total, summed over checkpoint restarts) and in the headers of the
 # committed summaries reproduced/paper/*.csv; the runtimes here are 4-7 times the longest measured run.  Memory:
