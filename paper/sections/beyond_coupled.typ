@@ -33,6 +33,13 @@
 #let closer(run) = not _standin and calc.abs(float(zexp(run, "local"))) < calc.abs(float(zexp(run, "effective")))
 #let within(run) = not _standin and calc.abs(float(zexp(run, "local"))) <= 1.0
 #let V = "wave speed [m/s]"
+// a thesis-grid cell (50 000 cells, from reproduced/paper/ch05_coupling_comparison.csv): "" where the
+// pair has not been made there, or the table has no such column (a build of the paper configuration)
+#let cv50(run, q, col) = {
+  if _standin or not rows(_cc).at(0).contains(col) { return "" }
+  cv(run, q, col)
+}
+#let made50 = ("a01", "a05", "random_phi08", "random_phi04").filter(r => cv50(r, V, "effective (50 000 cells)") != "")
 
 == Beyond the thesis: fully coupled bidisperse roll waves
 The chapter-5 model is _effectively monodisperse_: the friction and flow-rule parameters
@@ -65,12 +72,21 @@ effective one.
 The runs are those of figs 5.12–5.15 with both options: a periodic 2 Hz inflow perturbation for
 $phi_0 = 0.8$ with $A$ = 0.1 and 0.5, and the pseudo-random perturbation for $phi_0$ = 0.8 and
 0.4 ($A$ = 0.1), on the default grid of 5000 cells on 5 m; the 10 000-cell columns of
-@tab-coupled are the same runs on a grid twice as fine where they were made.
+@tab-coupled are the same runs on a grid twice as fine where they were made, and the 50 000-cell
+columns the thesis grid (`config/paper.yaml`; the committed summary
+`reproduced/paper/ch05_coupling_comparison.csv`, whose header records the commit, grid and wall
+time of each run) for the pairs made there#if made50.len() == 0 [ (none yet)] else [: #made50.join(", ")].
+#if made50.len() > 0 [On 50 000 cells the local coupling changes the wave speed by
+#made50.map(r => cv50(r, "wave speed change, local / effective - 1 [%]", "local (50 000 cells)") + " % ("
+  + r + ")").join(", "), against #made50.map(r => dv(r) + " %").join(", ") on 5000 cells.]
 
 === Results
 #figure(gentable(_cc, keep: ("run", "quantity", "effective", "local", "effective (10 000 cells)",
-    "local (10 000 cells)", "inviscid travelling wave (effective)", "experiment"), size: 6pt, lenient: true,
-    widths: if _standin { none } else { (0.9fr, 1.7fr, 1.3fr, 1.3fr, 1.1fr, 1.1fr, 0.9fr, 0.9fr) }),
+    "local (10 000 cells)", "effective (50 000 cells)", "local (50 000 cells)",
+    "inviscid travelling wave (effective)", "experiment"), size: 6pt, lenient: true,
+    widths: if _standin { none } else { ("run": 0.9fr, "quantity": 1.7fr, "effective": 1.3fr, "local": 1.3fr,
+      "effective (10 000 cells)": 1.1fr, "local (10 000 cells)": 1.1fr, "effective (50 000 cells)": 1.1fr,
+      "local (50 000 cells)": 1.1fr, "inviscid travelling wave (effective)": 0.9fr, "experiment": 0.9fr) }),
   caption: [Effective against local coupling, beside the inviscid travelling wave of the $phi_0$
   mixture and the experiments (`tables/ch05/coupling_comparison.csv`; the note column of the CSV
   gives the grids and how each quantity is measured).]) <tab-coupled>
