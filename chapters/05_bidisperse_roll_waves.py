@@ -630,6 +630,20 @@ coupling_table = an5.with_thesis_grid(an5.coupling_comparison(coupled), an5.load
 coupling_table
 
 # %% [markdown]
+# Whether the effect of the coupling depends on the grid: the wave-speed change on this grid
+# beside the thesis grid's, for the pairs of the committed summary.
+
+# %%
+change_q = "wave speed change, local / effective - 1 [%]"
+for r in an5.COUPLED_RUNS:
+    row = coupling_table[(coupling_table["run"] == r) & (coupling_table["quantity"] == change_q)]
+    if len(row) and row["local (50 000 cells)"].iloc[0]:
+        print(f"{r}: local / effective - 1 = {row['local'].iloc[0]} % here "
+              f"({an5.sim_grid_label(coupled[r]).split(',')[0]}), {row['local (50 000 cells)'].iloc[0]} % on 50 000 cells")
+    else:
+        print(f"{r}: not yet made on the thesis grid")
+
+# %% [markdown]
 # The answer, computed from the runs above: the change of the wave speed, wavelength and
 # amplitude under the local coupling, and where the wave speeds of the random runs lie
 # relative to the measured ones (in units of the quoted uncertainty).
