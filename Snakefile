@@ -230,6 +230,8 @@ rule summary:
         "reproduced/{resolution}/{chapter}_comparison.csv",
     wildcard_constraints:
         resolution=RESOLUTION,
+        # the chapters with a comparison table (not the other summaries there, e.g. ch05_coupling's)
+        chapter="|".join(thesis_reproduced.COMPARISONS),
     params:
         configs=CONFIG_ARGS,
     log:

@@ -477,7 +477,9 @@ def table_coupling_comparison(config=None) -> pd.DataFrame:
 
 
 def _coupling_inputs(config) -> list:
-    got = [an5.COUPLING_SUMMARY.as_posix()] if (reproduced.repo_root() / an5.COUPLING_SUMMARY).exists() else []
+    # the committed thesis-grid summary, read by a run of another resolution when it has been made
+    got = [an5.COUPLING_SUMMARY.as_posix()] if (reproduced.resolution_of(config) != "paper" and (
+        reproduced.repo_root() / an5.COUPLING_SUMMARY).exists()) else []
     return list(an5.sim_inputs(*(r for pair in an5.COUPLED_RUNS.items() for r in pair))(config)) + got
 
 
