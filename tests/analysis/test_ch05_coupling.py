@@ -115,7 +115,7 @@ def test_coupling_summary_grows_pair_by_pair(tmp_path, monkeypatch):
     monkeypatch.setattr(results, "read_revision", lambda p: f"rev-{p.stem}")
     monkeypatch.setattr(an5, "load_sim", lambda r: {"run": r})
     monkeypatch.setattr(an5, "coupling_comparison", lambda runs: _table(
-        [(r, "wave speed [m/s]", f"0.5{i}", f"0.4{i}") for i, r in enumerate(an5.COUPLED_RUNS) if r in runs]))
+        [(r, "wave speed [m/s]", f"0.5{i}0", f"0.4{i}0") for i, r in enumerate(an5.COUPLED_RUNS) if r in runs]))
     out = tmp_path / "summary.csv"
     for r in ("a05", "a05_local"):
         (tmp_path / f"{r}.nc").write_text("")
@@ -130,7 +130,7 @@ def test_coupling_summary_grows_pair_by_pair(tmp_path, monkeypatch):
     an5.save_coupling_summary(paper, ["config/config.yaml", "config/paper.yaml"], out)
     df, meta = reproduced.read_summary(out, dtype=str)
     assert list(df["run"]) == ["a01", "a05", "random_phi04"]
-    assert list(df["effective"]) == ["0.50", "0.51", "0.53"]
+    assert list(df["effective"]) == ["0.500", "0.510", "0.530"]  # the kept row (a05) as written, trailing zero too
     assert list(meta["made_by"]) == ["a01", "a01_local", "a05", "a05_local", "random_phi04", "random_phi04_local"]
     assert meta["made_by"]["a05_local"] == "rev-a05_local" and meta["wall_s_total"] == 60.0
     assert meta["missing"] == ["random_phi08"] and meta["resolution"] == "paper" and meta["chapter"] == "ch05"

@@ -415,7 +415,7 @@ def save_coupling_summary(config, configs, out):
     df = coupling_comparison(runs)[list(COUPLING_KEPT)]
     meta = reproduced.summary_record(CHAPTER, config, configs, infos, made_by, out=out)
     meta["remake"] = COUPLING_REMAKE
-    old = reproduced.read_summary(out) if Path(out).exists() else None
+    old = reproduced.read_summary(out, dtype=str) if Path(out).exists() else None  # cells kept as written
     now = set(df["run"])
     if old is not None:
         old_df, old_meta = old
