@@ -471,14 +471,14 @@ def table_coupling_comparison(config=None) -> pd.DataFrame:
         if d is not None:
             runs[r + an5.GRID2_SUFFIX] = d
     df = an5.coupling_comparison(runs)
-    if config is not None and reproduced.resolution_of(config) == "paper":
+    if an5.is_thesis_resolution(config):
         return df  # its own columns are the thesis grid
     return an5.with_thesis_grid(df, an5.load_coupling_summary())
 
 
 def _coupling_inputs(config) -> list:
     # the committed thesis-grid summary, read by a run of another resolution when it has been made
-    got = [an5.COUPLING_SUMMARY.as_posix()] if (reproduced.resolution_of(config) != "paper" and (
+    got = [an5.COUPLING_SUMMARY.as_posix()] if (not an5.is_thesis_resolution(config) and (
         reproduced.repo_root() / an5.COUPLING_SUMMARY).exists()) else []
     return list(an5.sim_inputs(*(r for pair in an5.COUPLED_RUNS.items() for r in pair))(config)) + got
 

@@ -134,3 +134,18 @@ def test_coupling_summary_grows_pair_by_pair(tmp_path, monkeypatch):
     assert list(meta["made_by"]) == ["a01", "a01_local", "a05", "a05_local", "random_phi04", "random_phi04_local"]
     assert meta["made_by"]["a05_local"] == "rev-a05_local" and meta["wall_s_total"] == 60.0
     assert meta["missing"] == ["random_phi08"] and meta["resolution"] == "paper" and meta["chapter"] == "ch05"
+
+
+def test_the_coupling_table_inputs_at_every_resolution():
+    """The table reads the committed thesis-grid summary at any resolution but the thesis's own, the
+    small CI configuration's ``resolution: test`` included (no error), and its eight runs always."""
+    from thesislib import tables
+    from thesislib.paths import repo_root
+
+    inputs = tables.get("ch05", "coupling_comparison").func.inputs
+    have = (repo_root() / an5.COUPLING_SUMMARY).exists()
+    for res, reads in (("default", have), ("test", have), ("grid2x", have), ("paper", False)):
+        got = inputs({"resolution": res})
+        assert len([p for p in got if p.startswith("results/ch05/rollwaves1d/")]) == 8
+        assert (an5.COUPLING_SUMMARY.as_posix() in got) == reads, res
+    assert not an5.is_thesis_resolution(None) and an5.is_thesis_resolution({"resolution": "paper"})

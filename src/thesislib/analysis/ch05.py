@@ -397,9 +397,9 @@ def save_coupling_summary(config, configs, out):
     from .. import reproduced
     from ..simulate import run_params
 
-    if reproduced.resolution_of(config) != "paper":
+    if not is_thesis_resolution(config):
         raise ValueError("--config must be the thesis resolution (config/config.yaml config/paper.yaml) for "
-                         f"{COUPLING_SUMMARY}; this one is {reproduced.resolution_of(config)!r}")
+                         f"{COUPLING_SUMMARY}; this one is {str((config or {}).get('resolution', 'default'))!r}")
     runs, infos, made_by = {}, {}, {}
     for r, rl in COUPLED_RUNS.items():
         paths = {n: results.result_path(CHAPTER, MODEL, n) for n in (r, rl)}
@@ -441,6 +441,12 @@ def save_coupling_summary(config, configs, out):
         meta["missing"] = missing
     reproduced.write_summary(out, df, meta)
     return Path(out)
+
+
+def is_thesis_resolution(config) -> bool:
+    """The config is the thesis resolution (``resolution: paper``, config/paper.yaml); any other value,
+    the small CI configuration's ``test`` included, or no config, is not."""
+    return str((config or {}).get("resolution", "default")) == "paper"
 
 
 def load_coupling_summary():
