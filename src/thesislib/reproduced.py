@@ -189,7 +189,7 @@ def check_grid(run: str, info: dict, expected: dict) -> None:
                          f"run it with this config first")
 
 
-def merge_runs(new: pd.DataFrame, meta: dict, old, order) -> tuple[pd.DataFrame, dict]:
+def merge_runs(new: pd.DataFrame, meta: dict, old, order, members=None) -> tuple[pd.DataFrame, dict]:
     """A chapter summary that grows run by run (``thesislib summarise <chapter> --partial``).
 
     ``new``, ``meta``: the rows and header (:func:`summary_record`) of the runs summarised now;
@@ -197,7 +197,10 @@ def merge_runs(new: pd.DataFrame, meta: dict, old, order) -> tuple[pd.DataFrame,
     result holds the new rows and, for every other run, the committed rows with their header
     entries (``made_by``, ``grids``, ``wall_s``; ``made_by`` falls back to the old summary's
     ``git_revision``), ordered by ``order``; ``missing`` lists the runs in neither.  A stale
-    committed summary (other numerics) cannot lend its rows: ValueError."""
+    committed summary (other numerics) cannot lend its rows: ValueError.  ``members``: the names under
+    which a row's run appears in the header (default: the run itself; e.g. a pair of runs whose
+    rows carry the first name)."""
+    members = members or (lambda r: (r,))
     now = list(meta.get("grids", {}))
     keep = pd.DataFrame(columns=new.columns)
     made_by, grids, walls = dict(meta.get("made_by") or {}), dict(meta["grids"]), dict(meta["wall_s"])
@@ -208,19 +211,20 @@ def merge_runs(new: pd.DataFrame, meta: dict, old, order) -> tuple[pd.DataFrame,
             raise ValueError(f"the committed summary is stale (made by other numerics): its rows of {kept} "
                              f"cannot be kept; summarise every run again")
         keep = old_df[old_df["run"].astype(str).isin(kept)]
-        for r in kept:
-            made_by[r] = (old_meta.get("made_by") or {}).get(r) or old_meta.get("git_revision", "")
-            grids[r] = (old_meta.get("grids") or {}).get(r, "")
-            walls[r] = (old_meta.get("wall_s") or {}).get(r)
+        for n in (n for r in kept for n in members(r)):
+            made_by[n] = (old_meta.get("made_by") or {}).get(n) or old_meta.get("git_revision", "")
+            grids[n] = (old_meta.get("grids") or {}).get(n, "")
+            walls[n] = (old_meta.get("wall_s") or {}).get(n)
     out = pd.concat([d for d in (new, keep) if len(d)], ignore_index=True) if len(keep) else new.copy()
     rank = {r: i for i, r in enumerate(order)}
     out = out.iloc[sorted(range(len(out)), key=lambda i: rank.get(str(out["run"].iloc[i]), len(rank)))]
     out = out.reset_index(drop=True)
     have = set(out["run"].astype(str))
     merged = dict(meta)
-    merged.update({"made_by": {r: made_by[r] for r in order if r in made_by},
-                   "grids": {r: grids[r] for r in order if r in grids},
-                   "wall_s": {r: walls[r] for r in order if r in walls}})
+    names = [n for r in order for n in members(r)]
+    merged.update({"made_by": {n: made_by[n] for n in names if n in made_by},
+                   "grids": {n: grids[n] for n in names if n in grids},
+                   "wall_s": {n: walls[n] for n in names if n in walls}})
     merged["wall_s_total"] = float(sum(w for w in merged["wall_s"].values() if w is not None))
     missing = [r for r in order if r not in have]
     if missing:

@@ -416,29 +416,7 @@ def save_coupling_summary(config, configs, out):
     meta = reproduced.summary_record(CHAPTER, config, configs, infos, made_by, out=out)
     meta["remake"] = COUPLING_REMAKE
     old = reproduced.read_summary(out, dtype=str) if Path(out).exists() else None  # cells kept as written
-    now = set(df["run"])
-    if old is not None:
-        old_df, old_meta = old
-        kept = [r for r in COUPLED_RUNS if r not in now and r in set(old_df["run"].astype(str))]
-        if kept and old_meta.get("numerics_hash") != meta["numerics_hash"]:
-            raise ValueError(f"{COUPLING_SUMMARY} is stale (made by other numerics): its rows of {kept} cannot be "
-                             "kept; make and summarise every pair again")
-        for r in kept:
-            for n in (r, COUPLED_RUNS[r]):
-                for key in ("made_by", "grids", "wall_s"):
-                    if n in (old_meta.get(key) or {}):
-                        meta.setdefault(key, {})[n] = old_meta[key][n]
-        df = pd.concat([df, old_df[old_df["run"].astype(str).isin(kept)]], ignore_index=True)
-        now |= set(kept)
-    rank = {r: i for i, r in enumerate(COUPLED_RUNS)}
-    df = df.iloc[sorted(range(len(df)), key=lambda i: (rank[str(df["run"].iloc[i])], i))].reset_index(drop=True)
-    order = [n for pair in COUPLED_RUNS.items() for n in pair]
-    for key in ("made_by", "grids", "wall_s"):
-        meta[key] = {n: meta[key][n] for n in order if n in meta.get(key, {})}
-    meta["wall_s_total"] = float(sum(w for w in meta["wall_s"].values() if w is not None))
-    missing = [r for r in COUPLED_RUNS if r not in now]
-    if missing:
-        meta["missing"] = missing
+    df, meta = reproduced.merge_runs(df, meta, old, list(COUPLED_RUNS), members=lambda r: (r, COUPLED_RUNS[r]))
     reproduced.write_summary(out, df, meta)
     return Path(out)
 
