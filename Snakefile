@@ -49,6 +49,17 @@ SUMMARIES = (
     if RESOLUTION in thesis_reproduced.SUMMARISED
     else []
 )
+# and at the paper resolution those of the runs beyond the thesis (thesislib summarise <name>):
+# the chapter-5 coupled-friction pairs and the 2-D cone runs, each from the analysis that reads it
+from thesislib.analysis import ch04_cone2d as _an4c
+from thesislib.analysis import ch05 as _an5
+
+BEYOND_SUMMARIES = {
+    "ch05_coupling": (_an5.COUPLING_SUMMARY, _an5.coupling_summary_inputs),
+    "ch04_cone2d": (_an4c.PAPER_SUMMARY, _an4c.paper_inputs),
+}
+if RESOLUTION == "paper":
+    SUMMARIES += [str(path) for path, _ in BEYOND_SUMMARIES.values()]
 
 # the movie of the 2-D cone run q37 (thesislib.figures.ch04_beyond.write_movie), when the config defines it
 CONE2D_MOVIES = [
@@ -240,6 +251,26 @@ rule summary:
         "envs/thesislib.yaml"
     shell:
         "thesislib summarise {wildcards.chapter} --config {params.configs} --out {output} > {log} 2>&1"
+
+# the committed summaries of the runs beyond the thesis at the paper resolution (BEYOND_SUMMARIES);
+# each grows run by run: the runs present now, the committed rows of the others
+rule summary_beyond:
+    input:
+        warm="build/numba_warm.stamp",
+        data=lambda wildcards: BEYOND_SUMMARIES[wildcards.name][1](config),
+    output:
+        "reproduced/paper/{name}_comparison.csv",
+    wildcard_constraints:
+        name="|".join(BEYOND_SUMMARIES) if RESOLUTION == "paper" else "(?!)",
+    params:
+        configs=CONFIG_ARGS,
+    log:
+        "build/logs/summaries/paper/{name}.log",
+    conda:
+        "envs/thesislib.yaml"
+    shell:
+        "thesislib summarise {wildcards.name} --config {params.configs} --out {output} > {log} 2>&1"
+
 
 # the manuscript (paper/main.typ, Typst) compiled with the repository root as the Typst root
 # (thesislib.paper): it depends on its sources and on every figure and table they read.  An

@@ -467,6 +467,26 @@ if an4c.MOVIE_RUN in c2_runs:
     show(figs.ch04_beyond.plot_cone2d_fields(c2_runs[an4c.MOVIE_RUN]))
 
 # %% [markdown]
+# `config/paper.yaml` runs this model on a finer grid, 508 × 768 cells (dr = 1 mm,
+# $r\,\mathrm{d}\theta \le 3.6$ mm) with gate modes up to $k = 96$, at ten fluxes from
+# 10 to 37 cm³/s (22–35 min each on one core).  Their rows are committed, as they
+# are made, in `reproduced/paper/ch04_cone2d_comparison.csv` (`thesislib summarise
+# ch04_cone2d --config config/config.yaml config/paper.yaml --out
+# reproduced/paper/ch04_cone2d_comparison.csv`, whose header records each run's
+# commit, grid and wall time and the runs still missing); table
+# `ch04/cone2d_fingers` and its figure show them below the runs of the active
+# config.
+
+# %%
+c2_paper = an4c.load_paper_summary()
+if c2_paper is None:
+    print("no cone2d run of config/paper.yaml summarised yet")
+else:
+    display(an4c.table_rows(an4c.paper_rows(c2_df, c2_paper)).T)
+    print("made by:", c2_paper[1].get("made_by"), "| wall time [s]:", c2_paper[1].get("wall_s"),
+          "| not made yet:", c2_paper[1].get("missing", []))
+
+# %% [markdown]
 # ### How robust is it? Grid, gate perturbation, seed, length and flux
 #
 # Table `ch04/cone2d_study` repeats the $Q = 37$ cm³/s run on half and on twice

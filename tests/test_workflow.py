@@ -149,3 +149,31 @@ def test_notebooks_wait_for_the_tables_they_read():
     nb_job = next(j for j in jobs if j.startswith("notebook:"))
     assert str(face_rules.LINE_TABLE) in nb_job.split("output:")[0]
     assert any(j.startswith("table:") and f"output: {face_rules.LINE_TABLE}" in j for j in jobs)
+
+
+def test_paper_resolution_writes_the_summaries_beyond_the_thesis():
+    # at the paper resolution the workflow also writes the committed summaries of the runs beyond the
+    # thesis (rule summary_beyond), each with the command that grows it from the runs present
+    from thesislib.analysis import ch04_cone2d, ch05
+
+    want = {"ch04_cone2d": ch04_cone2d.PAPER_SUMMARY, "ch05_coupling": ch05.COUPLING_SUMMARY}
+    res = subprocess.run(
+        [sys.executable, "-m", "snakemake", "-n", "-p", "--forceall", "--cores", "1",
+         *[str(p) for p in want.values()], "--configfile", "config/paper.yaml"],
+        cwd=ROOT, capture_output=True, text=True, timeout=300,
+    )
+    assert res.returncode == 0, res.stderr[-3000:]
+    cmds = [ln.strip().removeprefix("Shell command: ") for ln in (res.stdout + res.stderr).splitlines()
+            if "thesislib summarise" in ln]
+    for name, path in want.items():
+        assert any(ln.startswith(f"thesislib summarise {name} --config config/config.yaml ")
+                   and "config/paper.yaml --out " + path.as_posix() in ln for ln in cmds), (name, cmds)
+    # the cone2d summary waits for the ten paper runs and the axisymmetric sweep
+    assert (res.stdout + res.stderr).count("rule simulate_cone2d:") == 10
+    # at the default resolution no rule writes them (the committed files are read, never remade)
+    res = subprocess.run(
+        [sys.executable, "-m", "snakemake", "-n", "--forceall", "--cores", "1", str(want["ch04_cone2d"])],
+        cwd=ROOT, capture_output=True, text=True, timeout=300,
+    )
+    # (no rule while the file is absent; nothing to do once it is committed)
+    assert "summary_beyond" not in res.stdout + res.stderr and "thesislib summarise" not in res.stdout + res.stderr

@@ -89,6 +89,14 @@ bit.
               "finger width at the bottom [mm]")).flatten(),
 )
 
+#let scol = col(c2, "source")
+#let fine = if scol == none { () } else { c2.slice(1).filter(r => r.at(scol) != "results/") }
+#if fine.len() > 0 [
+  The rows on #fine.at(0).at(col(c2, "grid nr x ntheta")) cells (dr = 1 mm, gate modes up to $k =$
+  #fine.at(0).at(col(c2, "modes"))) are the runs of `config/paper.yaml` made so far
+  (#fine.len() of ten), read from the committed summary `reproduced/paper/ch04_cone2d_comparison.csv`.
+] else [The ten runs of `config/paper.yaml` on 508 × 768 cells have not been summarised yet.]
+
 #let qcol = col(c2, "Q [cm3/s]")
 #let cq = if qcol == none { () } else { c2.slice(1).filter(r => float(r.at(qcol)) == 37.0) }
 #if cq.len() > 0 {

@@ -130,7 +130,9 @@ _STUDIES = {"cone2d_study": ("ch04_cone2d", "STUDY_SUMMARY", "save_study_summary
             "scheme_study": ("face_rules", "STUDY_SUMMARY", "save_study_summary", "the scheme study"),
             "face_rules_1d": ("face_rules", "LINE_SUMMARY", "save_line_summary", "the 1-D face-rule study"),
             "ch05_coupling": ("ch05", "COUPLING_SUMMARY", "save_coupling_summary",
-                              "the coupled-friction runs at the thesis grid")}
+                              "the coupled-friction runs at the thesis grid"),
+            "ch04_cone2d": ("ch04_cone2d", "PAPER_SUMMARY", "save_paper_summary",
+                            "the 2-D cone runs of config/paper.yaml")}
 
 
 def _cmd_summarise(args) -> int:
@@ -245,11 +247,15 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("chapter", choices=["ch03", "ch04", "ch05", *_STUDIES],
                    help="a chapter, or cone2d_study: the 2-D cone study of config/cone2d_study.yaml, or "
                         "scheme_study: the chapter-3 face-rule study (its runs present, committed rows for the rest), "
-                        "or face_rules_1d: its 1-D analogue (runs it, about 25 min on one core)")
+                        "or face_rules_1d: its 1-D analogue (runs it, about 25 min on one core), or ch05_coupling / "
+                        "ch04_cone2d: the coupled-friction pairs / the 2-D cone runs of config/paper.yaml present "
+                        "(committed rows for the rest)")
     s.add_argument("--out", required=True, help="reproduced/<resolution>/<chapter>_comparison.csv "
                                                 "(reproduced/cone2d_study/ch04_cone2d_study.csv, "
                                                 "reproduced/scheme_study/ch03_scheme_study.csv, "
-                                                "reproduced/scheme_study/ch03_face_rules_1d.csv for the studies)")
+                                                "reproduced/scheme_study/ch03_face_rules_1d.csv, "
+                                                "reproduced/paper/ch05_coupling_comparison.csv, "
+                                                "reproduced/paper/ch04_cone2d_comparison.csv for the others)")
     s.add_argument("--config", nargs="*", default=[], help="workflow config files (YAML), merged in order")
     s.add_argument("--partial", action="store_true",
                    help="chapters 3 and 5: summarise the runs present under results/ and keep the committed "

@@ -65,6 +65,13 @@ COMPARISONS = {
 }
 
 
+def is_paper(config) -> bool:
+    """The config is the thesis resolution (``resolution: paper``, config/paper.yaml); any other value,
+    the small CI configuration's ``test`` included, or no config, is not (unlike :func:`resolution_of`,
+    which refuses a resolution it does not know)."""
+    return str((config or {}).get("resolution", "default")) == "paper"
+
+
 def resolution_of(config) -> str:
     """The ``resolution`` key of a merged config (``default`` when absent)."""
     res = str((config or {}).get("resolution", "default"))
@@ -175,7 +182,7 @@ def summary_record(chapter: str, config: dict, configs, runs: dict, made_by: dic
 
 
 PARTIAL_REMAKE = "thesislib summarise {chapter} --partial --config config/config.yaml {config} --out {target}"
-GRID_KEYS = ("nx", "ny", "nr")  # the grid parameters a result must share with the config to be summarised
+GRID_KEYS = ("nx", "ny", "nr", "ntheta")  # the grid parameters a result must share with the config to be summarised
 
 
 def check_grid(run: str, info: dict, expected: dict) -> None:
@@ -250,6 +257,8 @@ def _grid(info: dict) -> str:
     p = info.get("params", {})
     if "ny" in p:
         return f"{p['nx']} x {p['ny']}"
+    if "ntheta" in p:
+        return f"{p['nr']} x {p['ntheta']}"
     for k in ("nx", "nr"):
         if k in p:
             return f"{k} = {p[k]}"

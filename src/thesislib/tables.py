@@ -425,12 +425,15 @@ from .analysis import ch04_cone2d as an4c  # noqa: E402
 @register_table("ch04", "cone2d_fingers",
                 "Beyond the thesis: the 2-D developed-cone runs (grid and gate perturbation in their columns): "
                 "break-up time and radius (mean front when the first material stops, as measured), fingers reaching "
-                "the bottom, their width and spacing, against the axisymmetric r_crit and (4.4)-(4.6).")
+                "the bottom, their width and spacing, against the axisymmetric r_crit and (4.4)-(4.6); below the "
+                "config's own runs (source results/), those of config/paper.yaml (508 x 768 cells, 96 gate modes) "
+                "from the committed summary reproduced/paper/ch04_cone2d_comparison.csv.")
 def table_cone2d_fingers(config=None) -> pd.DataFrame:
-    return an4c.table_rows(an4c.comparison(config))
+    return an4c.table_rows(an4c.with_paper_rows(an4c.comparison(config), config, an4c.load_paper_summary()))
 
 
-table_cone2d_fingers.inputs = lambda config: an4c.inputs(config) + an4.inputs_sweep(config)
+table_cone2d_fingers.inputs = lambda config: (an4c.inputs(config) + an4.inputs_sweep(config)
+                                              + an4c.paper_summary_inputs(config))
 
 
 @register_table("ch04", "cone2d_study",

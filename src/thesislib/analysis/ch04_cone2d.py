@@ -211,9 +211,10 @@ def row(run: str, d: dict, r_crit_axi: float) -> dict:
 
 
 def table_rows(df: pd.DataFrame) -> pd.DataFrame:
-    """Rows of ``ch04/cone2d_fingers`` (display units)."""
+    """Rows of ``ch04/cone2d_fingers`` (display units); column ``source`` where ``df`` has it
+    (:func:`with_paper_rows`)."""
     w = float(data.load("ch4_finger_width").table.iloc[0]["mean_finger_width"])
-    return pd.DataFrame({
+    out = pd.DataFrame({
         "Q [cm3/s]": df["Q"] * CM3, "grid nr x ntheta": [f"{a} x {b}" for a, b in zip(df["nr"], df["ntheta"])],
         "perturbation": df["perturbation"], "modes": df["modes"], "t_end [s]": df["t_end"],
         "t* first stop [s]": df["t_stop"], "r_crit 2-D (mean front at t*) [mm]": df["r_crit_2d"] * MM,
@@ -229,6 +230,103 @@ def table_rows(df: pd.DataFrame) -> pd.DataFrame:
         "measured mean finger width [mm]": w * MM,
         "n settled beyond r [mm]": df["r_settled"] * MM, "front reached the rim": df["front_reached_rim"],
     })
+    if "source" in df:
+        out["source"] = df["source"].to_numpy()
+    return out
+
+
+# ------------------------------------------------------------------ the runs of config/paper.yaml
+#: the committed summary of the cone2d runs of config/paper.yaml (508 x 768 cells, 96 gate modes): their
+#: rows of :func:`comparison` (SI), read by table and figure ch04/cone2d_fingers where those results are
+#: absent (relative to the repository root)
+PAPER_SUMMARY = Path("reproduced") / "paper" / "ch04_cone2d_comparison.csv"
+PAPER_SOURCE = "results/"  # the ``source`` of a row measured on a result present here
+
+
+def paper_remake(config) -> str:
+    """The commands that make the paper config's cone2d runs and then :data:`PAPER_SUMMARY`."""
+    return ("snakemake " + " ".join(paper_inputs(config)) + " --cores all --configfile config/paper.yaml && "
+            "thesislib summarise ch04_cone2d --config config/config.yaml config/paper.yaml --out "
+            + PAPER_SUMMARY.as_posix())
+
+
+def paper_inputs(config) -> list[str]:
+    """The results :func:`save_paper_summary` reads: the config's cone2d runs and the axisymmetric sweep."""
+    return inputs(config) + an4.inputs_sweep(config)
+
+
+def save_paper_summary(config, configs, out) -> Path:
+    """Write :data:`PAPER_SUMMARY` (``out``): the rows of :func:`comparison` of the cone2d runs of
+    ``config`` (the thesis resolution: config/config.yaml config/paper.yaml) whose results are under
+    results/, and for the other runs the rows of the summary already committed (it grows run by run);
+    the header records per run the git revision, grid (nr x ntheta) and wall time that made it, the
+    numerics hash, and under ``missing`` the runs with no row yet.  The axisymmetric r_crit of every row
+    needs the chapter-4 sweep of the same config.  ValueError (one line) for another resolution or a
+    result on another grid; MissingResultError when no run or no sweep is there; all or nothing."""
+    from ..simulate import run_params
+
+    if not reproduced.is_paper(config):
+        raise ValueError(f"--config must be the thesis resolution (config/config.yaml config/paper.yaml) for "
+                         f"{PAPER_SUMMARY}; this one is {str((config or {}).get('resolution', 'default'))!r}")
+    names = [r for r in runs(config) if results.result_path(CHAPTER, MODEL, r).exists()]
+    if not names:
+        raise results.MissingResultError(f"no cone2d run of the config under results/{CHAPTER}/{MODEL}/: make them "
+                                         f"first (snakemake {' '.join(inputs(config))} --cores all --configfile "
+                                         f"config/paper.yaml)")
+    try:
+        an4.sweep(config)
+    except results.MissingResultError as e:
+        raise results.MissingResultError(f"the axisymmetric sweep is needed for r_crit: {e}") from None
+    infos, made_by, rows = {}, {}, []
+    for r in names:
+        path = results.result_path(CHAPTER, MODEL, r)
+        info = results.read_info(path)
+        reproduced.check_grid(r, info, run_params(config, MODEL, r))
+        infos[r], made_by[r] = info, results.read_revision(path)
+        d = get_run(config, r)
+        rows.append(row(r, d, axisymmetric_rcrit(config, params_of(d).Q)))
+    meta = reproduced.summary_record(CHAPTER, config, configs, infos, made_by, out=out)
+    meta["remake"] = paper_remake(config)
+    old = reproduced.read_summary(out) if Path(out).exists() else None
+    df, meta = reproduced.merge_runs(pd.DataFrame(rows), meta, old, runs(config))
+    reproduced.write_summary(out, df, meta)
+    return Path(out)
+
+
+def load_paper_summary():
+    """``(rows, header)`` of the committed :data:`PAPER_SUMMARY` (SI, as :func:`comparison`), or None."""
+    path = paths.repo_root() / PAPER_SUMMARY
+    return reproduced.read_summary(path) if path.exists() else None
+
+
+def paper_summary_inputs(config) -> list[str]:
+    """The committed :data:`PAPER_SUMMARY`, an input of what reads it at any resolution but the thesis's
+    own (where the runs themselves are the inputs); never a reason to make it."""
+    return [] if reproduced.is_paper(config) else paths.existing_inputs(PAPER_SUMMARY)
+
+
+def paper_rows(df: pd.DataFrame, summary) -> pd.DataFrame:
+    """The rows of ``summary`` (``(rows, header)`` of :data:`PAPER_SUMMARY`, or None) whose run and grid
+    are not among the rows ``df`` of :func:`comparison`, with their ``source``: the summary, the
+    revision that made it, and "stale" where the numerics changed since."""
+    if summary is None or not len(summary[0]):
+        return pd.DataFrame(columns=[*df.columns, "source"])
+    ref, meta = summary
+    have = set(zip(df["run"], df["nr"], df["ntheta"])) if len(df) else set()
+    keep = [k not in have for k in zip(ref["run"], ref["nr"], ref["ntheta"])]
+    src = (f"{PAPER_SUMMARY.as_posix()} (made by {str(meta.get('git_revision', ''))[:7]})"
+           + (" (stale: the numerics changed since)" if reproduced.is_stale(meta) else ""))
+    return ref[keep].assign(source=src).reset_index(drop=True)
+
+
+def with_paper_rows(df: pd.DataFrame, config, summary) -> pd.DataFrame:
+    """Table ch04/cone2d_fingers's rows: ``df`` (:func:`comparison` of the config's runs, source
+    ``results/``), then at any resolution but the thesis's own the rows of :func:`paper_rows`."""
+    live = df.assign(source=PAPER_SOURCE)
+    if reproduced.is_paper(config):
+        return live
+    more = paper_rows(df, summary)
+    return pd.concat([live, more], ignore_index=True) if len(more) else live
 
 
 # ------------------------------------------------------------------ the resolution and perturbation study

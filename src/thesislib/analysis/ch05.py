@@ -421,10 +421,16 @@ def save_coupling_summary(config, configs, out):
     return Path(out)
 
 
+def coupling_summary_inputs(config) -> list[str]:
+    """The results :func:`save_coupling_summary` reads: the eight runs of the pairs (Snakemake targets)."""
+    return results.targets(CHAPTER, MODEL, [r for pair in COUPLED_RUNS.items() for r in pair])
+
+
 def is_thesis_resolution(config) -> bool:
-    """The config is the thesis resolution (``resolution: paper``, config/paper.yaml); any other value,
-    the small CI configuration's ``test`` included, or no config, is not."""
-    return str((config or {}).get("resolution", "default")) == "paper"
+    """The config is the thesis resolution (:func:`thesislib.reproduced.is_paper`)."""
+    from .. import reproduced
+
+    return reproduced.is_paper(config)
 
 
 def load_coupling_summary():

@@ -172,9 +172,11 @@ def fig_cone2d_fields(config=None):
     return plot_cone2d_fields(c2.get_run(config, c2.MOVIE_RUN))
 
 
-def plot_cone2d_fingers(df, sw, study=None):
+def plot_cone2d_fingers(df, sw, study=None, paper=None):
     """``df``: :func:`thesislib.analysis.ch04_cone2d.comparison`; ``sw``: the axisymmetric sweep (or None);
-    ``study``: rows of :func:`thesislib.analysis.ch04_cone2d.study_rows` of one variant across Q (or None)."""
+    ``study``: rows of :func:`thesislib.analysis.ch04_cone2d.study_rows` of one variant across Q (or None);
+    ``paper``: rows of the paper config's runs on their own grid (:func:`~thesislib.analysis.ch04_cone2d.paper_rows`;
+    open squares), or None."""
     meas = an4.measured_critical_radius()
     wmeas = float(an4.data.load("ch4_finger_width").table.iloc[0]["mean_finger_width"])
     fig, (a, b, c) = new_figure(3, 1, width=2.8, height=3.9)
@@ -190,6 +192,12 @@ def plot_cone2d_fingers(df, sw, study=None):
         Qs = study["Q"].to_numpy() * CM3
         lab_s = f"2-D, gate perturbation {study['perturbation'].iloc[0]:g} (study)"
         a.plot(Qs, study["r_crit_2d"] * MM, "D", color="C4", mec="k", ms=4, label=lab_s)
+    has_paper = paper is not None and len(paper) > 0
+    if has_paper:
+        Qp = paper["Q"].to_numpy(float) * CM3
+        lab_p = (f"2-D, {int(paper['nr'].iloc[0])} x {int(paper['ntheta'].iloc[0])}, "
+                 f"{int(paper['modes'].iloc[0])} modes (config/paper.yaml)")
+        a.plot(Qp, paper["r_crit_2d"].to_numpy(float) * MM, "s", mfc="none", mec="C3", ms=7, label=lab_p)
     a.plot(meas["volume_flux"] * CM3, meas["critical_radius"] * MM, "^", color="C2", mec="k", ms=6,
            label="experiment (quoted)")
     a.set_xlabel(r"Q [cm$^3$/s]")
@@ -200,6 +208,8 @@ def plot_cone2d_fingers(df, sw, study=None):
     b.plot(Q, df["n_theory_2d"], "+", color="C3", ms=7, label="(4.4)-(4.6) with the 2-D $r_{crit}$")
     if has_study:
         b.plot(Qs, study["n_bottom"], "D", color="C4", mec="k", ms=4, label=lab_s)
+    if has_paper:
+        b.plot(Qp, paper["n_bottom"].to_numpy(float), "s", mfc="none", mec="C3", ms=7, label=lab_p)
     b.set_xlabel(r"Q [cm$^3$/s]")
     b.set_ylabel("number of fingers")
     b.text(0.03, 0.5, "measured numbers not\nquoted in the text", transform=b.transAxes, fontsize=6, ha="left",
@@ -211,6 +221,9 @@ def plot_cone2d_fingers(df, sw, study=None):
     c.plot(Q, df["spacing_bottom"] * MM, "x", color="C0", label="2-D: spacing")
     if has_study:
         c.plot(Qs, study["width_bottom"] * MM, "D", color="C4", mec="k", ms=4, label=lab_s + ": flowing width")
+    if has_paper:
+        c.plot(Qp, paper["width_bottom"].to_numpy(float) * MM, "s", mfc="none", mec="C3", ms=7,
+               label=lab_p + ": flowing width")
     c.axhline(wmeas * MM, color="C2", ls="--", label=f"measured mean width {wmeas * MM:g} mm")
     c.set_xlabel(r"Q [cm$^3$/s]")
     c.set_ylabel("at the bottom [mm]")
@@ -226,18 +239,23 @@ def plot_cone2d_fingers(df, sw, study=None):
 
 
 @register("ch04", "cone2d_fingers",
-          inputs=lambda config: c2.inputs(config) + an4.inputs_sweep(config) + c2.study_summary_inputs(),
+          inputs=lambda config: (c2.inputs(config) + an4.inputs_sweep(config) + c2.study_summary_inputs()
+                                 + c2.paper_summary_inputs(config)),
           caption="Beyond the thesis: the 2-D runs against the axisymmetric theory and the experiments: (a) r_crit "
                   "(2-D: mean front when the first material stops, as measured), (b) the number of fingers reaching "
                   "the bottom against (4.4)-(4.6), (c) their width and spacing against the measured mean width; "
-                  "diamonds: the study's runs with the 30 % gate perturbation (table ch04/cone2d_study).")
+                  "diamonds: the study's runs with the 30 % gate perturbation (table ch04/cone2d_study); open "
+                  "squares: the runs of config/paper.yaml on 508 x 768 cells with 96 gate modes, where committed "
+                  "(reproduced/paper/ch04_cone2d_comparison.csv).")
 def fig_cone2d_fingers(config=None):
     df = c2.comparison(config)
     try:
         sw = an4.sweep(config)
     except an4.results.MissingResultError:
         sw = None
-    return plot_cone2d_fingers(df, sw, c2.study_flux_rows(config))
+    paper = c2.with_paper_rows(df, config, c2.load_paper_summary())
+    paper = paper[paper["source"] != c2.PAPER_SOURCE]
+    return plot_cone2d_fingers(df, sw, c2.study_flux_rows(config), paper)
 
 
 def write_movie(result_path, out_path, fps: int = 4, provenance=None) -> None:
