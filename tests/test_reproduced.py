@@ -234,3 +234,55 @@ def test_committed_summaries_name_each_resolution(tmp_path, monkeypatch):
     assert [line for line, _ in got] == ["no committed grid2x summary of chapter 3 yet",
                                         "paper (reproduced/paper/ch03_comparison.csv, made by abcdef0):"]
     assert got[0][1] is None and got[1][1]["computed"].tolist() == [1.0, 2.0, 3.0]
+
+
+def test_paper_runs_reads_each_runs_wall_time_from_the_summary_of_its_model(tmp_path):
+    """Table summary/paper_runs: a run's grid, wall time and revision come from the first committed
+    summary of its own model that records it (the chapter comparison before a study beyond the thesis;
+    a 2-D cone run and an axisymmetric one of the same name are told apart by the header's ``model``);
+    a run listed as missing is 'not made yet', one no summary keeps 'not summarised'."""
+    d = tmp_path / "reproduced" / "paper"
+    d.mkdir(parents=True)
+    reproduced.write_summary(d / "ch05_comparison.csv", pd.DataFrame({"run": ["a01"]}),
+                             {"chapter": "ch05", "grids": {"a01": "nx = 50000"}, "wall_s": {"a01": 60.0},
+                              "made_by": {"a01": "abcdef0123"}})
+    reproduced.write_summary(d / "ch05_coupling_comparison.csv", pd.DataFrame({"run": ["a01"]}),
+                             {"chapter": "ch05", "model": "rollwaves1d", "git_revision": "1234567890",
+                              "grids": {"a01": "nx = 50000", "a01_local": "nx = 50000"},
+                              "wall_s": {"a01": 30.0, "a01_local": 90.0}, "missing": ["a05"]})
+    reproduced.write_summary(d / "ch04_cone2d_comparison.csv", pd.DataFrame({"run": ["q37"]}),
+                             {"chapter": "ch04", "model": "cone2d", "grids": {"q37": "508 x 768"},
+                              "wall_s": {"q37": 1500.0}, "made_by": {"q37": "fedcba9876"}, "missing": ["q10"]})
+    cfg = {"ch04": {"simulations": {"runs": {"q37": {}}}, "simulations_cone2d": {"runs": {"q37": {}, "q10": {}}}},
+           "ch05": {"simulations": {"runs": {"a01": {}, "a01_local": {}, "a05_local": {}, "x": {}}}}}
+    df = reproduced.paper_runs(cfg, root=tmp_path).set_index(["model", "run"])
+    assert df.loc[("rollwaves1d", "a01"), "wall_s"] == 60.0  # the chapter summary's, not the twin's re-run
+    assert df.loc[("rollwaves1d", "a01"), "made_by"] == "abcdef0"
+    assert df.loc[("rollwaves1d", "a01_local"), "made_by"] == "1234567"  # falls back to git_revision
+    assert df.loc[("rollwaves1d", "a01_local"), "summary"] == "reproduced/paper/ch05_coupling_comparison.csv"
+    assert df.loc[("cone2d", "q37"), "wall_s"] == 1500.0 and df.loc[("cone2d", "q37"), "grid"] == "508 x 768"
+    assert math.isnan(df.loc[("cone", "q37"), "wall_s"]) and df.loc[("cone", "q37"), "status"] == "not summarised"
+    assert df.loc[("cone2d", "q10"), "status"] == "not made yet"
+    assert df.loc[("rollwaves1d", "a05_local"), "status"] == "not made yet"  # a missing pair: both its runs
+    assert df.loc[("rollwaves1d", "x"), "status"] == "not summarised"
+    assert list(df.reset_index()["chapter"]) == ["ch04"] * 3 + ["ch05"] * 4
+
+
+def test_the_paper_runs_table_totals_the_committed_wall_times():
+    """The totals of table summary/paper_runs are the sums of the wall times in the committed headers
+    (read here directly), and every simulation of config/paper.yaml has a row."""
+    from thesislib import tables
+
+    df = tables.get("summary", "paper_runs").func()
+    runs = df[~df["chapter"].str.startswith(("chapter", "all"))]
+    assert len(runs) == len(reproduced.paper_simulations())
+    total = float(runs["wall time [s]"].sum())  # (NaN, the runs not measured, skipped)
+    seen = {}
+    for p in reproduced.paper_summary_files(ROOT):
+        meta = reproduced.read_summary(p)[1]
+        model = meta.get("model") or reproduced.MODEL_OF[meta["chapter"]]
+        for r, w in meta["wall_s"].items():
+            seen.setdefault((model, r), w)
+    want = sum(seen.values())
+    assert df.set_index("chapter").loc["all", "wall time [s]"] == pytest.approx(want, abs=0.1 * len(seen))
+    assert total == pytest.approx(want, abs=0.1 * len(seen))

@@ -406,3 +406,54 @@ def convergence_rows(chapter: str, live: pd.DataFrame, config, *, grid_cells) ->
             orders.append(observed_order(f, n) if ok else math.nan)
         out[f"{v}: observed order"] = orders
     return out
+
+
+# ------------------------------------------------------------------------------ the cost of config/paper.yaml
+def paper_simulations(config=None) -> list[tuple[str, str, str]]:
+    """``(chapter, model, run)`` of every simulation of the paper config (the workflow's SIMULATIONS:
+    ``<chapter>: <section>: runs:`` of each registered model), in registry and config order."""
+    from .models import registry
+
+    cfg = resolution_config("paper") if config is None else config
+    out = []
+    for model, spec in registry.models().items():
+        runs = ((cfg.get(spec.chapter) or {}).get(spec.section) or {}).get("runs") or {}
+        out += [(spec.chapter, model, str(r)) for r in runs]
+    return out
+
+
+def paper_summary_files(root: Path | None = None) -> list[Path]:
+    """The committed summaries under reproduced/paper/, the chapter comparisons first (their entry of a
+    run made for both a chapter and a study beyond the thesis is the one counted), then the others."""
+    d = (root or repo_root()) / "reproduced" / "paper"
+    first = [d / f"{c}_comparison.csv" for c in COMPARISONS]
+    rest = sorted(p for p in d.glob("*.csv") if p not in first)
+    return [p for p in first if p.exists()] + rest
+
+
+def paper_runs(config=None, root: Path | None = None) -> pd.DataFrame:
+    """The measured cost of the paper config, run by run: for every simulation of
+    :func:`paper_simulations` (by chapter) the grid, wall time (``wall_s``, summed over checkpoint
+    restarts) and revision that made it, from the header of the first committed summary of
+    :func:`paper_summary_files` that records it (column ``summary``).  ``status``: ``measured``; ``not
+    made yet`` (a summary lists it under ``missing``); ``not summarised`` (no summary keeps it: runs
+    that no comparison reads).  Wall times are as measured (threads and what ran beside them vary:
+    docs/performance.md section 4)."""
+    root = root or repo_root()
+    heads = [(p, read_summary(p)[1]) for p in paper_summary_files(root)]
+    # the model of a summary's runs: its header's ``model``, else that of its chapter's comparison
+    heads = [(p, m, m.get("model") or MODEL_OF.get(m.get("chapter"))) for p, m in heads]
+    missing = {(mod, n) for _, m, mod in heads for r in (m.get("missing") or []) for n in (r, f"{r}_local")}
+    rows = []
+    for chapter, model, run in sorted(paper_simulations(config), key=lambda x: x[0]):  # stable: config order kept
+        got = next(((p, m) for p, m, mod in heads if mod == model and run in (m.get("wall_s") or {})), None)
+        row = {"chapter": chapter, "model": model, "run": run, "grid": "", "wall_s": math.nan, "made_by": "",
+               "summary": "", "status": "not made yet" if (model, run) in missing else "not summarised"}
+        if got is not None:
+            p, m = got
+            w = m["wall_s"][run]
+            row.update(grid=str((m.get("grids") or {}).get(run, "")), wall_s=math.nan if w is None else float(w),
+                       made_by=str((m.get("made_by") or {}).get(run) or m.get("git_revision", ""))[:7],
+                       summary=p.relative_to(root).as_posix(), status="measured")
+        rows.append(row)
+    return pd.DataFrame(rows, columns=["chapter", "model", "run", "grid", "wall_s", "made_by", "summary", "status"])

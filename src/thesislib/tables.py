@@ -377,6 +377,31 @@ def table_reproduction(config=None) -> pd.DataFrame:
     return _summary.reproduction_rows(_summary.read_numbers(), chapter_tables(config), thesis_grid_tables())
 
 
+@register_table("summary", "paper_runs",
+                "The measured cost of config/paper.yaml: every simulation of it with its grid, wall time (one run, "
+                "summed over checkpoint restarts; threads and the load beside it vary) and the revision that made it, "
+                "from the headers of the committed summaries reproduced/paper/; status 'not made yet' where a summary "
+                "lists the run as missing, 'not summarised' where none keeps it; last rows: the totals by chapter.")
+def table_paper_runs(config=None) -> pd.DataFrame:
+    df = reproduced.paper_runs()
+    made = df["wall_s"].notna()
+    out = pd.DataFrame({"chapter": df["chapter"], "model": df["model"], "run": df["run"], "grid": df["grid"],
+                        "wall time [s]": df["wall_s"].round(1), "made by": df["made_by"],
+                        "recorded in": df["summary"], "status": df["status"]})
+    by = [(f"chapter {c[2:].lstrip('0')}", df["chapter"] == c) for c in dict.fromkeys(df["chapter"])]
+    totals = [{"chapter": label, "model": "", "run": f"{int((sel & made).sum())} of {int(sel.sum())} runs measured",
+               "grid": "", "wall time [s]": round(float(df.loc[sel & made, "wall_s"].sum()), 1),
+               "made by": "", "recorded in": "",
+               "status": f"sum of the runs measured, one after the other: "
+                         f"{float(df.loc[sel & made, 'wall_s'].sum()) / 3600.0:.2f} h"}
+              for label, sel in [*by, ("all", pd.Series(True, index=df.index))]]
+    return pd.concat([out, pd.DataFrame(totals)], ignore_index=True)
+
+
+table_paper_runs.inputs = lambda config: [p.relative_to(reproduced.repo_root()).as_posix()
+                                          for p in reproduced.paper_summary_files()]
+
+
 def summary_inputs_paper() -> list[str]:
     """The committed thesis-resolution summaries that exist (inputs of the master table)."""
     return [str(reproduced.summary_path("paper", c, relative=True)) for c in thesis_grid_tables()]

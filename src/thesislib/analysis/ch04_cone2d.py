@@ -287,6 +287,7 @@ def save_paper_summary(config, configs, out) -> Path:
         rows.append(row(r, d, axisymmetric_rcrit(config, params_of(d).Q)))
     meta = reproduced.summary_record(CHAPTER, config, configs, infos, made_by, out=out)
     meta["remake"] = paper_remake(config)
+    meta["model"] = MODEL  # (its runs share names with the axisymmetric model's: thesislib.reproduced.paper_runs)
     old = reproduced.read_summary(out) if Path(out).exists() else None
     df, meta = reproduced.merge_runs(pd.DataFrame(rows), meta, old, runs(config))
     reproduced.write_summary(out, df, meta)

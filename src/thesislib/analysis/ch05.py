@@ -415,6 +415,7 @@ def save_coupling_summary(config, configs, out):
     df = coupling_comparison(runs)[list(COUPLING_KEPT)]
     meta = reproduced.summary_record(CHAPTER, config, configs, infos, made_by, out=out)
     meta["remake"] = COUPLING_REMAKE
+    meta["model"] = MODEL
     old = reproduced.read_summary(out, dtype=str) if Path(out).exists() else None  # cells kept as written
     df, meta = reproduced.merge_runs(df, meta, old, list(COUPLED_RUNS), members=lambda r: (r, COUPLED_RUNS[r]))
     reproduced.write_summary(out, df, meta)
