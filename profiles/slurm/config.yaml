@@ -18,7 +18,10 @@
 #   rollwaves1d 50 000 cells (measured, reproduced/paper/ch05_comparison.csv): a01 4529 s
 #     (663 927 steps) and a05 4728 s (711 103 steps) side by side, one thread each, on a busy machine (6.6-6.8 ms per
 #     step), random_phi08 2807 s (1 098 242 steps, 2.6 ms per step, beside one other run),
-#     random_phi04 4153 s on 2 threads.  At nx >= 20 000 the model runs its parallel kernels, whose
+#     random_phi04 4153 s on 2 threads; the fully coupled twins <run>_local (measured,
+#     reproduced/paper/ch05_coupling_comparison.csv, one thread beside one or two other runs): a01_local
+#     3518 s, a05_local 4711 s, random_phi08_local 7930 s (1 047 861 steps); random_phi04_local not finished yet.
+#     At nx >= 20 000 the model runs its parallel kernels, whose
 #     results do not depend on the thread count (tests/models/test_rollwaves1d.py), so more threads
 #     may be set here;
 #   cone2d 508 x 512 (measured, reproduced/cone2d_study/, one thread): about 22 min per 30-s run;
