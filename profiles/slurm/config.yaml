@@ -20,7 +20,7 @@
 #     step), random_phi08 2807 s (1 098 242 steps, 2.6 ms per step, beside one other run),
 #     random_phi04 4153 s on 2 threads; the fully coupled twins <run>_local (measured,
 #     reproduced/paper/ch05_coupling_comparison.csv, one thread beside one or two other runs): a01_local
-#     3518 s, a05_local 4711 s, random_phi08_local 7930 s (1 047 861 steps); random_phi04_local not finished yet.
+#     3518 s, a05_local 4711 s, random_phi08_local 7930 s (1 047 861 steps), random_phi04_local 6614 s (1 044 926 steps; its last 15 s on 2 threads).
 #     At nx >= 20 000 the model runs its parallel kernels, whose
 #     results do not depend on the thread count (tests/models/test_rollwaves1d.py), so more threads
 #     may be set here;
