@@ -13,6 +13,7 @@ from pathlib import Path
 from thesislib import figures as thesis_figures
 from thesislib import reproduced as thesis_reproduced
 from thesislib import results as thesis_results
+from thesislib import simulate as thesis_simulate
 from thesislib import site as thesis_site
 from thesislib import tables as thesis_tables
 from thesislib.models import registry as thesis_models
@@ -33,12 +34,11 @@ TABLES = [f"{c}/{n}" for (c, n) in thesis_tables.registry()]
 NOTEBOOKS = sorted(p.stem for p in Path(workflow.basedir, "chapters").glob("[0-9][0-9]_*.py"))
 # every simulation is its own job: <chapter>: simulations: runs: in the config, one NetCDF
 # result file results/<chapter>/<model>/<run>.nc each (thesislib.results.result_path), for every
-# model of the registry (thesislib.models.registry)
+# model of the registry (thesislib.models.registry), enumerated by thesislib.simulate.simulations
 SIM_MODELS = thesis_models.models()  # model name -> ModelSpec (chapter, multithreaded, ...)
 SIMULATIONS = [
-    str(thesis_results.result_path(spec.chapter, model, run, relative=True))
-    for model, spec in SIM_MODELS.items()
-    for run in (config.get(spec.chapter, {}).get(spec.section, {}).get("runs", {}) or {})
+    str(thesis_results.result_path(chapter, model, run, relative=True))
+    for chapter, model, run in thesis_simulate.simulations(config)
 ]
 RESULT_SUFFIX = thesis_results.SUFFIX
 # at the grid2x and paper resolutions the workflow also writes the small committed summaries

@@ -11,7 +11,7 @@ import yaml
 from thesislib import figures
 from thesislib.config import ConfigError, Loader, load_config, loads
 from thesislib.models.avalanche2d import Avalanche2DParams
-from thesislib.simulate import run_names, run_params
+from thesislib.simulate import run_names, run_params, simulations
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIGS = sorted((ROOT / "config").glob("*.yaml"))
@@ -102,6 +102,30 @@ def test_undefined_run_names_the_defined_ones():
     with pytest.raises(ValueError, match=r"run 'c' is not defined .* \(defined: \['a', 'b'\]\)"):
         run_params(cfg, "avalanche2d", "c")
     assert run_params(cfg, "avalanche2d", "b") == {"name": "b"}
+
+
+def test_simulations_lists_each_models_runs_in_registry_and_config_order():
+    # the workflow's simulation jobs and table summary/paper_runs: (chapter, model, run) of every
+    # `<chapter>: <section>: runs:` entry; a study's runs (listed by its own rule) are not among them
+    cfg = {"ch05": {"simulations": {"runs": {"w2": {}, "w1": {}}}},
+           "ch03": {"simulations": {"runs": {"b": {}, "a": None}},
+                    "scheme_study": {"runs": {"ss": {}}}},
+           "ch04": {"simulations_cone2d": {"runs": {"q10": {}}}}}
+    got = simulations(cfg)
+    assert sorted(got) == sorted([("ch03", "avalanche2d", "b"), ("ch03", "avalanche2d", "a"),
+                                  ("ch04", "cone2d", "q10"), ("ch05", "rollwaves1d", "w2"),
+                                  ("ch05", "rollwaves1d", "w1")])
+    for chapter in ("ch03", "ch05"):  # config order within a model
+        assert [r for c, _, r in got if c == chapter] == list(cfg[chapter]["simulations"]["runs"])
+    assert simulations({}) == []
+    with pytest.raises(ConfigError, match=r"unknown key\(s\) \['run'\] under ch05: simulations:"):
+        simulations({"ch05": {"simulations": {"run": {"w": {}}}}})
+    # the merged config/paper.yaml: as many runs as its `simulations*: runs:` sections name, counted
+    # here without the registry (54: table summary/paper_runs)
+    paper = load_config([str(ROOT / "config" / "config.yaml"), str(ROOT / "config" / "paper.yaml")])
+    n = sum(len((sec or {}).get("runs") or {}) for ch in paper.values() if isinstance(ch, dict)
+            for key, sec in ch.items() if key.startswith("simulations") and isinstance(sec, dict))
+    assert len(simulations(paper)) == n == 54
 
 
 def test_unknown_figure_options_and_chapters_are_refused():

@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from thesislib import cli, reproduced
+from thesislib import cli, reproduced, simulate
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -275,7 +275,7 @@ def test_the_paper_runs_table_totals_the_committed_wall_times():
 
     df = tables.get("summary", "paper_runs").func()
     runs = df[~df["chapter"].str.startswith(("chapter", "all"))]
-    assert len(runs) == len(reproduced.paper_simulations())
+    assert len(runs) == len(simulate.simulations(reproduced.resolution_config("paper")))
     total = float(runs["wall time [s]"].sum())  # (NaN, the runs not measured, skipped)
     seen = {}
     for p in reproduced.paper_summary_files(ROOT):

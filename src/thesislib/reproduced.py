@@ -409,19 +409,6 @@ def convergence_rows(chapter: str, live: pd.DataFrame, config, *, grid_cells) ->
 
 
 # ------------------------------------------------------------------------------ the cost of config/paper.yaml
-def paper_simulations(config=None) -> list[tuple[str, str, str]]:
-    """``(chapter, model, run)`` of every simulation of the paper config (the workflow's SIMULATIONS:
-    ``<chapter>: <section>: runs:`` of each registered model), in registry and config order."""
-    from .models import registry
-
-    cfg = resolution_config("paper") if config is None else config
-    out = []
-    for model, spec in registry.models().items():
-        runs = ((cfg.get(spec.chapter) or {}).get(spec.section) or {}).get("runs") or {}
-        out += [(spec.chapter, model, str(r)) for r in runs]
-    return out
-
-
 def paper_summary_files(root: Path | None = None) -> list[Path]:
     """The committed summaries under reproduced/paper/, the chapter comparisons first (their entry of a
     run made for both a chapter and a study beyond the thesis is the one counted), then the others."""
@@ -432,9 +419,9 @@ def paper_summary_files(root: Path | None = None) -> list[Path]:
 
 
 def paper_runs(config=None, root: Path | None = None) -> pd.DataFrame:
-    """The measured cost of the paper config, run by run: for every simulation of
-    :func:`paper_simulations` (by chapter) the grid, wall time (``wall_s``, summed over checkpoint
-    restarts) and revision that made it, from the header of the first committed summary of
+    """The measured cost of the paper config, run by run: for every simulation of the paper config
+    (:func:`thesislib.simulate.simulations`, by chapter) the grid, wall time (``wall_s``, summed over
+    checkpoint restarts) and revision that made it, from the header of the first committed summary of
     :func:`paper_summary_files` that records it (column ``summary``).  ``status``: ``measured``; ``not
     made yet`` (a summary lists it under ``missing``); ``not summarised`` (no summary keeps it: runs
     that no comparison reads).  Wall times are as measured (threads and what ran beside them vary:
@@ -445,7 +432,10 @@ def paper_runs(config=None, root: Path | None = None) -> pd.DataFrame:
     heads = [(p, m, m.get("model") or MODEL_OF.get(m.get("chapter"))) for p, m in heads]
     missing = {(mod, n) for _, m, mod in heads for r in (m.get("missing") or []) for n in (r, f"{r}_local")}
     rows = []
-    for chapter, model, run in sorted(paper_simulations(config), key=lambda x: x[0]):  # stable: config order kept
+    from .simulate import simulations
+
+    cfg = resolution_config("paper") if config is None else config
+    for chapter, model, run in sorted(simulations(cfg), key=lambda x: x[0]):  # stable: config order kept
         got = next(((p, m) for p, m, mod in heads if mod == model and run in (m.get("wall_s") or {})), None)
         row = {"chapter": chapter, "model": model, "run": run, "grid": "", "wall_s": math.nan, "made_by": "",
                "summary": "", "status": "not made yet" if (model, run) in missing else "not summarised"}

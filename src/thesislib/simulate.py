@@ -57,6 +57,16 @@ def _section(config: dict, model: str) -> dict:
     return sec
 
 
+def simulations(config: dict) -> list[tuple[str, str, str]]:
+    """``(chapter, model, run)`` of every run under ``<chapter>: <section>: runs:`` of ``config``, for
+    every model of the registry, in registry and config order (each section's keys checked by
+    :func:`_section`).  The one enumeration of a config's simulation jobs: the workflow's
+    ``SIMULATIONS`` (Snakefile) and table summary/paper_runs (:func:`thesislib.reproduced.paper_runs`)
+    read it.  The runs of the studies (``scheme_study``, ``cone2d_study``) are not among them: their
+    own rules list those."""
+    return [(chapter_of(m), m, str(r)) for m in registry.models() for r in (_section(config, m).get("runs") or {})]
+
+
 def run_names(config: dict, model: str) -> list[str]:
     """The runs defined under ``<chapter>: simulations: runs:`` of ``config`` for ``model``."""
     return list(_runs(config, model))
