@@ -95,6 +95,36 @@ bit.
   The rows on #fine.at(0).at(col(c2, "grid nr x ntheta")) cells (dr = 1 mm, gate modes up to $k =$
   #fine.at(0).at(col(c2, "modes"))) are the runs of `config/paper.yaml` made so far
   (#fine.len() of ten), read from the committed summary `reproduced/paper/ch04_cone2d_comparison.csv`.
+  #let fv(r, name) = { let i = col(c2, name); if i == none or r.len() <= i { float.nan } else {
+    let x = r.at(i); if x.match(regex("^-?[0-9]+([.][0-9]+)?([eE][-+]?[0-9]+)?$")) != none { float(x) } else { float.nan } } }
+  #let nf = fine.filter(r => fv(r, "fingers at the bottom (2-D)") > 0)
+  // a first stop more than 10 % inside the axisymmetric r_crit: the ring stops before the front has spread
+  #let early = fine.filter(r => fv(r, "r_crit 2-D (mean front at t*) [mm]") < 0.9 * fv(r, "r_crit axisymmetric [mm]"))
+  #let finite(x) = calc.abs(x) < float.inf
+  #let near = fine.filter(r => not early.contains(r) and finite(fv(r, "r_crit 2-D (mean front at t*) [mm]"))
+    and finite(fv(r, "r_crit axisymmetric [mm]")))
+  #let dev = near.map(r => calc.abs(fv(r, "r_crit 2-D (mean front at t*) [mm]") / fv(r, "r_crit axisymmetric [mm]") - 1))
+  Fingers reach the bottom in #nf.len() of them.
+  #if near.len() > 0 [In #near.len() of them the mean front at the first stop lies within
+    #num(100 * calc.max(..dev), d: 1) % of the axisymmetric $r_"crit"$.]
+  #for r in early {
+    let g(name) = r.at(col(c2, name))
+    [
+      At #fmt(g("Q [cm3/s]")) cm³/s the first material stops at $t^* =$ #fmt(g("t* first stop [s]"), d: 2) s,
+      with the mean front at #fmt(g("r_crit 2-D (mean front at t*) [mm]")) mm (between
+      #g("front min-max at t* [mm]") mm), short of the axisymmetric #fmt(g("r_crit axisymmetric [mm]")) mm.
+      The axisymmetric model on the same radial grid, with the same gate, reaches $"Fr"_"min" = beta_*$
+      with its front at #fmt(g("axisymmetric on this radial grid: front at Fr_min = beta* [mm]")) mm
+      ($t =$ #fmt(g("axisymmetric on this radial grid: its time [s]"), d: 2) s); the 2-D run at
+      #fmt(g("mean front at Fr_min = beta* [mm]")) mm.
+      #let ra = fv(r, "axisymmetric on this radial grid: front at Fr_min = beta* [mm]")
+      #let r2 = fv(r, "mean front at Fr_min = beta* [mm]")
+      #if calc.abs(ra / r2 - 1) < 0.02 [So this early break-up comes from the radial grid near the gate,
+        not from the azimuthal dynamics: at this low flux the thin flow behind the gate needs a finer
+        radial grid, which the axisymmetric sweep has.] else [The two differ, so the radial grid alone does
+        not explain this early break-up; its cause is open.]
+    ]
+  }
 ] else [The ten runs of `config/paper.yaml` on 508 × 768 cells have not been summarised yet.]
 
 #let qcol = col(c2, "Q [cm3/s]")

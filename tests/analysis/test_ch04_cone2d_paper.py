@@ -4,6 +4,7 @@ rows it adds to table and figure ch04/cone2d_fingers at the other resolutions.""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from pathlib import Path
 
@@ -127,6 +128,25 @@ def test_paper_summary_inputs_at_every_resolution():
                     figures.get("ch04", "cone2d_fingers").inputs(cfg)):
             assert (c2.PAPER_SUMMARY.as_posix() in got) == reads, res
             assert "results/ch04/cone2d/q37.nc" in got
+
+
+def test_the_axisymmetric_model_on_the_same_radial_grid_is_the_uniform_2d_run():
+    """Azimuthally uniform data (no perturbation, the steady gate): the 2-D run's Fr_min = beta* crossing
+    (time and mean front) is that of the axisymmetric model on the same radial grid, which
+    axisymmetric_same_grid runs (the 2-D model is the radial solver column by column: dt fixed by dt_max,
+    tests/models/test_cone2d.py).  At 10 cm3/s on this coarse grid (dr = 1.7 mm) it comes within 0.4 s."""
+    from thesislib.models import cone2d
+
+    p = cone2d.Cone2DParams(Q=10e-6, nr=300, ntheta=8, perturbation=0.0, perturbation_modes=1, dt_max=1e-4,
+                            t_end=1.0)
+    b = c2.break_up(cone2d.run(p, out=None, progress=False))
+    a = c2.axisymmetric_same_grid(p)
+    assert 0.0 < b["t_Fr_beta"] < 1.0
+    assert a["t_Fr_beta_axi_grid"] == b["t_Fr_beta"]
+    assert a["r_Fr_beta_axi_grid"] == pytest.approx(b["r_front_Fr_beta"], rel=1e-12)  # (the mean over 8 columns)
+    # another gate state is another run: the thesis's Fr = 1 gate crosses elsewhere
+    a1 = c2.axisymmetric_same_grid(dataclasses.replace(p, gate_state="critical"))
+    assert a1["t_Fr_beta_axi_grid"] != a["t_Fr_beta_axi_grid"]
 
 
 def test_the_table_shows_a_summary_row_like_a_live_one(tmp_path, monkeypatch):

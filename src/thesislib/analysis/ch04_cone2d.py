@@ -186,6 +186,25 @@ def axisymmetric_rcrit(config, Q) -> float:
     return float(np.interp(Q, sw["Q"], sw["r_crit"], left=math.nan, right=math.nan))
 
 
+def axisymmetric_same_grid(p: cone2d.Cone2DParams, t_end: float | None = None) -> dict:
+    """The axisymmetric model (:mod:`thesislib.models.cone`) on the radial grid of a 2-D run: the same
+    material, flux, gate radius and gate state (Fr_gate = :meth:`~thesislib.models.cone2d.Cone2DParams.gate_froude`),
+    domain, nr, scheme parameters and diagnostics, run to its Fr_min = beta* crossing (or ``t_end``, by
+    default the 2-D run's): ``t_Fr_beta_axi_grid``, ``r_Fr_beta_axi_grid`` (front then), the 2-D run's
+    "mean front at Fr_min = beta*" without the azimuth.  With azimuthally uniform data the 2-D model is
+    this model bit for bit (tests/models/test_cone2d.py), so a 2-D crossing that this run shares is set
+    by the radial grid and the gate, not by the azimuthal dynamics."""
+    from dataclasses import fields
+
+    from ..models import cone
+
+    kw = {f.name: getattr(p, f.name) for f in fields(cone.ConeParams)}
+    kw.update(Fr_gate=p.gate_froude(), stop_after_crit=0.0, output_times=(), output_dtype="float64",
+              t_end=p.t_end if t_end is None else t_end, name="")
+    c = fg.critical_radius(cone.run(cone.ConeParams(**kw)))
+    return {"t_Fr_beta_axi_grid": c.t_crit, "r_Fr_beta_axi_grid": c.r_crit}
+
+
 def comparison(config, compute_missing: bool = False, with_axisymmetric: bool = True) -> pd.DataFrame:
     """One row per cone2d run: the measurements, the axisymmetric r_crit and the finger numbers of
     (4.4)-(4.6) with the axisymmetric and the 2-D r_crit (SI)."""
@@ -198,9 +217,11 @@ def comparison(config, compute_missing: bool = False, with_axisymmetric: bool = 
 
 
 def row(run: str, d: dict, r_crit_axi: float) -> dict:
-    """One row of :func:`comparison`: :func:`measure` of ``d``, the axisymmetric r_crit given, and the
-    finger numbers (4.4)-(4.6) with it and with the 2-D r_crit (nan where undefined)."""
+    """One row of :func:`comparison`: :func:`measure` of ``d``, the axisymmetric r_crit given, the
+    axisymmetric model on the run's own radial grid (:func:`axisymmetric_same_grid`), and the finger
+    numbers (4.4)-(4.6) with the axisymmetric and with the 2-D r_crit (nan where undefined)."""
     m = {"run": run, **measure(d), "r_crit_axi": r_crit_axi}
+    m.update(axisymmetric_same_grid(params_of(d), m["t_end"]))  # (to the time the 2-D run reached)
     mat = params_of(d).material
     for key, rc in (("n_theory_axi", r_crit_axi), ("n_theory_2d", m["r_crit_2d"])):
         try:
@@ -208,6 +229,11 @@ def row(run: str, d: dict, r_crit_axi: float) -> dict:
         except ValueError:
             m[key] = math.nan
     return m
+
+
+def _col(df: pd.DataFrame, name: str) -> pd.Series:
+    """A column of ``df``, or nan (rows of a summary written before the column existed)."""
+    return df[name] if name in df else pd.Series(math.nan, index=df.index)
 
 
 def table_rows(df: pd.DataFrame) -> pd.DataFrame:
@@ -222,6 +248,8 @@ def table_rows(df: pd.DataFrame) -> pd.DataFrame:
                                      zip(df["r_front_min_stop"], df["r_front_max_stop"])],
         "mean front at Fr_min = beta* [mm]": df["r_front_Fr_beta"] * MM,
         "r_crit axisymmetric [mm]": df["r_crit_axi"] * MM,
+        "axisymmetric on this radial grid: front at Fr_min = beta* [mm]": _col(df, "r_Fr_beta_axi_grid") * MM,
+        "axisymmetric on this radial grid: its time [s]": _col(df, "t_Fr_beta_axi_grid"),
         "fingers at the bottom (2-D)": df["n_bottom"], "n (4.4)-(4.6), axisymmetric r_crit": df["n_theory_axi"],
         "n (4.4)-(4.6), 2-D r_crit": df["n_theory_2d"],
         "finger width at the bottom [mm]": df["width_bottom"] * MM,
