@@ -201,7 +201,7 @@ def axisymmetric_same_grid(p: cone2d.Cone2DParams, t_end: float | None = None) -
     kw = {f.name: getattr(p, f.name) for f in fields(cone.ConeParams)}
     kw.update(Fr_gate=p.gate_froude(), stop_after_crit=0.0, output_times=(), output_dtype="float64",
               t_end=p.t_end if t_end is None else t_end, name="")
-    c = fg.critical_radius(cone.run(cone.ConeParams(**kw)))
+    c = fg.critical_radius(cone.run(cone.ConeParams(**kw), progress=False))
     return {"t_Fr_beta_axi_grid": c.t_crit, "r_Fr_beta_axi_grid": c.r_crit}
 
 
