@@ -104,7 +104,8 @@ bit.
   #let near = fine.filter(r => not early.contains(r) and finite(fv(r, "r_crit 2-D (mean front at t*) [mm]"))
     and finite(fv(r, "r_crit axisymmetric [mm]")))
   #let dev = near.map(r => calc.abs(fv(r, "r_crit 2-D (mean front at t*) [mm]") / fv(r, "r_crit axisymmetric [mm]") - 1))
-  Fingers reach the bottom in #nf.len() of them.
+  #if nf.len() == 0 [No finger reaches the bottom in any of them.] else [Fingers reach the bottom in
+    #nf.len() of them.]
   #if near.len() > 0 [In #near.len() of them the mean front at the first stop lies within
     #num(100 * calc.max(..dev), d: 1) % of the axisymmetric $r_"crit"$.]
   #for r in early {
