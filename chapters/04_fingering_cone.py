@@ -469,8 +469,8 @@ if an4c.MOVIE_RUN in c2_runs:
 # %% [markdown]
 # `config/paper.yaml` runs this model on a finer grid, 508 × 768 cells (dr = 1 mm,
 # $r\,\mathrm{d}\theta \le 3.6$ mm) with gate modes up to $k = 96$, at ten fluxes from
-# 10 to 37 cm³/s (22–35 min each on one core).  Their rows are committed, as they
-# are made, in `reproduced/paper/ch04_cone2d_comparison.csv` (`thesislib summarise
+# 10 to 37 cm³/s (28–38 min each, measured on one core beside another run).  Their
+# rows are committed, as they are made, in `reproduced/paper/ch04_cone2d_comparison.csv` (`thesislib summarise
 # ch04_cone2d --config config/config.yaml config/paper.yaml --out
 # reproduced/paper/ch04_cone2d_comparison.csv`, whose header records each run's
 # commit, grid and wall time and the runs still missing); table
@@ -485,6 +485,25 @@ else:
     display(an4c.table_rows(an4c.paper_rows(c2_df, c2_paper)).T)
     print("made by:", c2_paper[1].get("made_by"), "| wall time [s]:", c2_paper[1].get("wall_s"),
           "| not made yet:", c2_paper[1].get("missing", []))
+
+# %% [markdown]
+# Each row also runs the axisymmetric model on the 2-D run's own radial grid, with
+# its gate (`an4c.axisymmetric_same_grid`, columns "axisymmetric on this radial
+# grid"): with azimuthally uniform data the 2-D model is that run column by column
+# (tested), so where the 2-D crossing of $\mathrm{Fr}_{min} = eta_*$ agrees with it,
+# the radial grid and the gate set the break-up, not the azimuthal dynamics.  On
+# 508 × 768 (dr = 1 mm) the low fluxes break up near the gate, far inside the
+# $r_{crit}$ of the axisymmetric sweep (nr = 2000), and the same-grid axisymmetric
+# run does the same: the thin flow behind the gate needs the finer radial grid there.
+
+# %%
+if c2_paper is not None and "r_Fr_beta_axi_grid" in c2_paper[0]:
+    g = c2_paper[0]
+    print(pd.DataFrame({
+        "Q [cm3/s]": g["Q"] * 1e6, "2-D front at Fr_min = beta* [mm]": g["r_front_Fr_beta"] * 1e3,
+        "axisymmetric, same radial grid [mm]": g["r_Fr_beta_axi_grid"] * 1e3,
+        "relative difference": g["r_front_Fr_beta"] / g["r_Fr_beta_axi_grid"] - 1,
+        "axisymmetric sweep r_crit [mm]": g["r_crit_axi"] * 1e3}).round(4).to_string(index=False))
 
 # %% [markdown]
 # ### How robust is it? Grid, gate perturbation, seed, length and flux
