@@ -104,8 +104,10 @@ bit.
   #let near = fine.filter(r => not early.contains(r) and finite(fv(r, "r_crit 2-D (mean front at t*) [mm]"))
     and finite(fv(r, "r_crit axisymmetric [mm]")))
   #let dev = near.map(r => calc.abs(fv(r, "r_crit 2-D (mean front at t*) [mm]") / fv(r, "r_crit axisymmetric [mm]") - 1))
-  #if nf.len() == 0 [No finger reaches the bottom in any of them.] else [Fingers reach the bottom in
-    #nf.len() of them.]
+  #if nf.len() == 0 [No finger reaches the bottom in any of them.] else [Flowing streams reach the bottom in
+    #nf.len() of them: #nf.map(r => [#fmt(r.at(col(c2, "fingers at the bottom (2-D)")), d: 0) of mean width
+    #fmt(r.at(col(c2, "finger width at the bottom [mm]")), d: 0) mm at #fmt(r.at(col(c2, "Q [cm3/s]"))) cm³/s]).join("; ")
+    (the measured fingers are #fmt(fine.at(0).at(col(c2, "measured mean finger width [mm]")), d: 0) mm wide).]
   #if near.len() > 0 [In #near.len() of them the mean front at the first stop lies within
     #num(100 * calc.max(..dev), d: 1) % of the axisymmetric $r_"crit"$.]
   #for r in early {

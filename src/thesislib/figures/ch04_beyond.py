@@ -198,6 +198,9 @@ def plot_cone2d_fingers(df, sw, study=None, paper=None):
         lab_p = (f"2-D, {int(paper['nr'].iloc[0])} x {int(paper['ntheta'].iloc[0])}, "
                  f"{int(paper['modes'].iloc[0])} modes (config/paper.yaml)")
         a.plot(Qp, paper["r_crit_2d"].to_numpy(float) * MM, "s", mfc="none", mec="C3", ms=7, label=lab_p)
+        if "r_Fr_beta_axi_grid" in paper:  # (absent from a summary written before it)
+            a.plot(Qp, paper["r_Fr_beta_axi_grid"].to_numpy(float) * MM, "o", mfc="none", mec="C0", ms=4,
+                   label=rf"axisymmetric on their radial grid ({int(paper['nr'].iloc[0])}): $Fr_{{min}} = \beta_*$")
     a.plot(meas["volume_flux"] * CM3, meas["critical_radius"] * MM, "^", color="C2", mec="k", ms=6,
            label="experiment (quoted)")
     a.set_xlabel(r"Q [cm$^3$/s]")
@@ -246,7 +249,8 @@ def plot_cone2d_fingers(df, sw, study=None, paper=None):
                   "the bottom against (4.4)-(4.6), (c) their width and spacing against the measured mean width; "
                   "diamonds: the study's runs with the 30 % gate perturbation (table ch04/cone2d_study); open "
                   "squares: the runs of config/paper.yaml on 508 x 768 cells with 96 gate modes, where committed "
-                  "(reproduced/paper/ch04_cone2d_comparison.csv).")
+                  "(reproduced/paper/ch04_cone2d_comparison.csv), with open circles in (a) where the axisymmetric "
+                  "model on their radial grid and with their gate reaches Fr_min = beta*.")
 def fig_cone2d_fingers(config=None):
     df = c2.comparison(config)
     try:
