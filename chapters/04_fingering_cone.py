@@ -469,7 +469,7 @@ if an4c.MOVIE_RUN in c2_runs:
 # %% [markdown]
 # `config/paper.yaml` runs this model on a finer grid, 508 × 768 cells (dr = 1 mm,
 # $r\,\mathrm{d}\theta \le 3.6$ mm) with gate modes up to $k = 96$, at ten fluxes from
-# 10 to 37 cm³/s (28–38 min each, measured on one core beside another run).  Their
+# 10 to 37 cm³/s (26–38 min each, measured on one core beside another run).  Their
 # rows are committed, as they are made, in `reproduced/paper/ch04_cone2d_comparison.csv` (`thesislib summarise
 # ch04_cone2d --config config/config.yaml config/paper.yaml --out
 # reproduced/paper/ch04_cone2d_comparison.csv`, whose header records each run's

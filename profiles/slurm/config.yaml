@@ -26,7 +26,7 @@
 #     may be set here;
 #   cone2d 508 x 512 (measured, reproduced/cone2d_study/, one thread): about 22 min per 30-s run;
 #     508 x 768 (measured, reproduced/paper/ch04_cone2d_comparison.csv, one thread beside another run):
-#     28-38 min per 30-s run, 0.44 GB resident;  dambreak: seconds.
+#     26-38 min per 30-s run, 0.44 GB resident;  dambreak: seconds.
 # The runtimes below leave a factor 2-4 over these.  The wall time of every run is recorded in its
 # result file (info: wall_s_total, summed over checkpoint restarts) and in the headers of the
 # committed summaries reproduced/paper/*.csv; the runtimes here are 4-7 times the longest measured run.  Memory:
