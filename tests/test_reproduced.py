@@ -14,14 +14,14 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def test_committed_summaries_are_not_stale():
-    """Every summary under reproduced/ was made by the numerics sources of this commit; when this
-    fails, remake the summary with the command in its header (``remake``) and commit it."""
+    """Every summary under reproduced/ was made by the numerics sources of this commit, or by sources
+    declared, with evidence, to give the same results (reproduced/numerics_equivalence.json); when
+    this fails, remake the summary with the command in its header (``remake``) and commit it."""
     found = sorted((ROOT / "reproduced").glob("*/*_comparison.csv"))
     assert found, "no committed summary under reproduced/"
-    current = reproduced.numerics_hash(ROOT)
     for p in found:
         _, meta = reproduced.read_summary(p)
-        assert meta["numerics_hash"] == current, (
+        assert not reproduced.is_stale(meta, ROOT), (
             f"{p.relative_to(ROOT)} is stale (the numerics changed since it was made): {meta['remake']}")
         assert meta["resolution"] == p.parent.name and meta["chapter"] == p.name.split("_")[0]
         for key in ("git_revision", "configs", "grids", "wall_s", "wall_s_total"):
@@ -34,15 +34,14 @@ def test_committed_study_summaries_are_not_stale():
     this fails, remake the study with the command in its header (``remake``)."""
     from thesislib.analysis import ch04_cone2d, face_rules
 
-    current = reproduced.numerics_hash(ROOT)
     for rel in (face_rules.STUDY_SUMMARY, ch04_cone2d.STUDY_SUMMARY):
         _, meta = reproduced.read_summary(ROOT / rel)
-        assert meta["numerics_hash"] == current, f"{rel} is stale (the numerics changed since): {meta['remake']}"
+        assert not reproduced.is_stale(meta, ROOT), f"{rel} is stale (the numerics changed since): {meta['remake']}"
         for key in ("study", "git_revision", "configs", "grids", "wall_s", "remake"):
             assert key in meta, (rel, key)
     # the 1-D analogue of the face-rule study (its runs are made by the summarise command itself)
     _, meta = reproduced.read_summary(ROOT / face_rules.LINE_SUMMARY)
-    assert meta.get("numerics_hash") == current, \
+    assert not reproduced.is_stale(meta, ROOT), \
         f"{face_rules.LINE_SUMMARY} is stale (the numerics changed since): {face_rules.LINE_REMAKE}"
     for key in ("study", "git_revision", "configs", "dx_mm", "wall_s", "remake"):
         assert key in meta, (face_rules.LINE_SUMMARY, key)
@@ -62,6 +61,53 @@ def test_numerics_hash_changes_with_a_numerics_source(tmp_path):
     f = tmp_path / "src/thesislib/numerics/core.py"
     f.write_text(f.read_text() + "\n# a change\n")
     assert reproduced.is_stale(meta, tmp_path)
+
+
+def _entry(new, old, **kw):
+    return {"numerics_hash": new, "same_results_as": old, "revision_before": "abc1234", "change": "a faster kernel",
+            "evidence": "compare_revisions.py abc1234: identical", **kw}
+
+
+def test_a_declared_equivalence_keeps_the_older_summaries_current(tmp_path):
+    """reproduced/numerics_equivalence.json: a summary made by numerics hash a stays current under the
+    numerics b when b is declared to give a's results (through a chain too, either direction); any
+    other hash is stale; an entry without its evidence, or with a malformed hash, is refused."""
+    import json
+
+    a, b, c, d = ("a" * 64), ("b" * 64), ("c" * 64), ("d" * 64)
+    assert reproduced.numerics_equivalences(tmp_path) == [] and reproduced.numerics_class(a, tmp_path) == {a}
+    f = tmp_path / reproduced.EQUIVALENCE_FILE
+    f.parent.mkdir(parents=True)
+    f.write_text(json.dumps([_entry(b, a), _entry(c, b)]))
+    assert reproduced.numerics_class(a, tmp_path) == {a, b, c} == reproduced.numerics_class(c, tmp_path)
+    assert reproduced.same_numerics(a, c, tmp_path) and not reproduced.same_numerics(a, d, tmp_path)
+    assert not reproduced.same_numerics(None, a, tmp_path)
+    for bad, msg in (([_entry(b, a, evidence="")], "entry 0 lacks evidence"),
+                     ([_entry(b, "7f3f")], "same_results_as must be a SHA-256"),
+                     ({"numerics_hash": b}, "JSON list")):
+        f.write_text(json.dumps(bad))
+        with pytest.raises(ValueError, match=msg):
+            reproduced.numerics_class(a, tmp_path)
+
+
+def test_the_committed_equivalences_name_this_repository_s_hashes():
+    """Every committed declaration links a numerics hash that a committed summary records or that is
+    the current one, and names a revision of this repository's history, with its evidence."""
+    import subprocess
+
+    entries = reproduced.numerics_equivalences(ROOT)
+    recorded = {reproduced.read_summary(p)[1].get("numerics_hash")
+                for p in (ROOT / "reproduced").glob("*/*.csv")} | {reproduced.numerics_hash(ROOT)}
+    shallow = subprocess.run(["git", "rev-parse", "--is-shallow-repository"], cwd=ROOT, capture_output=True,
+                             text=True)
+    full_history = shallow.returncode == 0 and shallow.stdout.strip() == "false"
+    for e in entries:
+        assert {e["numerics_hash"], e["same_results_as"]} & recorded, e
+        assert "compare_revisions.py" in e["evidence"] and "identical" in e["evidence"]
+        if full_history:  # (a source tarball or a shallow clone cannot name old revisions)
+            git = subprocess.run(["git", "cat-file", "-t", e["revision_before"]], cwd=ROOT, capture_output=True,
+                                 text=True)
+            assert git.stdout.strip() == "commit", (e["revision_before"], git.stderr)
 
 
 def test_summary_round_trip(tmp_path):

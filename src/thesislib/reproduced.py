@@ -8,7 +8,10 @@ resolution.  Every summary begins with ``#`` comment lines recording what made i
 revision, the config files, the resolution, the grids, the wall time of every run it reads and
 a hash of the numerics sources (:func:`numerics_hash`).  ``tests/test_reproduced.py`` fails when
 the numerics sources change after a summary was made: rerun it then (the command is in the
-summary's header and in :data:`REMAKE`).
+summary's header and in :data:`REMAKE`).  The one exception: a change proven to give the same
+results bit for bit (a refactor, a faster kernel) is declared in
+``reproduced/numerics_equivalence.json`` (:data:`EQUIVALENCE_FILE`) with its evidence, and the
+summaries made before it stay current (:func:`numerics_class`, :func:`is_stale`).
 
 Resolutions (config files):
 
@@ -152,9 +155,61 @@ def committed_summaries(chapter: str) -> list[tuple[str, pd.DataFrame | None]]:
     return out
 
 
+EQUIVALENCE_FILE = "reproduced/numerics_equivalence.json"
+EQUIVALENCE_KEYS = ("numerics_hash", "same_results_as", "revision_before", "change", "evidence")
+_HEX64 = re.compile(r"[0-9a-f]{64}")
+
+
+def numerics_equivalences(root: Path | None = None) -> list[dict]:
+    """The declarations of :data:`EQUIVALENCE_FILE` (none when the file is absent): a JSON list of
+    entries with the keys :data:`EQUIVALENCE_KEYS`, each saying that the numerics sources of hash
+    ``numerics_hash`` give, bit for bit, the results of those of hash ``same_results_as`` (the sources
+    of git revision ``revision_before``); ``change`` says what changed, ``evidence`` the commands that
+    proved it and what they printed (``tests/reference/compare_revisions.py`` at the thesis's cell
+    counts, the reference runs of ``tests/test_reference_runs.py``).  A malformed file: ValueError."""
+    root = Path(root) if root is not None else repo_root()
+    p = root / EQUIVALENCE_FILE
+    if not p.exists():
+        return []
+    entries = json.loads(p.read_text())
+    if not isinstance(entries, list):
+        raise ValueError(f"{EQUIVALENCE_FILE} must hold a JSON list of entries, got {type(entries).__name__}")
+    for k, e in enumerate(entries):
+        missing = [key for key in EQUIVALENCE_KEYS if not (isinstance(e, dict) and str(e.get(key, "")).strip())]
+        if missing:
+            raise ValueError(f"{EQUIVALENCE_FILE} entry {k} lacks {', '.join(missing)}")
+        for key in ("numerics_hash", "same_results_as"):
+            if not _HEX64.fullmatch(str(e[key])):
+                raise ValueError(f"{EQUIVALENCE_FILE} entry {k}: {key} must be a SHA-256 (64 hex digits), "
+                                 f"got {e[key]!r}")
+    return entries
+
+
+def numerics_class(h: str, root: Path | None = None) -> set:
+    """``h`` and every numerics hash declared (:func:`numerics_equivalences`, in either direction and
+    through chains of declarations) to give the same results as ``h``."""
+    links = {}
+    for e in numerics_equivalences(root):
+        links.setdefault(e["numerics_hash"], set()).add(e["same_results_as"])
+        links.setdefault(e["same_results_as"], set()).add(e["numerics_hash"])
+    seen, todo = {h}, [h]
+    while todo:
+        for nxt in links.get(todo.pop(), ()):
+            if nxt not in seen:
+                seen.add(nxt)
+                todo.append(nxt)
+    return seen
+
+
+def same_numerics(a, b, root: Path | None = None) -> bool:
+    """The numerics of hash ``a`` and of hash ``b`` give the same results: equal, or declared so."""
+    return a == b or (a is not None and b in numerics_class(a, root))
+
+
 def is_stale(meta: dict, root: Path | None = None) -> bool:
-    """True when the numerics sources changed since the summary was made."""
-    return meta.get("numerics_hash") != numerics_hash(root)
+    """True when the numerics sources changed since the summary was made (unless the change is
+    declared, with its evidence, to give the same results: :func:`numerics_class`)."""
+    return not same_numerics(meta.get("numerics_hash"), numerics_hash(root), root)
 
 
 def summary_record(chapter: str, config: dict, configs, runs: dict, made_by: dict | None = None,
@@ -214,7 +269,7 @@ def merge_runs(new: pd.DataFrame, meta: dict, old, order, members=None) -> tuple
     if old is not None:
         old_df, old_meta = old
         kept = [r for r in dict.fromkeys(old_df["run"].astype(str)) if r not in now]
-        if kept and old_meta.get("numerics_hash") != meta["numerics_hash"]:
+        if kept and not same_numerics(old_meta.get("numerics_hash"), meta["numerics_hash"]):
             raise ValueError(f"the committed summary is stale (made by other numerics): its rows of {kept} "
                              f"cannot be kept; summarise every run again")
         keep = old_df[old_df["run"].astype(str).isin(kept)]

@@ -233,15 +233,17 @@ def test_random_perturbation_bounded_and_reproducible():
     assert math.isclose(tab[:, 1].sum(), 1.0)
 
 
-def _developing_train(nx, parallel, chunks=None, threads=None, steps=120):
-    """A perturbed roll-wave train with the tracer on from step 40 (strong shear A = 1, so phi moves)."""
+def _developing_train(nx, parallel, chunks=None, threads=None, steps=120, coupling="effective"):
+    """A perturbed roll-wave train with the tracer on from step 40 (strong shear A = 1, so phi moves);
+    ``coupling``: that of the friction (``"local"``: one packed friction row per cell)."""
     import numba
 
     old = numba.get_num_threads()
     if threads is not None:
         numba.set_num_threads(threads)
     try:
-        s = rw1.RollWaveSolver(rw1.RollWaves1DParams(nx=nx, Lx=1.5, A=1.0, delta_rel=0.1, frequency=3.0, t_end=1.0))
+        s = rw1.RollWaveSolver(rw1.RollWaves1DParams(nx=nx, Lx=1.5, A=1.0, delta_rel=0.1, frequency=3.0, t_end=1.0,
+                                                         coupling=coupling))
         s.parallel, s.chunks = parallel, chunks
         for k in range(steps):
             if k == 40:
@@ -252,15 +254,19 @@ def _developing_train(nx, parallel, chunks=None, threads=None, steps=120):
     return s
 
 
-def test_blocked_stage_equals_the_separate_kernels():
-    """kt1d_scalars.stage (blocks of BLOCK cells, several blocks and a partial one here) gives, bit for
+@pytest.mark.parametrize("coupling", ["effective", "local"])
+def test_blocked_stage_equals_the_separate_kernels(coupling):
+    """kt1d_scalars.stage (blocks of BLOCK cells, several blocks and a partial one here; loop after loop
+    over each block, the bulk loop with the dynamic law a compile-time constant) gives, bit for
     bit, what the separate kernels give: kt1d.primitives, kt1d.face_fluxes, scalar_fluxes,
-    scalar_update and kt1d.update, in that order (the model before the blocked pass)."""
+    scalar_update and kt1d.update, in that order (the model before the blocked pass); with one
+    friction row per cell too (the local coupling)."""
     from thesislib.numerics import kt1d
     from thesislib.numerics import kt1d_scalars as ks
 
     nx = 2 * ks.BLOCK + 277
-    s = _developing_train(nx, parallel=False, steps=60)
+    s = _developing_train(nx, parallel=False, steps=60, coupling=coupling)
+    assert s.p.ndim == (2 if coupling == "local" else 1)
     assert s.tracer_on and np.ptp(s.phiR[2:-2]) > 0.1 and np.ptp(s.m[2:-2]) > 0
     U = s._fields()
     s._fill(U, s.t)

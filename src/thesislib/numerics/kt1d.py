@@ -132,9 +132,14 @@ def maxima_parallel(h, m, h_dry, sqrt_gc, out, nch):
     out[2] = hm
 
 
-@nb.njit(**_opts)
+@nb.njit(inline="always", **_opts)
 def face_fluxes_range(i0, i1, h, u, c, h15, st, rules, theta, half_gc, nu, dx, Fh, Fm):
-    """Fluxes F*[i - 1] through the face between padded cells i and i + 1, i0 <= i < i1."""
+    """Fluxes F*[i - 1] through the face between padded cells i and i + 1, i0 <= i < i1.
+
+    Inlined into its njit callers (``inline="always"``), so that the loop is compiled, and
+    vectorised by LLVM, in the caller's context, e.g. over the scratch rows of
+    :func:`.kt1d_scalars.stage_block` (a called kernel, or the body as a separate inlined
+    per-face function, measured 20-30 % slower there)."""
     visc = nu > 0.0
     idx = 1.0 / dx
     for i in range(i0, i1):

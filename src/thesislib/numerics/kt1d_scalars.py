@@ -46,8 +46,8 @@ import numba as nb
 import numpy as np
 
 from ..profiles import G_bagnold_k, G_quadratic_k
-from .core import cell_params, limited_slope
-from .kt1d import face_fluxes_range, primitives_range, update_cell
+from .core import LAW_DYNAMIC, cell_params, limited_slope
+from .kt1d import cell_primitives, face_fluxes_range, update_cell
 
 G = 2  # ghost cells per side, as in .kt1d
 FLUX_QUADRATIC = 0
@@ -130,72 +130,123 @@ def scalar_update(h0, phi0, h, phi, Fh, Fp, a0, a1, dt, dx, h_dry, phin):
     return nclip
 
 
-BLOCK = 512  # cells per block of :func:`stage` (its scratch arrays, ~25 kB, stay in the L1 cache)
+BLOCK = 512  # cells per block of :func:`stage` (its SCRATCH_ROWS rows of scratch, ~50 kB, stay in the caches)
+SCRATCH_ROWS = 12
+
+
+@nb.njit(inline="always", cache=True)
+def _block_scalar_faces(nf, pb, Fh, theta, kind, A, out):
+    """out[k] = :func:`scalar_face_flux` of the block's face k (between block cells k + 1 and k + 2
+    of ``pb``, whose mass flux is Fh[k]), 0 <= k < nf."""
+    for k in range(nf):
+        out[k] = scalar_face_flux(pb, k + 1, Fh[k], theta, kind, A)
+
+
+@nb.njit(inline="always", cache=True)
+def _block_scalar_cells(nb_, h0b, p0b, hb, pb, Fh, Fp, a0, a1, lam, h_dry, out):
+    """out[k] = :func:`scalar_cell` of the block's cell k (padded block index k + G); returns the
+    number of clipped values."""
+    nclip = 0
+    for k in range(nb_):
+        v, cl = scalar_cell(h0b[k], p0b[k], hb[k + G], pb[k + G], Fh[k], Fh[k + 1], Fp[k], Fp[k + 1], a0, a1, lam,
+                            h_dry)
+        nclip += cl
+        out[k] = v
+    return nclip
+
+
+@nb.njit(inline="always", cache=True)
+def _block_bulk_cells(nb_, i0, h0b, m0b, hb, mb, ub, cb, Fh, Fm, a0, a1, dt, idx, g_sin, tau_gc, h_dry, law, p,
+                      hout, mout):
+    """(hout[k], mout[k]) = :func:`.kt1d.update_cell` of the block's cell k (no mass source)."""
+    for k in range(nb_):
+        hn, mq = update_cell(h0b[k], m0b[k], hb[k + G], mb[k + G], ub[k + G], cb[k + G], Fh[k], Fh[k + 1], Fm[k],
+                             Fm[k + 1], 0.0, a0, a1, dt, idx, g_sin, tau_gc, h_dry, law, cell_params(p, i0 + k))
+        hout[k] = hn
+        mout[k] = mq
 
 
 @nb.njit(**_opts)
 def stage_block(i0, i1, h0, m0, phi0, phiR0, h, m, phi, phiR, rules, theta, half_gc, nu, sqrt_gc, a0, a1, dt, dx,
                 g_sin, gc, h_dry, law, p, kind, A, tracer, ho, mo, pho, phRo, bnd, scratch):
-    """The whole SSP-RK2 stage of the padded cells i0 <= i < i1 of the roll-wave model in one pass:
-    the bulk primitives (:func:`.kt1d.primitives_range`) and face fluxes
-    (:func:`.kt1d.face_fluxes_range`) of the block and its stencil halo into ``scratch``
-    (6 rows of at least i1 - i0 + 4), the concentration face fluxes (:func:`scalar_face_flux`),
-    :func:`scalar_cell` for phi (and phi_R if ``tracer``), then the bulk cell
-    :func:`.kt1d.update_cell` (no mass source): cell by cell the operations of
-    :func:`.kt1d.primitives`, :func:`.kt1d.face_fluxes`, :func:`scalar_fluxes`, :func:`scalar_update`
-    and :func:`.kt1d.update`, so the result is theirs bit for bit.  Each cell reads only its own
-    cell of (h0, m0, phi0, phiR0), so the outputs may be those arrays (stage 2).  The fluxes
-    through the boundary faces go to ``bnd`` (phi left, right; phi_R left, right; h left, right)
-    when the block holds the first or last interior cell.  Returns the number of clipped values."""
+    """The whole SSP-RK2 stage of the padded cells i0 <= i < i1 of the roll-wave model in one pass
+    over the block (at most :data:`BLOCK` cells), loop after loop, each over the block into
+    ``scratch`` (:data:`SCRATCH_ROWS` rows of at least i1 - i0 + 2 G):
+    the bulk primitives (:func:`.kt1d.cell_primitives`) of the block and its stencil halo, the
+    face fluxes (:func:`.kt1d.face_fluxes_range`), the concentration face fluxes (:func:`scalar_face_flux`),
+    :func:`scalar_cell` for phi (and phi_R if ``tracer``), the bulk cell :func:`.kt1d.update_cell`
+    (no mass source), and last the copy of the new values into the outputs.  Cell by cell these
+    are the operations of :func:`.kt1d.primitives`, :func:`.kt1d.face_fluxes`, :func:`scalar_fluxes`,
+    :func:`scalar_update` and :func:`.kt1d.update`, so the result is theirs bit for bit.
+
+    Why loops over scratch rows: each loop reads arrays it does not write (the outputs may be the
+    start-of-step arrays, stage 2, hence the final copy) and the friction law is a compile-time
+    constant in the bulk loop for the dynamic law (the roll-wave model's), so LLVM vectorises them
+    (SIMD; IEEE operations lane by lane, no reassociation or contraction: the same bits), which
+    made the roll-wave step about 1.5 times faster (docs/performance.md, section 3).
+
+    Each cell reads only its own cell of (h0, m0, phi0, phiR0), so the outputs may be those
+    arrays.  The fluxes through the boundary faces go to ``bnd`` (phi left, right; phi_R left,
+    right; h left, right) when the block holds the first or last interior cell.  Returns the
+    number of clipped values."""
     NX = h.shape[0]
     j0 = i0 - G
     j1 = i1 + G
-    n = j1 - j0
-    su = scratch[0, :n]
-    sc = scratch[1, :n]
-    sh = scratch[2, :n]
-    ss = scratch[3, :n]
-    sFh = scratch[4, : n - 3]
-    sFm = scratch[5, : n - 3]
+    n = j1 - j0  # block cells with the halo
+    nb_ = i1 - i0  # cells updated
+    nf = nb_ + 1  # faces of those cells
+    su = scratch[0]
+    sc = scratch[1]
+    sh = scratch[2]
+    ss = scratch[3]
+    sFh = scratch[4]
+    sFm = scratch[5]
+    sP = scratch[6]
+    sQ = scratch[7]
+    sho = scratch[8]
+    smo = scratch[9]
+    spo = scratch[10]
+    sqo = scratch[11]
     hb = h[j0:j1]
-    primitives_range(0, n, hb, m[j0:j1], h_dry, sqrt_gc, su, sc, sh, ss, scratch[4, :3])
-    face_fluxes_range(1, n - 2, hb, su, sc, sh, ss, rules, theta, half_gc, nu, dx, sFh, sFm)
-    lam = dt / dx
+    mb = m[j0:j1]
+    for k in range(n):
+        uu, cc, hq, sf = cell_primitives(hb[k], mb[k], h_dry, sqrt_gc)
+        su[k] = uu
+        sc[k] = cc
+        sh[k] = hq
+        ss[k] = sf
+    # face k of sFh, sFm (between block cells k + 1 and k + 2) is the left face of cell i0 + k
+    face_fluxes_range(1, nf + 1, hb, su, sc, sh, ss, rules, theta, half_gc, nu, dx, sFh, sFm)
     idx = 1.0 / dx
+    lam = dt / dx
     tau_gc = a1 * dt * gc
-    nclip = 0
-    fl = sFh[0]
-    pl = scalar_face_flux(phi, i0 - 1, fl, theta, kind, A)
-    ql = scalar_face_flux(phiR, i0 - 1, fl, theta, kind, A) if tracer else 0.0
+    h0b = h0[i0:i1]
+    _block_scalar_faces(nf, phi[j0:j1], sFh, theta, kind, A, sP)
+    nclip = _block_scalar_cells(nb_, h0b, phi0[i0:i1], hb, phi[j0:j1], sFh, sP, a0, a1, lam, h_dry, spo)
+    if tracer:
+        _block_scalar_faces(nf, phiR[j0:j1], sFh, theta, kind, A, sQ)
+        nclip += _block_scalar_cells(nb_, h0b, phiR0[i0:i1], hb, phiR[j0:j1], sFh, sQ, a0, a1, lam, h_dry, sqo)
+    if law == LAW_DYNAMIC:  # the same loop with the law a constant: LLVM drops the other laws' branches
+        _block_bulk_cells(nb_, i0, h0b, m0[i0:i1], hb, mb, su, sc, sFh, sFm, a0, a1, dt, idx, g_sin, tau_gc, h_dry,
+                          LAW_DYNAMIC, p, sho, smo)
+    else:
+        _block_bulk_cells(nb_, i0, h0b, m0[i0:i1], hb, mb, su, sc, sFh, sFm, a0, a1, dt, idx, g_sin, tau_gc, h_dry,
+                          law, p, sho, smo)
+    for k in range(nb_):
+        ho[i0 + k] = sho[k]
+        mo[i0 + k] = smo[k]
+        pho[i0 + k] = spo[k]
+    if tracer:
+        for k in range(nb_):
+            phRo[i0 + k] = sqo[k]
     if i0 == G:
-        bnd[0] = pl
-        bnd[2] = ql
-        bnd[4] = fl
-    for i in range(i0, i1):
-        k = i - i0  # left face of cell i in sFh, sFm
-        fr = sFh[k + 1]
-        pr = scalar_face_flux(phi, i, fr, theta, kind, A)
-        h0i = h0[i]
-        hi = h[i]
-        v, cl = scalar_cell(h0i, phi0[i], hi, phi[i], fl, fr, pl, pr, a0, a1, lam, h_dry)
-        nclip += cl
-        pho[i] = v
-        pl = pr
-        if tracer:
-            qr = scalar_face_flux(phiR, i, fr, theta, kind, A)
-            v, cl = scalar_cell(h0i, phiR0[i], hi, phiR[i], fl, fr, ql, qr, a0, a1, lam, h_dry)
-            nclip += cl
-            phRo[i] = v
-            ql = qr
-        hn, mq = update_cell(h0i, m0[i], hi, m[i], su[k + G], sc[k + G], fl, fr, sFm[k], sFm[k + 1], 0.0, a0, a1, dt,
-                             idx, g_sin, tau_gc, h_dry, law, cell_params(p, i))
-        ho[i] = hn
-        mo[i] = mq
-        fl = fr
+        bnd[0] = sP[0]
+        bnd[2] = sQ[0] if tracer else 0.0
+        bnd[4] = sFh[0]
     if i1 == NX - G:
-        bnd[1] = pl
-        bnd[3] = ql
-        bnd[5] = fl
+        bnd[1] = sP[nb_]
+        bnd[3] = sQ[nb_] if tracer else 0.0
+        bnd[5] = sFh[nb_]
     return nclip
 
 
@@ -203,7 +254,7 @@ def stage_block(i0, i1, h0, m0, phi0, phiR0, h, m, phi, phiR, rules, theta, half
 def stage_chunk(i0, i1, h0, m0, phi0, phiR0, h, m, phi, phiR, rules, theta, half_gc, nu, sqrt_gc, a0, a1, dt, dx,
                 g_sin, gc, h_dry, law, p, kind, A, tracer, ho, mo, pho, phRo, bnd):
     """:func:`stage_block` over the cells i0 <= i < i1, block after block (one scratch, reused)."""
-    scratch = np.empty((6, BLOCK + 2 * G))
+    scratch = np.empty((SCRATCH_ROWS, BLOCK + 2 * G))
     nclip = 0
     for b0 in range(i0, i1, BLOCK):
         b1 = min(b0 + BLOCK, i1)
