@@ -90,11 +90,18 @@ bit.
 )
 
 #let scol = col(c2, "source")
-#let fine = if scol == none { () } else { c2.slice(1).filter(r => r.at(scol) != "results/") }
+#let summarised = if scol == none { () } else { c2.slice(1).filter(r => r.at(scol) != "results/") }
+#let gcol = col(c2, "grid nr x ntheta")
+// the rows the paragraph below reads: those of the committed thesis-grid summary or, when the workflow
+// ran config/paper.yaml itself (every row from results/, all on one grid), all of them
+#let one_grid = c2.len() > 1 and gcol != none and c2.slice(1).all(r => r.at(gcol) == c2.at(1).at(gcol))
+#let fine = if summarised.len() > 0 { summarised } else if one_grid and scol != none { c2.slice(1) } else { () }
 #if fine.len() > 0 [
-  The rows on #fine.at(0).at(col(c2, "grid nr x ntheta")) cells (dr = 1 mm, gate modes up to $k =$
+  #if summarised.len() > 0 [The rows on #fine.at(0).at(gcol) cells (dr = 1 mm, gate modes up to $k =$
   #fine.at(0).at(col(c2, "modes"))) are the runs of `config/paper.yaml` made so far
-  (#fine.len() of ten), read from the committed summary `reproduced/paper/ch04_cone2d_comparison.csv`.
+  (#fine.len() of ten), read from the committed summary `reproduced/paper/ch04_cone2d_comparison.csv`.] else [
+  All #fine.len() rows are runs of this configuration on #fine.at(0).at(gcol) cells (gate modes up to $k =$
+  #fine.at(0).at(col(c2, "modes"))), from `results/`.]
   #let fv(r, name) = { let i = col(c2, name); if i == none or r.len() <= i { float.nan } else {
     let x = r.at(i); if x.match(regex("^-?[0-9]+([.][0-9]+)?([eE][-+]?[0-9]+)?$")) != none { float(x) } else { float.nan } } }
   #let nf = fine.filter(r => fv(r, "fingers at the bottom (2-D)") > 0)
@@ -104,10 +111,16 @@ bit.
   #let near = fine.filter(r => not early.contains(r) and finite(fv(r, "r_crit 2-D (mean front at t*) [mm]"))
     and finite(fv(r, "r_crit axisymmetric [mm]")))
   #let dev = near.map(r => calc.abs(fv(r, "r_crit 2-D (mean front at t*) [mm]") / fv(r, "r_crit axisymmetric [mm]") - 1))
-  #if nf.len() == 0 [No finger reaches the bottom in any of them.] else [Flowing streams reach the bottom in
+  #let wmeas = fv(fine.at(0), "measured mean finger width [mm]")
+  #if nf.len() == 0 [No finger reaches the bottom in any of them.] else [Flowing regions (runs of flowing
+    cells around the cone, the measure of the finger count) reach the bottom in
     #nf.len() of them: #nf.map(r => [#fmt(r.at(col(c2, "fingers at the bottom (2-D)")), d: 0) of mean width
-    #fmt(r.at(col(c2, "finger width at the bottom [mm]")), d: 0) mm at #fmt(r.at(col(c2, "Q [cm3/s]"))) cm³/s]).join("; ")
-    (the measured fingers are #fmt(fine.at(0).at(col(c2, "measured mean finger width [mm]")), d: 0) mm wide).]
+    #fmt(r.at(col(c2, "finger width at the bottom [mm]")), d: 0) mm at #fmt(r.at(col(c2, "Q [cm3/s]"))) cm³/s
+    (#num(fv(r, "finger width at the bottom [mm]") / wmeas, d: 0) times the
+    #fmt(fine.at(0).at(col(c2, "measured mean finger width [mm]")), d: 0) mm of a measured finger)]).join("; ").
+    #let wide = nf.filter(r => fv(r, "finger width at the bottom [mm]") > 3 * wmeas)
+    #if wide.len() == nf.len() [Each is a flowing sheet several fingers wide, not a finger.] else if wide.len() > 0 [
+      #wide.len() of them are flowing sheets several fingers wide, not fingers.]]
   #if near.len() > 0 [In #near.len() of them the mean front at the first stop lies within
     #num(100 * calc.max(..dev), d: 1) % of the axisymmetric $r_"crit"$.]
   #for r in early {
