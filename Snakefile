@@ -10,6 +10,7 @@
 
 from pathlib import Path
 
+from thesislib import config as thesis_config
 from thesislib import figures as thesis_figures
 from thesislib import reproduced as thesis_reproduced
 from thesislib import results as thesis_results
@@ -29,6 +30,8 @@ DEFAULT_CONFIG = Path(workflow.basedir, "config", "config.yaml").resolve()
 CONFIG_ARGS = " ".join(
     ["config/config.yaml"] + [str(p) for p in workflow.configfiles if Path(p).resolve() != DEFAULT_CONFIG]
 )
+# seconds one notebook cell may take (config key notebook_cell_timeout_s; config/paper.yaml raises it)
+NOTEBOOK_TIMEOUT_S = thesis_config.notebook_timeout(config)
 FIGURES = [f"{c}/{n}" for (c, n) in thesis_figures.registry()]
 TABLES = [f"{c}/{n}" for (c, n) in thesis_tables.registry()]
 NOTEBOOKS = sorted(p.stem for p in Path(workflow.basedir, "chapters").glob("[0-9][0-9]_*.py"))
@@ -222,12 +225,13 @@ rule notebook:
         html="build/chapters/{nb}.html",
     params:
         configs=CONFIG_ARGS,
+        timeout=NOTEBOOK_TIMEOUT_S,
     log:
         "build/logs/notebooks/{nb}.log",
     conda:
         "envs/thesislib.yaml"
     shell:
-        "thesislib render-notebook {input.source} --root . --config {params.configs} --timeout 1800 "
+        "thesislib render-notebook {input.source} --root . --config {params.configs} --timeout {params.timeout} "
         "--ipynb {output.ipynb} --html {output.html} > {log} 2>&1"
 
 

@@ -3,6 +3,8 @@
 # these values with the thesis's own resolution; config/test.yaml is the small
 # configuration used by CI and by the notebooks under pytest.
 resolution: default
+# seconds one cell of a chapter notebook may take when the workflow renders it (rule notebook)
+notebook_cell_timeout_s: 1800
 
 figures:
   ch02:

@@ -1,5 +1,8 @@
 # The thesis's own resolution (use with `snakemake --configfile config/paper.yaml`).
 resolution: paper
+# the chapter-3 notebook continues the thesis-grid qm85 deposit for 12 s at two time-step caps (its creep
+# check, about 50 000 steps on 1000 x 300): it ran past the default 1800 s per cell on 2 cores (2026-12-25)
+notebook_cell_timeout_s: 7200
 
 figures:
   ch02:

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from thesislib import figures
+from thesislib import config, figures
 from thesislib.config import ConfigError, Loader, load_config, loads
 from thesislib.models.avalanche2d import Avalanche2DParams
 from thesislib.simulate import run_names, run_params, simulations
@@ -172,3 +172,16 @@ def test_scheme_study_runs_are_the_base_runs_with_the_switches_and_grid():
                                                     "grids": {"default": {"qm16": ["nope"]}}}}}
     with pytest.raises(ConfigError, match="unknown scheme 'nope'"):
         scheme_study_jobs(bad)
+
+
+def test_the_notebook_cell_timeout_comes_from_the_config():
+    """notebook_cell_timeout_s (rule notebook, thesislib render-notebook --timeout): 1800 s by default,
+    7200 s in config/paper.yaml (the thesis-grid creep check of the chapter-3 notebook); a value
+    that is not a positive number is refused in one line naming the key."""
+    assert config.notebook_timeout({}) == config.NOTEBOOK_TIMEOUT_DEFAULT_S == 1800.0
+    assert config.notebook_timeout(config.load_config([str(ROOT / "config/config.yaml")])) == 1800.0
+    paper = config.load_config([str(ROOT / "config/config.yaml"), str(ROOT / "config/paper.yaml")])
+    assert config.notebook_timeout(paper) == 7200.0
+    for bad in (0, -5, "long", True, float("nan")):
+        with pytest.raises(config.ConfigError, match=r"notebook_cell_timeout_s must be a number of seconds > 0"):
+            config.notebook_timeout({"notebook_cell_timeout_s": bad})

@@ -11,6 +11,7 @@ one line naming the file and what is wrong.
 
 from __future__ import annotations
 
+import math
 import re
 
 import yaml
@@ -101,6 +102,19 @@ def check_shape(cfg, source: str = "the config") -> dict:
                 raise ConfigError(f"{source}: {key}: simulations: runs: {run}: must be a mapping of parameters, "
                                   f"got a {type(d).__name__}")
     return cfg
+
+
+NOTEBOOK_TIMEOUT_DEFAULT_S = 1800.0
+
+
+def notebook_timeout(cfg) -> float:
+    """Seconds one cell of a chapter notebook may take when the workflow renders it
+    (``thesislib render-notebook --timeout``): the config key ``notebook_cell_timeout_s``
+    (default :data:`NOTEBOOK_TIMEOUT_DEFAULT_S`); a value that is not a number > 0: ConfigError."""
+    v = (cfg or {}).get("notebook_cell_timeout_s", NOTEBOOK_TIMEOUT_DEFAULT_S)
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not (v > 0 and math.isfinite(v)):
+        raise ConfigError(f"notebook_cell_timeout_s must be a number of seconds > 0, got {v!r}")
+    return float(v)
 
 
 def load_config(paths: list[str] | None) -> dict:

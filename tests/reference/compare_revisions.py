@@ -21,7 +21,13 @@ Cases (each returns named float64 arrays: fields, budgets, particle positions, t
   coupling (one friction row per cell), two threads;
 * ``rollwaves_bagnold_20k``: the Bagnold segregation flux, 20 000 cells, serial kernels;
 * ``cone_q37_nr2000``: the axisymmetric cone (ch. 4) at the thesis's nr = 2000, 37 cm3/s, 3 s;
-* ``avalanche2d_qm85_default``: the chapter-3 2-D model on the default grid, 85 g/s, 4 s.
+* ``cone2d_q37_paper``: the 2-D developed cone of ``config/paper.yaml`` (508 x 768, 96 gate modes), run
+  q37 for its first 0.3 s, one thread (the polar solver uses the 2-D face fluxes);
+* ``avalanche2d_qm85_default``: the chapter-3 2-D model on the default grid, 85 g/s, 4 s (250 x 75:
+  the serial kernels);
+* ``avalanche2d_qm85_grid2x``: the same on 500 x 150, 3 s, two threads (the parallel full-domain kernels);
+* ``avalanche2d_qm85_thesis``: the same on the thesis's 1000 x 300, 3 s, two threads (the active set,
+  on from 100 000 cells: the tile kernels, most of the chute still dry).
 """
 
 from __future__ import annotations
@@ -90,18 +96,41 @@ def cone_q37_nr2000():
     return _run_arrays(cone.run(p, progress=False))
 
 
-def avalanche2d_qm85_default():
+def cone2d_q37_paper():
+    from thesislib import config, simulate
+    from thesislib.models import cone2d
+
+    cfg = config.load_config([str(ROOT / "config/config.yaml"), str(ROOT / "config/paper.yaml")])
+    d = {**simulate.run_params(cfg, "cone2d", "q37"), "t_end": 0.3, "output_times": [0.15, 0.3],
+         "output_dtype": "float64"}
+    return _run_arrays(cone2d.run(cone2d.Cone2DParams.from_dict(d), progress=False))
+
+
+def _avalanche2d_qm85(nx, ny, t_end):
     from thesislib.models import avalanche2d as a2
 
-    p = a2.Avalanche2DParams.from_dict({"material": "sand", "zeta_deg": 32.0, "Lx": 2.5, "Ly": 0.3, "nx": 250,
-                                        "ny": 75, "schedule_gs": [[0, 85]], "t_end": 4.0,
-                                        "output_times": [2.0, 4.0], "output_dtype": "float64"})
+    p = a2.Avalanche2DParams.from_dict({"material": "sand", "zeta_deg": 32.0, "Lx": 2.5, "Ly": 0.3, "nx": nx,
+                                        "ny": ny, "schedule_gs": [[0, 85]], "t_end": t_end,
+                                        "output_times": [t_end / 2, t_end], "output_dtype": "float64"})
     return _run_arrays(a2.run(p, progress=False))
+
+
+def avalanche2d_qm85_default():
+    return _avalanche2d_qm85(250, 75, 4.0)
+
+
+def avalanche2d_qm85_grid2x():
+    return _avalanche2d_qm85(500, 150, 3.0)
+
+
+def avalanche2d_qm85_thesis():
+    return _avalanche2d_qm85(1000, 300, 3.0)
 
 
 CASES = {f.__name__: (f, threads) for f, threads in (
     (rollwaves_a05_50k, 1), (rollwaves_local_50k, 2), (rollwaves_bagnold_20k, 1), (cone_q37_nr2000, 1),
-    (avalanche2d_qm85_default, 1))}
+    (cone2d_q37_paper, 1),
+    (avalanche2d_qm85_default, 1), (avalanche2d_qm85_grid2x, 2), (avalanche2d_qm85_thesis, 2))}
 
 
 def _child(case: str, out: str) -> None:
