@@ -499,10 +499,13 @@ show(sim.plot_fig3_15(runs["qm85"], field_times=qm85_times["field_times"], drain
 # drainage (where the discrete driving force exceeded
 # $\mu_{start}(h)\,g\cos\zeta\,h$) decelerate and stop.  The check below
 # continues the deposit of the last frame for 12 s, at the CFL step and with the
-# step capped at $2.5\times10^{-4}$ s (ten times smaller): no cell is left faster
-# than $10^{-12}$ m/s (the few with non-zero momentum sit at the floating-point
-# floor of their force balance) and the thickness has stopped changing, at
-# either step.  An earlier version of the solver let a few hundred flank cells
+# step capped at $2.5\times10^{-4}$ s (ten times smaller), and counts the cells
+# still faster than $10^{-12}$ m/s (cells with non-zero momentum below that sit at
+# the floating-point floor of their force balance) and the change of the
+# thickness; the sentence under the table is written from it.  On the default
+# grid none is left and the thickness has stopped changing, at either step (on
+# the finer grids the deposit still changes slowly after the drainage: the
+# scheme study below).  An earlier version of the solver let a few hundred flank cells
 # creep for ever at up to 1 % of the channel velocity, whatever the step: the
 # central scheme's mass diffusion at the gravity-wave speed, next to cells held
 # at rest or between two slowly moving cells, cancelled their mass transport.
@@ -511,7 +514,14 @@ show(sim.plot_fig3_15(runs["qm85"], field_times=qm85_times["field_times"], drain
 
 # %%
 if not small:
-    display(an3.creep_check(runs["qm85"], duration=12.0))
+    creep = an3.creep_check(runs["qm85"], duration=12.0)
+    display(creep)
+    fast = creep["cells faster than 1e-12 m/s"].tolist()
+    print(f"On this {an3.grid_label(runs['qm85'])}, after 12 s: "
+          + ("no cell is faster than 1e-12 m/s at either step" if max(fast) == 0 else
+             f"{' and '.join(str(n) for n in fast)} cells are faster than 1e-12 m/s at the two steps "
+             f"(max speed {creep['max speed [mm/s]'].max():.3g} mm/s)")
+          + f"; the thickness changed by at most {creep['max |h change| [mm]'].max():.3g} mm.")
 
 # %% [markdown]
 # ### Narrowing and widening of the channel (fig. 3.16)
