@@ -8,8 +8,9 @@
 
 == The face rules and the erosion–deposition period <sec-face-rules>
 
-The time-dependent runs keep levees exactly static at the CFL step with two rules of the
-central scheme (`thesislib.numerics.core.face_speeds`). The *held-face rule*: no mass diffusion
+The time-dependent runs keep levees exactly static at the CFL step on the default grid
+250 × 75 (on the finer grids the deposit still changes slowly after the drainage: below) with two
+rules of the central scheme (`thesislib.numerics.core.face_speeds`). The *held-face rule*: no mass diffusion
 between two cells at rest, and between a moving cell and a cell held at rest by friction the
 mass diffuses at the moving cell's own normal speed $|u_n|$ instead of the local speed
 $|u| + c$. The *slow-face rule*: between two moving cells both below $"Fr" = beta_*$, the
