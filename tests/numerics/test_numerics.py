@@ -815,3 +815,103 @@ def test_radial_solver_has_no_mass_source():
 
     with pytest.raises(ValueError, match="set_gate"):
         KTRadial(8, 1e-3, 0.05).set_source(np.ones(8))
+
+
+def _minmod3_definition(a, b, c):
+    """The generalised minmod of Kurganov & Tadmor (2000, eq. 2.6), written from its definition:
+    min(a, b, c) when all three are > 0, max(a, b, c) when all three are < 0, else 0."""
+    if a > 0 and b > 0 and c > 0:
+        return min(a, b, c)
+    if a < 0 and b < 0 and c < 0:
+        return max(a, b, c)
+    return 0.0
+
+
+def test_minmod3_is_the_definition_bit_for_bit():
+    """core.minmod3 (written as selects, numba) against the definition, bit for bit, on random
+    triples with ties, signed zeros and mixed signs."""
+    from thesislib.numerics.core import minmod3
+
+    @numba.njit
+    def many(A, B, C, out):
+        for k in range(A.size):
+            out[k] = minmod3(A[k], B[k], C[k])
+
+    rng = np.random.default_rng(3)
+    pool = np.array([0.0, -0.0, 1.0, -1.0, 2.5, -2.5, 1e-300, -1e-300, 5e-324, 3.0])
+    A, B, C = (np.concatenate([rng.normal(size=4000), rng.choice(pool, 4000)]) for _ in range(3))
+    out = np.empty(A.size)
+    many(A, B, C, out)
+    ref = np.array([_minmod3_definition(a, b, c) for a, b, c in zip(A, B, C)])
+    assert out.tobytes() == ref.tobytes()  # the same bits, +0.0 where the slope vanishes
+    assert np.count_nonzero(ref) > 1000 and np.count_nonzero(ref == 0) > 1000  # both branches exercised
+
+
+def test_face_fluxes_slopes_once_equal_slopes_per_face():
+    """kt2d computes each cell's limited slopes once per direction (carried from row to row and
+    along a row); the fluxes equal those of a plain per-face evaluation (every face reconstructing
+    both its cells, written here from KT 2000 eq. 2.6 with the module's point kernels), bit for bit."""
+    from thesislib.numerics import core, kt2d
+
+    @numba.njit
+    def per_face(h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn):
+        NX, NY = h.shape
+        G = 2
+        for i in range(1, NX - 2):
+            for j in range(G, NY - G):
+                h0, h1, u0, u1, v0, v1 = h[i, j], h[i + 1, j], u[i, j], u[i + 1, j], v[i, j], v[i + 1, j]
+                hL = h0 + 0.5 * core.limited_slope(h[i - 1, j], h0, h1, theta)
+                uL = u0 + 0.5 * core.limited_slope(u[i - 1, j], u0, u1, theta)
+                vL = v0 + 0.5 * core.limited_slope(v[i - 1, j], v0, v1, theta)
+                hR = h1 - 0.5 * core.limited_slope(h0, h1, h[i + 2, j], theta)
+                uR = u1 - 0.5 * core.limited_slope(u0, u1, u[i + 2, j], theta)
+                vR = v1 - 0.5 * core.limited_slope(v0, v1, v[i + 2, j], theta)
+                aL = abs(u0) + c[i, j]
+                aR = abs(u1) + c[i + 1, j]
+                am, ah = core.face_speeds(aL if aL > aR else aR, st[i, j], st[i + 1, j], u0, u1,
+                                          u0 * u0 + v0 * v0, u1 * u1 + v1 * v1, c[i, j], c[i + 1, j], rules)
+                fh, fm, fn = core.kt_flux(hL, uL, vL, hR, uR, vR, am, ah, half_gc)
+                cf = nu * core.face_coef(h15[i, j], h15[i + 1, j])
+                uy = (u[i, j + 1] - u[i, j - 1] + u[i + 1, j + 1] - u[i + 1, j - 1]) * (0.25 / dy)
+                FXh[i - 1, j - G] = fh
+                FXm[i - 1, j - G] = fm - cf * ((u1 - u0) * (1.0 / dx))
+                FXn[i - 1, j - G] = fn - cf * 0.5 * (uy + (v1 - v0) * (1.0 / dx))
+        for i in range(G, NX - G):
+            for j in range(1, NY - G):
+                h0, h1, u0, u1, v0, v1 = h[i, j], h[i, j + 1], u[i, j], u[i, j + 1], v[i, j], v[i, j + 1]
+                hL = h0 + 0.5 * core.limited_slope(h[i, j - 1], h0, h1, theta)
+                uL = u0 + 0.5 * core.limited_slope(u[i, j - 1], u0, u1, theta)
+                vL = v0 + 0.5 * core.limited_slope(v[i, j - 1], v0, v1, theta)
+                hR = h1 - 0.5 * core.limited_slope(h0, h1, h[i, j + 2], theta)
+                uR = u1 - 0.5 * core.limited_slope(u0, u1, u[i, j + 2], theta)
+                vR = v1 - 0.5 * core.limited_slope(v0, v1, v[i, j + 2], theta)
+                aL = abs(v0) + c[i, j]
+                aR = abs(v1) + c[i, j + 1]
+                am, ah = core.face_speeds(aL if aL > aR else aR, st[i, j], st[i, j + 1], v0, v1,
+                                          u0 * u0 + v0 * v0, u1 * u1 + v1 * v1, c[i, j], c[i, j + 1], rules)
+                fh, fn, fm = core.kt_flux(hL, vL, uL, hR, vR, uR, am, ah, half_gc)
+                cf = nu * core.face_coef(h15[i, j], h15[i, j + 1])
+                vx = (v[i + 1, j] - v[i - 1, j] + v[i + 1, j + 1] - v[i - 1, j + 1]) * (0.25 / dx)
+                FYh[i - G, j - 1] = fh
+                FYn[i - G, j - 1] = fn - cf * ((v1 - v0) * (1.0 / dy))
+                FYm[i - G, j - 1] = fm - cf * 0.5 * ((u1 - u0) * (1.0 / dy) + vx)
+
+    m = SAND_TAKAGI2011.at_slope(40.0)
+    nx, ny = 37, 29  # more rows than kt2d.FLUX_CHUNK: chunks start afresh
+    s = KT2D(nx, ny, 2.5e-3, 2.5e-3, zeta=m.zeta, g=m.g, nu=fr.nu(m), law="basal", params=fr.friction_params(m))
+    s.set_state(_pile(nx, ny))
+    for _ in range(40):  # a spreading pile: moving, held and dry cells, fronts
+        s.step()
+    U = s._fields()
+    s._fill(U, s.t)
+    w = s.w
+    args = (U[0], w["u"], w["v"], w["c"], w["h15"], w["st"], s.face_rules, s.theta, s.half_gc, s.nu, s.dx, s.dy)
+    names = ("FXh", "FXm", "FXn", "FYh", "FYm", "FYn")
+    ref = [np.full_like(w[k], np.nan) for k in names]
+    per_face(*args, *ref)
+    assert np.count_nonzero(ref[1]) > 100 and np.count_nonzero(w["st"] == core.ST_HELD) > 0
+    for kernel in (kt2d.face_fluxes, kt2d.face_fluxes_serial):
+        got = [np.full_like(w[k], np.nan) for k in names]
+        kernel(*args, *got)
+        for k, a, b in zip(names, ref, got):
+            assert a.tobytes() == b.tobytes(), k

@@ -27,7 +27,10 @@ Cases (each returns named float64 arrays: fields, budgets, particle positions, t
   the serial kernels);
 * ``avalanche2d_qm85_grid2x``: the same on 500 x 150, 3 s, two threads (the parallel full-domain kernels);
 * ``avalanche2d_qm85_thesis``: the same on the thesis's 1000 x 300, 3 s, two threads (the active set,
-  on from 100 000 cells: the tile kernels, most of the chute still dry).
+  on from 100 000 cells: the tile kernels, most of the chute still dry);
+* ``avalanche2d_developed_thesis``: 400 steps at 85 g/s on 1000 x 300 from the developed leveed channel of
+  ``thesislib bench`` (``developed_channel_state``: static levees, dry margins), the active set on, two
+  threads (the tile kernels with held and fixed tiles).
 """
 
 from __future__ import annotations
@@ -127,10 +130,27 @@ def avalanche2d_qm85_thesis():
     return _avalanche2d_qm85(1000, 300, 3.0)
 
 
+def avalanche2d_developed_thesis():
+    from thesislib.bench.avalanche2d import developed_channel_state
+    from thesislib.models import avalanche2d as a2
+
+    p = a2.Avalanche2DParams()  # the thesis grid, 1000 x 300
+    s = a2.make_solver(p)
+    s.active_set = True
+    s.set_state(*developed_channel_state(p))
+    qsrc = p.qm_at(0.0) / p.material.rho
+    for _ in range(400):
+        s.step(qsrc=qsrc)
+    out = dict(zip(("h", "hu", "hv"), s.get_state()))
+    out["t_steps_active"] = np.array([s.t, s.nsteps, s.active_cells, s.active_total], dtype=np.float64)
+    return out
+
+
 CASES = {f.__name__: (f, threads) for f, threads in (
     (rollwaves_a05_50k, 1), (rollwaves_local_50k, 2), (rollwaves_bagnold_20k, 1), (cone_q37_nr2000, 1),
     (cone2d_q37_paper, 1),
-    (avalanche2d_qm85_default, 1), (avalanche2d_qm85_grid2x, 2), (avalanche2d_qm85_thesis, 2))}
+    (avalanche2d_qm85_default, 1), (avalanche2d_qm85_grid2x, 2), (avalanche2d_qm85_thesis, 2),
+    (avalanche2d_developed_thesis, 2))}
 
 
 def _child(case: str, out: str) -> None:

@@ -108,22 +108,15 @@ THETA_THESIS = 2.0
 
 @nb.njit(inline="always", cache=True)
 def minmod3(a, b, c):
-    """Minmod of three numbers, with plain comparisons (no NaN-aware min/max)."""
-    if a > 0.0 and b > 0.0 and c > 0.0:
-        r = a
-        if b < r:
-            r = b
-        if c < r:
-            r = c
-        return r
-    if a < 0.0 and b < 0.0 and c < 0.0:
-        r = a
-        if b > r:
-            r = b
-        if c > r:
-            r = c
-        return r
-    return 0.0
+    """Minmod of three numbers: the smallest when all three are > 0, the largest when all are
+    < 0, else 0.0; with plain comparisons (no NaN-aware min/max), written as selects so that
+    the compiler need not branch."""
+    lo = b if b < a else a
+    lo = c if c < lo else lo
+    hi = b if b > a else a
+    hi = c if c > hi else hi
+    r = lo if lo > 0.0 else 0.0
+    return hi if hi < 0.0 else r
 
 
 @nb.njit(inline="always", cache=True)

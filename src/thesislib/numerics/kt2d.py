@@ -9,7 +9,8 @@ side (arrays of shape (nx + 4, ny + 4)).  One stage of the scheme is
                                per-row maxima of |u| + c, |v| + c and h for the step;
     3. :func:`face_fluxes`     KT convective fluxes minus the viscous fluxes
                                nu h^{3/2} (symmetric strain rate, ch. 3 eqs 2.3-2.4),
-                               on every x-face and y-face;
+                               on every x-face and y-face (each cell's limited slopes
+                               computed once per direction and used by both of its faces);
     4. :func:`update`          flux divergence, gravity, inflow source, the SSP-RK2
                                combination, the wet/dry threshold and the friction
                                projection (see :mod:`.core`).
@@ -94,10 +95,16 @@ def _prims_row(i, h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, rowmax):
 
 
 @nb.njit(**_opts)
-def _flux_row(i, jlo, jhi, ylo, yhi, h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy,
+def _flux_row(i, jlo, jhi, ylo, yhi, carry, S, h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy,
               FXh, FXm, FXn, FYh, FYm, FYn):
     """Faces of padded row i: the x-faces to row i + 1 in the columns jlo <= j < jhi and, in an
-    interior row, the y-faces between columns j and j + 1 for ylo <= j < yhi."""
+    interior row, the y-faces between columns j and j + 1 for ylo <= j < yhi.
+
+    Each cell's limited slopes are computed once per direction (the same operations on the same
+    values as one computation per face, so the same bits): ``S[0:3, j]`` (h, u, v) holds on return
+    the x-slopes of row i + 1 in the columns jlo <= j < jhi, and with ``carry`` it holds on entry
+    those of row i (a previous call for row i - 1 over the same columns); along the row, the y-slope
+    of the right cell of a face is carried to the next face, whose left cell it is."""
     NX, NY = h.shape
     nx = NX - 2 * G
     visc = nu > 0.0
@@ -113,12 +120,26 @@ def _flux_row(i, jlo, jhi, ylo, yhi, h, u, v, c, h15, st, rules, theta, half_gc,
         u1 = u[i + 1, j]
         v0 = v[i, j]
         v1 = v[i + 1, j]
-        hL = h0 + 0.5 * limited_slope(h[i - 1, j], h0, h1, theta)
-        uL = u0 + 0.5 * limited_slope(u[i - 1, j], u0, u1, theta)
-        vL = v0 + 0.5 * limited_slope(v[i - 1, j], v0, v1, theta)
-        hR = h1 - 0.5 * limited_slope(h0, h1, h[i + 2, j], theta)
-        uR = u1 - 0.5 * limited_slope(u0, u1, u[i + 2, j], theta)
-        vR = v1 - 0.5 * limited_slope(v0, v1, v[i + 2, j], theta)
+        if carry:
+            sh0 = S[0, j]
+            su0 = S[1, j]
+            sv0 = S[2, j]
+        else:
+            sh0 = limited_slope(h[i - 1, j], h0, h1, theta)
+            su0 = limited_slope(u[i - 1, j], u0, u1, theta)
+            sv0 = limited_slope(v[i - 1, j], v0, v1, theta)
+        sh1 = limited_slope(h0, h1, h[i + 2, j], theta)
+        su1 = limited_slope(u0, u1, u[i + 2, j], theta)
+        sv1 = limited_slope(v0, v1, v[i + 2, j], theta)
+        S[0, j] = sh1
+        S[1, j] = su1
+        S[2, j] = sv1
+        hL = h0 + 0.5 * sh0
+        uL = u0 + 0.5 * su0
+        vL = v0 + 0.5 * sv0
+        hR = h1 - 0.5 * sh1
+        uR = u1 - 0.5 * su1
+        vR = v1 - 0.5 * sv1
         aL = abs(u0) + c[i, j]
         aR = abs(u1) + c[i + 1, j]
         a = aL if aL > aR else aR
@@ -136,7 +157,11 @@ def _flux_row(i, jlo, jhi, ylo, yhi, h, u, v, c, h15, st, rules, theta, half_gc,
         FXm[i - 1, j - G] = fm
         FXn[i - 1, j - G] = fn
     # ---- y-faces within row i
-    if i >= G and i < nx + G:
+    if i >= G and i < nx + G and ylo < yhi:
+        j = ylo
+        th = limited_slope(h[i, j - 1], h[i, j], h[i, j + 1], theta)
+        tu = limited_slope(u[i, j - 1], u[i, j], u[i, j + 1], theta)
+        tv = limited_slope(v[i, j - 1], v[i, j], v[i, j + 1], theta)
         for j in range(ylo, yhi):
             h0 = h[i, j]
             h1 = h[i, j + 1]
@@ -144,12 +169,15 @@ def _flux_row(i, jlo, jhi, ylo, yhi, h, u, v, c, h15, st, rules, theta, half_gc,
             u1 = u[i, j + 1]
             v0 = v[i, j]
             v1 = v[i, j + 1]
-            hL = h0 + 0.5 * limited_slope(h[i, j - 1], h0, h1, theta)
-            uL = u0 + 0.5 * limited_slope(u[i, j - 1], u0, u1, theta)
-            vL = v0 + 0.5 * limited_slope(v[i, j - 1], v0, v1, theta)
-            hR = h1 - 0.5 * limited_slope(h0, h1, h[i, j + 2], theta)
-            uR = u1 - 0.5 * limited_slope(u0, u1, u[i, j + 2], theta)
-            vR = v1 - 0.5 * limited_slope(v0, v1, v[i, j + 2], theta)
+            hL = h0 + 0.5 * th
+            uL = u0 + 0.5 * tu
+            vL = v0 + 0.5 * tv
+            th = limited_slope(h0, h1, h[i, j + 2], theta)
+            tu = limited_slope(u0, u1, u[i, j + 2], theta)
+            tv = limited_slope(v0, v1, v[i, j + 2], theta)
+            hR = h1 - 0.5 * th
+            uR = u1 - 0.5 * tu
+            vR = v1 - 0.5 * tv
             aL = abs(v0) + c[i, j]
             aR = abs(v1) + c[i, j + 1]
             a = aL if aL > aR else aR
@@ -167,6 +195,21 @@ def _flux_row(i, jlo, jhi, ylo, yhi, h, u, v, c, h15, st, rules, theta, half_gc,
             FYh[i - G, j - 1] = fh
             FYm[i - G, j - 1] = fm
             FYn[i - G, j - 1] = fn
+
+
+#: rows of one chunk of the parallel face-flux kernel (the x-slopes are carried from row to row
+#: within a chunk and computed afresh at its first row)
+FLUX_CHUNK = 16
+
+
+@nb.njit(**_opts)
+def _flux_rows(i0, i1, h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn):
+    """:func:`_flux_row` for the padded rows i0 <= i < i1 over every column, the x-slopes carried."""
+    NY = h.shape[1]
+    S = np.empty((3, NY))
+    for i in range(i0, i1):
+        _flux_row(i, G, NY - G, 1, NY - G, i > i0, S, h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy,
+                  FXh, FXm, FXn, FYh, FYm, FYn)
 
 
 @nb.njit(**_opts)
@@ -238,16 +281,17 @@ def face_fluxes(h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy, FXh, FXm
     FX*[i - 1, j - G] is the flux through the face between padded cells (i, j)
     and (i + 1, j), i = 1 .. nx + 1; FY*[i - G, j - 1] the flux between (i, j)
     and (i, j + 1), j = 1 .. ny + 1."""
-    for i in nb.prange(1, h.shape[0] - 2):
-        _flux_row(i, G, h.shape[1] - G, 1, h.shape[1] - G, h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy,
-                  FXh, FXm, FXn, FYh, FYm, FYn)
+    i1 = h.shape[0] - 2
+    for k in nb.prange((i1 - 1 + FLUX_CHUNK - 1) // FLUX_CHUNK):
+        lo = 1 + k * FLUX_CHUNK
+        _flux_rows(lo, min(lo + FLUX_CHUNK, i1), h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy,
+                   FXh, FXm, FXn, FYh, FYm, FYn)
 
 
 @nb.njit(**_opts)
 def face_fluxes_serial(h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn):
-    for i in range(1, h.shape[0] - 2):
-        _flux_row(i, G, h.shape[1] - G, 1, h.shape[1] - G, h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy,
-                  FXh, FXm, FXn, FYh, FYm, FYn)
+    _flux_rows(1, h.shape[0] - 2, h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm,
+               FYn)
 
 
 @nb.njit(parallel=True, **_opts)
@@ -294,12 +338,13 @@ def _flux_run(r, runs, cedge, trow, tcol, comp, h, u, v, c, h15, st, rules, thet
     j0 = runs[r, 2] + G
     j1 = runs[r, 3] + G
     bi = trow[runs[r, 0]]
+    S = np.empty((3, h.shape[1]))
     for bj in range(tcol[runs[r, 2]], tcol[runs[r, 3] - 1] + 1):
         if bi == 0 or comp[bi - 1, bj] == 0:
-            _flux_row(i0 - 1, cedge[bj] + G, cedge[bj + 1] + G, j0, j0, h, u, v, c, h15, st, rules, theta,
+            _flux_row(i0 - 1, cedge[bj] + G, cedge[bj + 1] + G, j0, j0, False, S, h, u, v, c, h15, st, rules, theta,
                       half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn)
     for i in range(i0, i1):
-        _flux_row(i, j0, j1, j0 - 1, j1, h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy,
+        _flux_row(i, j0, j1, j0 - 1, j1, i > i0, S, h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy,
                   FXh, FXm, FXn, FYh, FYm, FYn)
 
 
