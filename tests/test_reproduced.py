@@ -92,7 +92,8 @@ def test_a_declared_equivalence_keeps_the_older_summaries_current(tmp_path):
 
 def test_the_committed_equivalences_name_this_repository_s_hashes():
     """Every committed declaration links a numerics hash that a committed summary records or that is
-    the current one, and names a revision of this repository's history, with its evidence."""
+    the current one (directly or through the other declarations), and names a revision of this
+    repository's history, with its evidence."""
     import subprocess
 
     entries = reproduced.numerics_equivalences(ROOT)
@@ -101,8 +102,10 @@ def test_the_committed_equivalences_name_this_repository_s_hashes():
     shallow = subprocess.run(["git", "rev-parse", "--is-shallow-repository"], cwd=ROOT, capture_output=True,
                              text=True)
     full_history = shallow.returncode == 0 and shallow.stdout.strip() == "false"
+    # linked to one of them directly or through a chain of declarations (one per proven change)
+    reachable = set().union(*(reproduced.numerics_class(h, ROOT) for h in recorded))
     for e in entries:
-        assert {e["numerics_hash"], e["same_results_as"]} & recorded, e
+        assert {e["numerics_hash"], e["same_results_as"]} <= reachable, e
         assert "compare_revisions.py" in e["evidence"] and "identical" in e["evidence"]
         if full_history:  # (a source tarball or a shallow clone cannot name old revisions)
             git = subprocess.run(["git", "cat-file", "-t", e["revision_before"]], cwd=ROOT, capture_output=True,

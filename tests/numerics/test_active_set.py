@@ -38,13 +38,19 @@ def _assert_identical(a: dict, b: dict) -> None:
     assert a["info"]["nsteps"] == b["info"]["nsteps"] and a["info"]["binding"] == b["info"]["binding"]
 
 
-def _run(active: bool, parallel: bool = False, **options):
+def _run(active: bool, parallel: bool = False, fmax=None, full_stages=None, **options):
+    """Run CASE; ``fmax``: the solver's ``active_max_fraction`` (None here: the tile kernels on
+    every stage, whatever the fraction), ``full_stages`` its ``ACTIVE_FULL_STAGES``."""
     made = []
     orig = a2.make_solver
 
     def make(p):
-        made.append(orig(p))
-        return made[-1]
+        s = orig(p)
+        s.active_max_fraction = fmax
+        if full_stages is not None:
+            s.ACTIVE_FULL_STAGES = full_stages
+        made.append(s)
+        return s
 
     old = S.PARALLEL_MIN_CELLS
     a2.make_solver = make
@@ -68,6 +74,33 @@ def test_fill_drain_refill_is_bit_identical(parallel):
     # the run formed (moving at 1.5 s), drained (every cell at rest at 2.5 s) and re-filled (3 s)
     moving = [int(np.sum((hu != 0) | (hv != 0))) for hu, hv in zip(full["hu"], full["hv"])]
     assert moving[1] > 0 and moving[2] == 0 and moving[3] > 0, moving
+
+
+@pytest.mark.parametrize("fmax", [0.0, 0.4])
+def test_switch_to_the_full_domain_is_bit_identical(fmax):
+    """``active_max_fraction``: after a stage that computed more than that fraction of the cells
+    the full-domain kernels step ACTIVE_FULL_STAGES stages, then the record starts afresh; the
+    run is that of full-domain stepping, bit for bit, and it did switch both ways."""
+    full, _ = _run(False)
+    stages = []
+    orig = S.KT2D._active_begin
+
+    def spy(self):
+        orig(self)
+        stages.append(self._act is not None)
+
+    S.KT2D._active_begin = spy
+    try:
+        act, s = _run(True, fmax=fmax, full_stages=30)
+    finally:
+        S.KT2D._active_begin = orig
+    _assert_identical(full, act)
+    tiles = np.array(stages)
+    switches = np.count_nonzero(tiles[1:] != tiles[:-1])
+    assert np.count_nonzero(~tiles) >= 30 and switches >= 2  # to the full domain and back
+    if fmax == 0.0:  # each tile-kernel phase is the reset stage and one more, then 30 full stages
+        assert np.count_nonzero(tiles) <= 2 * (switches // 2 + 1)
+    assert s.active_fraction() <= 1.0
 
 
 def test_restart_with_the_active_set_is_bit_identical(tmp_path):
@@ -107,6 +140,7 @@ def test_static_pile_is_skipped_and_stays_exact():
     # discrete force g cos h^2/(4 dx) is ~0.34 of the static friction mu_start(h) g cos h
     h[8:40, 4:20] = 2e-3
     a, b = KT2D(48, 24, 2e-3, 2e-3, active_set=True, **kw), KT2D(48, 24, 2e-3, 2e-3, active_set=False, **kw)
+    a.active_max_fraction = None  # the tile kernels on every stage
     for s in (a, b):
         s.set_state(h)
         for _ in range(20):

@@ -30,7 +30,8 @@ Cases (each returns named float64 arrays: fields, budgets, particle positions, t
   on from 100 000 cells: the tile kernels, most of the chute still dry);
 * ``avalanche2d_developed_thesis``: 400 steps at 85 g/s on 1000 x 300 from the developed leveed channel of
   ``thesislib bench`` (``developed_channel_state``: static levees, dry margins), the active set on, two
-  threads (the tile kernels with held and fixed tiles).
+  threads (the tile kernels with held and fixed tiles; where the solver has ``active_max_fraction``, its
+  switches to the full-domain kernels too: about 0.42 of the cells are computed).
 """
 
 from __future__ import annotations
@@ -142,7 +143,7 @@ def avalanche2d_developed_thesis():
     for _ in range(400):
         s.step(qsrc=qsrc)
     out = dict(zip(("h", "hu", "hv"), s.get_state()))
-    out["t_steps_active"] = np.array([s.t, s.nsteps, s.active_cells, s.active_total], dtype=np.float64)
+    out["t_steps"] = np.array([s.t, s.nsteps], dtype=np.float64)  # not the counts of computed cells: a diagnostic
     return out
 
 

@@ -123,6 +123,7 @@ def bench_active_set(quick: bool) -> dict:
     qsrc = p.qm_at(0.0) / p.material.rho
     s = make_solver(p)
     s.active_set = True  # to settle (the default is off on small grids)
+    s.active_max_fraction = None  # the active set itself, not its switch to the full domain
     s.set_state(*channel_state_qm85(p))
     block = 200 if quick else 100
     frac = []

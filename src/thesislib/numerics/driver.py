@@ -93,7 +93,10 @@ skipped tile keeps its state in U^n (stage 2 writes in place) and in the buffer 
 holds it since the previous step's stage 1, the tile having not changed since), and its faces
 keep their fluxes (the same inputs gave them), so the boundary outflow, the volume budget, the
 primitives and the time step (computed on the whole grid, as are the ghost cells) are those of
-full-domain stepping.  The record (``_stable_at``, ``_changed_at`` per tile) is not saved in a
+full-domain stepping.  When a stage computes more than :attr:`Solver.active_max_fraction` of the
+cells (KT2D: 0.4, where the tile kernels and the record cost more than they save), the next
+``ACTIVE_FULL_STAGES`` stages use the full-domain kernels and then the record starts afresh: a
+choice of speed, with the same results.  The record (``_stable_at``, ``_changed_at`` per tile) is not saved in a
 checkpoint: :meth:`reset_active` forgets it on ``set_state``, :meth:`load_state_dict`, a step
 redone by the positivity check and a switch of ``active_set``, and the next stage computes every
 tile.  A subclass that overrides :meth:`_stage` (fields of its own) cannot use it, and one whose
@@ -176,6 +179,12 @@ class Solver:
     _tiles = None
     _act = None  # the tiles to compute in the current stage (an _ActiveTiles), else None: every cell
     _active_set = False
+    #: the active set steps the full domain, with the full-domain kernels, for ACTIVE_FULL_STAGES
+    #: stages after a stage that computed more than this fraction of the cells (the stage after a
+    #: reset, which computes every tile, does not count); None: never.  A choice of speed only:
+    #: either way the results are those of full-domain stepping (module doc, active set)
+    active_max_fraction = None
+    ACTIVE_FULL_STAGES = 200
 
     def _init_common(self, g, zeta, nu, law, params, theta, cfl, h_dry, dt_max):
         """Validate and store the physical and numerical options; zero the clock and budget."""
@@ -244,6 +253,8 @@ class Solver:
         # per axis: the tile of every cell
         self._tile_of = [np.repeat(np.arange(len(e) - 1, dtype=np.int64), np.diff(e)) for e in edges]
         self._kstage = 0
+        self._reset_at = 0  # the stage that follows the last reset of the record (it computes every tile)
+        self._full_until = 0  # stages before this one step the full domain (active_max_fraction)
         self.active_cells = 0  # cell-stages computed / possible since the solver was made (diagnostic)
         self.active_total = 0
         self.active_set = active_set
@@ -271,6 +282,8 @@ class Solver:
         if self._tiles is not None:
             self._stable_at = np.full(self._tile_grid, -1, dtype=np.int64)
             self._changed_at = np.full(self._tile_grid, self._kstage - 1, dtype=np.int64)
+            self._reset_at = self._kstage
+            self._full_until = 0
 
     def active_fraction(self) -> float:
         """Cells computed over cells stepped, over every stage since the solver was made (1 without
@@ -284,6 +297,11 @@ class Solver:
         if not self._active_set:
             self._act = None
             return
+        if self._full_until:  # stepping the full domain for a while (active_max_fraction)
+            if self._kstage < self._full_until:
+                self._act = None
+                return
+            self.reset_active()  # those stages kept no record: this one computes every tile
         st = self._stable_at
         near = self._changed_at.copy()  # max of changed_at over each tile's neighbourhood
         for ax in range(near.ndim):
@@ -313,15 +331,25 @@ class Solver:
 
     def _active_end(self) -> None:
         a = self._act
+        k = self._kstage
         if a is not None:
-            k = self._kstage
             comp = a.comp != 0
             self._changed_at[comp & (a.chg != 0)] = k
             self._stable_at[comp] = np.where(a.fix[comp] != 0, k, -1)
-            self.active_cells += int(self._tile_ncells[comp].sum())
-            self.active_total += int(self._tile_ncells.sum())
+            done, total = int(self._tile_ncells[comp].sum()), int(self._tile_ncells.sum())
+            self.active_cells += done
+            self.active_total += total
             self._act = None
-        self._kstage += 1
+            fmax = self.active_max_fraction
+            if fmax is not None and k > self._reset_at and done > fmax * total:
+                # more computed than pays: the full-domain kernels (the same results, without the
+                # record's bookkeeping) for ACTIVE_FULL_STAGES stages, then a fresh record
+                self._full_until = k + 1 + self.ACTIVE_FULL_STAGES
+        elif self._active_set:  # a full-domain stage of active_max_fraction
+            n = int(self._tile_ncells.sum())
+            self.active_cells += n
+            self.active_total += n
+        self._kstage = k + 1
 
     def _run_stage(self, U0, U, a0, a1, dt, qsrc, Uout):
         """:meth:`_stage` on the active set of this stage (every cell without it)."""

@@ -22,7 +22,7 @@ from . import kt1d, kt2d
 from .core import CFL_THESIS, H_DRY, THETA_THESIS
 from .driver import REASONS, Solver
 
-__all__ = ["KT1D", "KT2D", "REASONS", "PARALLEL_MIN_CELLS", "ACTIVE_MIN_CELLS"]
+__all__ = ["KT1D", "KT2D", "REASONS", "PARALLEL_MIN_CELLS", "ACTIVE_MIN_CELLS", "ACTIVE_MAX_FRACTION"]
 
 # below this many cells the serial variants of the 2-D kernels are used (same results):
 # on small grids the start-up of the thread pool costs more than the work
@@ -31,6 +31,10 @@ PARALLEL_MIN_CELLS = 20_000
 # at t = 80 s (2 threads, loaded machine), full-domain over active-set time 0.80-0.87 on 250 x 75
 # and 1.14-1.53 on 1000 x 300 (active fraction 0.65 and 0.54): on small grids the bookkeeping costs more
 ACTIVE_MIN_CELLS = 100_000
+#: :attr:`.driver.Solver.active_max_fraction` of :class:`KT2D`: above about 0.4 of the cells computed, the
+#: active set's tile kernels and bookkeeping cost more than the full-domain kernels save (thesis grid,
+#: 1000 x 300, run qm85: docs/performance.md, section 4)
+ACTIVE_MAX_FRACTION = 0.4
 
 
 class KT2D(Solver):
@@ -44,6 +48,7 @@ class KT2D(Solver):
 
     #: cells per active-set tile, (rows along x, columns along y)
     ACTIVE_TILE = (16, 2)
+    active_max_fraction = ACTIVE_MAX_FRACTION
 
     def __init__(self, nx, ny, dx, dy, *, g=9.81, zeta=0.0, nu=0.0, law="none", params=None,
                  theta=THETA_THESIS, cfl=CFL_THESIS, h_dry=H_DRY, dt_max=None, src=None, active_set=None):
