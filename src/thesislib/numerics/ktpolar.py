@@ -32,6 +32,9 @@ geometric sources, gravity, the SSP-RK2 combination and the exact static frictio
 azimuthal fluxes are periodic, so the volume dtheta sum_ij h_ij r_i dr changes only by the gate inflow
 and the rim outflow: mass is conserved across the seam to round-off (tested).
 
+A cell whose new thickness is at most h_dry stores the momentum (0.0, 0.0) whatever q* is
+(:func:`.core.project_cell`): :func:`update` stores it without computing q* (the same bits).
+
 Boundaries.  Inner face r = R_gate: the gate state (4.3) of each azimuthal cell j, (h_gj, u_g) with
 v = 0 in the ghost cells, and the physical flux (h_gj u_g, h_gj u_g^2 + gc h_gj^2/2, 0) plus the viscous
 flux through the gate face, as in :mod:`.ktradial` (every characteristic of a Fr >= 1 inflow enters).
@@ -153,9 +156,16 @@ def _update_row(i, h0, m0, n0, h, m, n, u, v, h15, c, FXh, FXm, FXn, FYh, FYm, F
     for j in range(G, ny + G):
         J = j - G
         hh = h[i, j]
+        rh = -(r1 * FXh[k + 1, J] - r0 * FXh[k, J]) * inv_vol - (FYh[k, J + 1] - FYh[k, J]) * irt
+        hn = ssp_combine(a0, h0[i, j], a1, hh, dt, rh)
+        if not hn > h_dry:
+            # dry after the stage: project_cell stores the momentum (0.0, 0.0) whatever q* is
+            ho[i, j] = hn
+            mo[i, j] = 0.0
+            no[i, j] = 0.0
+            continue
         uu = u[i, j]
         vv = v[i, j]
-        rh = -(r1 * FXh[k + 1, J] - r0 * FXh[k, J]) * inv_vol - (FYh[k, J + 1] - FYh[k, J]) * irt
         rm = (-(r1 * FXm[k + 1, J] - r0 * FXm[k, J]) * inv_vol - (FYm[k, J + 1] - FYm[k, J]) * irt
               + half_gc * hh * hh / r + hh * vv * vv / r + g_sin * hh)
         rn = -(r1 * FXn[k + 1, J] - r0 * FXn[k, J]) * inv_vol - (FYn[k, J + 1] - FYn[k, J]) * irt - hh * uu * vv / r
@@ -165,7 +175,6 @@ def _update_row(i, h0, m0, n0, h, m, n, u, v, h15, c, FXh, FXm, FXn, FYh, FYm, F
             vr = (v[i + 1, j] - v[i - 1, j]) * (0.5 / dr)
             ut = (u[i, j + 1] - u[i, j - 1]) * (0.5 / dth)
             rn += nu * h15[i, j] * 0.5 * (vr - vv / r + ut / r) / r  # + T_rt / r
-        hn = ssp_combine(a0, h0[i, j], a1, hh, dt, rh)
         mq = ssp_combine(a0, m0[i, j], a1, m[i, j], dt, rm)
         nq = ssp_combine(a0, n0[i, j], a1, n[i, j], dt, rn)
         mq, nq = project_cell(law, p, tau_gc, h_dry, hn, mq, nq, math.sqrt(mq * mq + nq * nq),
