@@ -138,7 +138,10 @@ def check_formats(paths) -> None:
 
 def save(fig, paths, provenance=None) -> list[Path]:
     """Save ``fig`` to each path (format from the suffix), without timestamps; ``provenance`` (a
-    :class:`thesislib.provenance.Record`) goes into the PNG/PDF/SVG metadata."""
+    :class:`thesislib.provenance.Record`) goes into the PNG/PDF/SVG metadata.  150 dpi for the PNG
+    and for the rasterized artists of a vector file (the dense meshes of the 2-D fields: drawn as
+    vectors, one polygon per cell, the thesis-grid fields made PDFs of 40-110 MB that took minutes to
+    write)."""
     from ..provenance import figure_metadata
 
     out = []
@@ -148,7 +151,7 @@ def save(fig, paths, provenance=None) -> list[Path]:
         suffix = p.suffix.lower()
         md = figure_metadata(suffix, provenance)
         with plt.rc_context({"svg.hashsalt": "thesislib"}):
-            fig.savefig(p, metadata=md, dpi=150 if suffix == ".png" else None)
+            fig.savefig(p, metadata=md, dpi=150)
         out.append(p)
     plt.close(fig)
     return out

@@ -67,7 +67,8 @@ def fig3_6(config=None):
 # ------------------------------------------------------------------ fig 3.7
 def _section_axes(ax, sec, vmax, cmap="viridis"):
     Y, Z = np.meshgrid(sec["y"] * CM, sec["z"] * MM)
-    pc = ax.pcolormesh(Y, Z, np.ma.masked_invalid(sec["u"]), shading="gouraud", vmin=0, vmax=vmax, cmap=cmap)
+    pc = ax.pcolormesh(Y, Z, np.ma.masked_invalid(sec["u"]), shading="gouraud", vmin=0, vmax=vmax, cmap=cmap,
+                       rasterized=True)
     ax.plot(sec["y"] * CM, sec["h"] * MM, "k-", lw=0.8)
     ax.set_xlabel("y [cm]")
     ax.set_ylabel("z [mm]")

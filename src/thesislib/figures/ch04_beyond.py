@@ -149,12 +149,13 @@ def plot_cone2d_fields(d: dict, n_times: int = 3):
                 ax = _polar_axes(fig, gs[row, c], p.r_outer)
                 ax.set_thetamin(0)
                 ax.set_thetamax(math.degrees(2 * math.pi * cz))
-                m = ax.pcolormesh(th_f, r_f * MM, field, cmap=cmap, vmin=0, vmax=vmax, shading="flat")
+                m = ax.pcolormesh(th_f, r_f * MM, field, cmap=cmap, vmin=0, vmax=vmax, shading="flat", rasterized=True)
                 ax.set_title(f"developed, t = {d['t'][k]:g} s", fontsize=7)
                 if c == len(ks) - 1:
                     fig.colorbar(m, ax=ax, shrink=0.6, label=lab)
                 axt = _polar_axes(fig, gs[row + 2, c], p.r_outer * cz)
-                mt = axt.pcolormesh(th_f / cz, r_f * cz * MM, field, cmap=cmap, vmin=0, vmax=vmax, shading="flat")
+                mt = axt.pcolormesh(th_f / cz, r_f * cz * MM, field, cmap=cmap, vmin=0, vmax=vmax, shading="flat",
+                                    rasterized=True)
                 axt.set_title(f"from above, t = {d['t'][k]:g} s", fontsize=7)
                 if c == len(ks) - 1:
                     fig.colorbar(mt, ax=axt, shrink=0.6, label=lab)
