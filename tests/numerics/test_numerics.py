@@ -915,3 +915,44 @@ def test_face_fluxes_slopes_once_equal_slopes_per_face():
         kernel(*args, *got)
         for k, a, b in zip(names, ref, got):
             assert a.tobytes() == b.tobytes(), k
+
+
+def _maxima_in_cell_order(h, m, i0, i1, h_dry, sqrt_gc):
+    """(max |u| + c, max |u|, max h) over cells i0..i1-1, folded in order from +0.0 with plain
+    comparisons, u = m (1/h) above h_dry (else 0), c = sqrt_gc sqrt(h) (Python floats: IEEE doubles)."""
+    ax = um = hm = 0.0
+    for i in range(i0, i1):
+        hh, mm = float(h[i]), float(m[i])
+        inv = 1.0 / hh if hh > h_dry else 0.0
+        au = abs(mm * inv)
+        sx = au + sqrt_gc * math.sqrt(hh if hh > 0.0 else 0.0)
+        ax = sx if sx > ax else ax
+        um = au if au > um else um
+        hm = hh if hh > hm else hm
+    return np.array([ax, um, hm])
+
+
+@pytest.mark.parametrize("n", [1, 3, 4, 255, 256, 257, 1031, 6000])
+def test_maxima_range_equal_a_fold_in_cell_order(n):
+    """kt1d.maxima_range (blocks, scratch rows, four accumulators) and maxima_parallel (any split) give
+    the bits of one fold in cell order: dry cells with momentum, signed zeros, negative velocities."""
+    from thesislib.numerics import kt1d
+
+    rng = np.random.default_rng(n)
+    h_dry, sqrt_gc = 1e-5, 3.1
+    N = n + 4
+    h = 3e-3 * rng.random(N) ** 2
+    h[rng.random(N) < 0.2] = 0.0
+    h[rng.random(N) < 0.1] = 0.5 * h_dry  # dry, with momentum: u = 0 there
+    m = h * rng.normal(0.0, 0.4, N)
+    m[rng.random(N) < 0.1] = -0.0
+    for arrays in ((h, m), (np.zeros(N), np.zeros(N))):
+        ref = _maxima_in_cell_order(*arrays, 2, N - 2, h_dry, sqrt_gc)
+        out = np.full(3, np.nan)
+        kt1d.maxima(*arrays, h_dry, sqrt_gc, out)
+        assert out.tobytes() == ref.tobytes()
+        for nch in (1, 2, 3, 7):
+            out = np.full(3, np.nan)
+            kt1d.maxima_parallel(*arrays, h_dry, sqrt_gc, out, nch)
+            assert out.tobytes() == ref.tobytes()
+    assert ref.tobytes() == np.zeros(3).tobytes()  # the all-dry case: +0.0, not -0.0

@@ -44,17 +44,18 @@ def cell_primitives(hh, mm, h_dry, sqrt_gc):
 
 
 @nb.njit(inline="always", cache=True)
+def gt_max(acc, x):
+    """``x`` where x > acc, else ``acc`` (a plain comparison: a NaN never enters, and from acc = 0.0
+    the result is the largest positive x or +0.0, whatever the order: maxima folded this way in any
+    grouping are the same bits)."""
+    return x if x > acc else acc
+
+
+@nb.njit(inline="always", cache=True)
 def fold_maxima(ax, um, hm, hh, uu, cc):
-    """(max |u| + c, max |u|, max h) updated with one cell (plain comparisons: exact, order-free)."""
+    """(max |u| + c, max |u|, max h) updated with one cell (:func:`gt_max`: exact, order-free)."""
     au = abs(uu)
-    sx = au + cc
-    if sx > ax:
-        ax = sx
-    if au > um:
-        um = au
-    if hh > hm:
-        hm = hh
-    return ax, um, hm
+    return gt_max(ax, au + cc), gt_max(um, au), gt_max(hm, hh)
 
 
 @nb.njit(**_opts)
@@ -86,20 +87,54 @@ def primitives(h, m, h_dry, sqrt_gc, u, c, h15, st, rowmax):
     primitives_range(0, h.shape[0], h, m, h_dry, sqrt_gc, u, c, h15, st, rowmax)
 
 
+#: cells per block of :func:`maxima_range`
+MAXIMA_BLOCK = 256
+
+
 @nb.njit(**_opts)
 def maxima_range(i0, i1, h, m, h_dry, sqrt_gc, out):
     """out = (max |u| + c, max |u|, max h) over the padded cells i0 <= i < i1 (the maxima of
-    :func:`primitives` without storing the primitives)."""
-    ax = 0.0
-    um = 0.0
-    hm = 0.0
-    for i in range(i0, i1):
-        hh = h[i]
-        uu, cc, _hq, _sf = cell_primitives(hh, m[i], h_dry, sqrt_gc)
-        ax, um, hm = fold_maxima(ax, um, hm, hh, uu, cc)
-    out[0] = ax
-    out[1] = um
-    out[2] = hm
+    :func:`primitives` without storing the primitives).  By blocks of :data:`MAXIMA_BLOCK` cells:
+    |u| + c and |u| of :func:`cell_primitives` into two scratch rows (a loop LLVM vectorises; it
+    does not vectorise a max reduction), then each maximum folded into four accumulators
+    (:func:`gt_max`, so the same bits as one fold in cell order)."""
+    sx = np.empty(MAXIMA_BLOCK)
+    sa = np.empty(MAXIMA_BLOCK)
+    a0 = a1 = a2 = a3 = 0.0
+    u0 = u1 = u2 = u3 = 0.0
+    q0 = q1 = q2 = q3 = 0.0
+    for b in range(i0, i1, MAXIMA_BLOCK):
+        n = min(MAXIMA_BLOCK, i1 - b)
+        hs = h[b:b + n]
+        ms = m[b:b + n]
+        for k in range(n):
+            uu, cc, _hq, _sf = cell_primitives(hs[k], ms[k], h_dry, sqrt_gc)
+            au = abs(uu)
+            sa[k] = au
+            sx[k] = au + cc
+        k = 0
+        while k + 4 <= n:
+            a0 = gt_max(a0, sx[k])
+            a1 = gt_max(a1, sx[k + 1])
+            a2 = gt_max(a2, sx[k + 2])
+            a3 = gt_max(a3, sx[k + 3])
+            u0 = gt_max(u0, sa[k])
+            u1 = gt_max(u1, sa[k + 1])
+            u2 = gt_max(u2, sa[k + 2])
+            u3 = gt_max(u3, sa[k + 3])
+            q0 = gt_max(q0, hs[k])
+            q1 = gt_max(q1, hs[k + 1])
+            q2 = gt_max(q2, hs[k + 2])
+            q3 = gt_max(q3, hs[k + 3])
+            k += 4
+        while k < n:
+            a0 = gt_max(a0, sx[k])
+            u0 = gt_max(u0, sa[k])
+            q0 = gt_max(q0, hs[k])
+            k += 1
+    out[0] = gt_max(gt_max(a0, a1), gt_max(a2, a3))
+    out[1] = gt_max(gt_max(u0, u1), gt_max(u2, u3))
+    out[2] = gt_max(gt_max(q0, q1), gt_max(q2, q3))
 
 
 @nb.njit(**_opts)
