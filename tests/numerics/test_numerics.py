@@ -956,3 +956,38 @@ def test_maxima_range_equal_a_fold_in_cell_order(n):
             kt1d.maxima_parallel(*arrays, h_dry, sqrt_gc, out, nch)
             assert out.tobytes() == ref.tobytes()
     assert ref.tobytes() == np.zeros(3).tobytes()  # the all-dry case: +0.0, not -0.0
+
+
+@pytest.mark.parametrize("shape", [(3, 1), (5, 7), (9, 300)])
+def test_kt2d_row_maxima_equal_a_fold_in_cell_order(shape):
+    """kt2d.primitives (four accumulators per row maximum) gives per interior row the bits of one fold in
+    cell order of |u| + c, |v| + c and h, zeros in the ghost rows, and the primitives of each cell."""
+    from thesislib.numerics import kt2d
+
+    rng = np.random.default_rng(shape[1])
+    h_dry, sqrt_gc = 1e-5, 3.1
+    P = (shape[0] + 4, shape[1] + 4)
+    h = 3e-3 * rng.random(P) ** 2
+    h[rng.random(P) < 0.2] = 0.0
+    h[rng.random(P) < 0.1] = 0.5 * h_dry
+    m = h * rng.normal(0.0, 0.4, P)
+    n = h * rng.normal(0.0, 0.2, P)
+    m[rng.random(P) < 0.1] = -0.0
+    for kern in (kt2d.primitives, kt2d.primitives_serial):
+        w = [np.full(P, np.nan) for _ in range(5)] + [np.full((P[0], 3), np.nan)]
+        kern(h, m, n, h_dry, sqrt_gc, *w)
+        u, v, c, h15, st, rowmax = w
+        for i in range(P[0]):
+            ax = ay = hm = 0.0
+            for j in range(P[1]):
+                hh = float(h[i, j])
+                inv = 1.0 / hh if hh > h_dry else 0.0
+                sq = math.sqrt(hh if hh > 0.0 else 0.0)
+                uu, vv, cc = float(m[i, j]) * inv, float(n[i, j]) * inv, sqrt_gc * sq
+                assert (u[i, j], v[i, j], c[i, j], h15[i, j]) == (uu, vv, cc, hh * sq)
+                if 2 <= i < P[0] - 2 and 2 <= j < P[1] - 2:
+                    sx, sy = abs(uu) + cc, abs(vv) + cc
+                    ax = sx if sx > ax else ax
+                    ay = sy if sy > ay else ay
+                    hm = hh if hh > hm else hm
+            assert rowmax[i].tobytes() == np.array([ax, ay, hm]).tobytes()

@@ -120,6 +120,15 @@ def minmod3(a, b, c):
 
 
 @nb.njit(inline="always", cache=True)
+def gt_max(acc, x):
+    """``x`` where x > acc, else ``acc`` (a plain comparison: a NaN never enters, and from acc = 0.0
+    the result is the largest positive x or +0.0, whatever the order: maxima folded this way in any
+    grouping are the same bits; the kernels fold their maxima into several accumulators, because
+    LLVM does not vectorise a max reduction)."""
+    return x if x > acc else acc
+
+
+@nb.njit(inline="always", cache=True)
 def limited_slope(qm, q0, qp, theta):
     """Generalised minmod slope (undivided) of a cell with neighbours qm, qp."""
     return minmod3(theta * (q0 - qm), 0.5 * (qp - qm), theta * (qp - q0))

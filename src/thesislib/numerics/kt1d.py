@@ -14,7 +14,8 @@ import math
 import numba as nb
 import numpy as np
 
-from .core import cell_params, face_coef, face_speeds, kt_flux, limited_slope, project_cell, rest_flag, ssp_combine
+from .core import (cell_params, face_coef, face_speeds, gt_max, kt_flux, limited_slope, project_cell, rest_flag,
+                   ssp_combine)
 
 G = 2
 _opts = dict(cache=True, error_model="numpy", boundscheck=False)
@@ -41,14 +42,6 @@ def cell_primitives(hh, mm, h_dry, sqrt_gc):
     uu = mm * inv
     sq = math.sqrt(hh if hh > 0.0 else 0.0)
     return uu, sqrt_gc * sq, hh * sq, rest_flag(hh, mm == 0.0, h_dry)
-
-
-@nb.njit(inline="always", cache=True)
-def gt_max(acc, x):
-    """``x`` where x > acc, else ``acc`` (a plain comparison: a NaN never enters, and from acc = 0.0
-    the result is the largest positive x or +0.0, whatever the order: maxima folded this way in any
-    grouping are the same bits)."""
-    return x if x > acc else acc
 
 
 @nb.njit(inline="always", cache=True)

@@ -37,8 +37,8 @@ import math
 import numba as nb
 import numpy as np
 
-from .core import (face_coef, face_speeds, kt_flux, limited_slope, project_cell, rest_flag, rest_is_fixed, same_bits,
-                   ssp_combine)
+from .core import (face_coef, face_speeds, gt_max, kt_flux, limited_slope, project_cell, rest_flag, rest_is_fixed,
+                   same_bits, ssp_combine)
 
 G = 2  # ghost cells per side
 
@@ -62,11 +62,11 @@ def fill_ghosts(h, m, n):
 
 @nb.njit(**_opts)
 def _prims_row(i, h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, rowmax):
+    """u, v, c, h^{3/2} and the rest flag of every cell of padded row i, then rowmax[i] =
+    (max |u| + c, max |v| + c, max h) over its interior cells (zeros in a ghost row), folded from the
+    stored values into four accumulators each (:func:`.core.gt_max`: the bits of one fold in cell
+    order; the loop of the primitives alone runs twice as fast as with the fold in it)."""
     NX, NY = h.shape
-    ax = 0.0
-    ay = 0.0
-    hm = 0.0
-    interior_row = i >= G and i < NX - G
     for j in range(NY):
         hh = h[i, j]
         wet = hh > h_dry
@@ -75,27 +75,39 @@ def _prims_row(i, h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, rowmax):
             inv = 0.0
         mm = m[i, j]
         nn = n[i, j]
-        uu = mm * inv
-        vv = nn * inv
         sq = math.sqrt(hh if hh > 0.0 else 0.0)
-        cc = sqrt_gc * sq
-        u[i, j] = uu
-        v[i, j] = vv
-        c[i, j] = cc
+        u[i, j] = mm * inv
+        v[i, j] = nn * inv
+        c[i, j] = sqrt_gc * sq
         h15[i, j] = hh * sq
         st[i, j] = rest_flag(hh, mm == 0.0 and nn == 0.0, h_dry)
-        if interior_row and j >= G and j < NY - G:
-            sx = abs(uu) + cc
-            sy = abs(vv) + cc
-            if sx > ax:
-                ax = sx
-            if sy > ay:
-                ay = sy
-            if hh > hm:
-                hm = hh
-    rowmax[i, 0] = ax
-    rowmax[i, 1] = ay
-    rowmax[i, 2] = hm
+    a0 = a1 = a2 = a3 = 0.0
+    b0 = b1 = b2 = b3 = 0.0
+    q0 = q1 = q2 = q3 = 0.0
+    if i >= G and i < NX - G:
+        j = G
+        while j + 4 <= NY - G:
+            a0 = gt_max(a0, abs(u[i, j]) + c[i, j])
+            a1 = gt_max(a1, abs(u[i, j + 1]) + c[i, j + 1])
+            a2 = gt_max(a2, abs(u[i, j + 2]) + c[i, j + 2])
+            a3 = gt_max(a3, abs(u[i, j + 3]) + c[i, j + 3])
+            b0 = gt_max(b0, abs(v[i, j]) + c[i, j])
+            b1 = gt_max(b1, abs(v[i, j + 1]) + c[i, j + 1])
+            b2 = gt_max(b2, abs(v[i, j + 2]) + c[i, j + 2])
+            b3 = gt_max(b3, abs(v[i, j + 3]) + c[i, j + 3])
+            q0 = gt_max(q0, h[i, j])
+            q1 = gt_max(q1, h[i, j + 1])
+            q2 = gt_max(q2, h[i, j + 2])
+            q3 = gt_max(q3, h[i, j + 3])
+            j += 4
+        while j < NY - G:
+            a0 = gt_max(a0, abs(u[i, j]) + c[i, j])
+            b0 = gt_max(b0, abs(v[i, j]) + c[i, j])
+            q0 = gt_max(q0, h[i, j])
+            j += 1
+    rowmax[i, 0] = gt_max(gt_max(a0, a1), gt_max(a2, a3))
+    rowmax[i, 1] = gt_max(gt_max(b0, b1), gt_max(b2, b3))
+    rowmax[i, 2] = gt_max(gt_max(q0, q1), gt_max(q2, q3))
 
 
 @nb.njit(**_opts)
