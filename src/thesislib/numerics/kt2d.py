@@ -15,10 +15,6 @@ side (arrays of shape (nx + 4, ny + 4)).  One stage of the scheme is
                                combination, the wet/dry threshold and the friction
                                projection (see :mod:`.core`).
 
-A cell whose new thickness is at most h_dry stores the momentum (0.0, 0.0) whatever q* is
-(:func:`.core.project_cell`): :func:`update` stores it without computing q* (the same bits;
-the active set's :func:`update_tiles` computes q* everywhere, for its fixed-point test).
-
 Each kernel runs ``prange`` over rows i with a serial inner loop over j, and
 writes each output element from exactly one iteration, so results are
 bit-for-bit repeatable for any thread count (no parallel reductions: the
@@ -242,15 +238,9 @@ def _update_row(i, jlo, jhi, track, tcol, bi, chg, fix, h0, m0, n0, h, m, n, u, 
     for j in range(jlo, jhi):
         J = j - G
         rh = -(FXh[i - 1, J] - FXh[i - 2, J]) * idx - (FYh[ii, j - 1] - FYh[ii, j - 2]) * idy + qsrc * src[ii, J]
-        hn = ssp_combine(a0, h0[i, j], a1, h[i, j], dt, rh)
-        if not track and not hn > h_dry:
-            # dry after the stage: project_cell stores the momentum (0.0, 0.0) whatever q* is
-            ho[i, j] = hn
-            mo[i, j] = 0.0
-            no[i, j] = 0.0
-            continue
         rm = -(FXm[i - 1, J] - FXm[i - 2, J]) * idx - (FYm[ii, j - 1] - FYm[ii, j - 2]) * idy + g_sin * h[i, j]
         rn = -(FXn[i - 1, J] - FXn[i - 2, J]) * idx - (FYn[ii, j - 1] - FYn[ii, j - 2]) * idy
+        hn = ssp_combine(a0, h0[i, j], a1, h[i, j], dt, rh)
         mq = ssp_combine(a0, m0[i, j], a1, m[i, j], dt, rm)
         nq = ssp_combine(a0, n0[i, j], a1, n[i, j], dt, rn)
         uu = u[i, j]
