@@ -103,6 +103,43 @@ def test_switch_to_the_full_domain_is_bit_identical(fmax):
     assert s.active_fraction() <= 1.0
 
 
+@pytest.mark.parametrize("parallel", [False, True], ids=["serial", "parallel"])
+def test_fill_on_tiles_stores_the_primitives_of_the_whole_state(parallel):
+    """After a stage on tiles, ``_fill`` computes the primitives only in the tiles that stage
+    computed (``_dirty``), the time step's maxima per tile.  Checked after every fill of the
+    fill-drain-refill run: the work arrays, ghost cells included, and the maxima are those of the
+    primitives of the whole state computed afresh (``kt2d.primitives``), bit for bit; and most
+    fills were partial (else this would prove nothing)."""
+    from thesislib.numerics import kt2d
+
+    counts = {"partial": 0, "all": 0, "full": 0}
+    orig = S.KT2D._fill
+
+    def fill(self, U, t):
+        d = self._dirty
+        kind = ("full" if d is None else
+                "all" if not self._tmax_ok or d.shape[0] == self._all_runs.shape[0] else "partial")
+        orig(self, U, t)
+        if not self._active_set:
+            return
+        counts[kind] += 1
+        w = {k: np.empty_like(self.w[k]) for k in ("u", "v", "c", "h15", "st", "rowmax")}
+        kt2d.primitives_serial(*U, self.h_dry, self.sqrt_gc, w["u"], w["v"], w["c"], w["h15"], w["st"], w["rowmax"])
+        for k in ("u", "v", "c", "h15", "st"):
+            assert np.array_equal(self.w[k], w[k]) and np.array_equal(np.signbit(self.w[k]), np.signbit(w[k])), k
+        rm = w["rowmax"][2:-2]
+        assert self._row_maxima() == (float(rm[:, 0].max()), float(rm[:, 1].max()), float(rm[:, 2].max()))
+
+    S.KT2D._fill = fill
+    try:
+        act, s = _run(True, parallel)
+    finally:
+        S.KT2D._fill = orig
+    full, _ = _run(False, parallel)
+    _assert_identical(full, act)
+    assert counts["partial"] > 0.8 * sum(counts.values()) and counts["full"] >= 1, counts
+
+
 def test_restart_with_the_active_set_is_bit_identical(tmp_path):
     """A checkpoint does not hold the active set's record: it is rebuilt (the first stage after
     the restart computes every cell), and the restarted run is the uninterrupted one."""

@@ -92,8 +92,14 @@ whose sign is that of the rate), so an unchanged stencil gives the same, unchang
 skipped tile keeps its state in U^n (stage 2 writes in place) and in the buffer of U^(1) (which
 holds it since the previous step's stage 1, the tile having not changed since), and its faces
 keep their fluxes (the same inputs gave them), so the boundary outflow, the volume budget, the
-primitives and the time step (computed on the whole grid, as are the ghost cells) are those of
-full-domain stepping.  When a stage computes more than :attr:`Solver.active_max_fraction` of the
+primitives and the time step are those of full-domain stepping.  The primitives, too, are computed
+only where the state can have changed: the driver records in ``_dirty`` the runs of the tiles that
+the stage since the last ``_fill`` computed (None: unknown, after a reset, a full-domain stage or a
+second stage without a ``_fill``), and a ``_fill`` that reads it (KT2D) computes the primitives of those tiles and of the ghost
+cells, and the maxima of the time step per tile; on every other tile the state is the one whose
+primitives the work arrays hold (stage 1's output there is U^n; stage 2's, in place, is U^(1)), and
+a maximum is the same bits whatever the grouping (:func:`.core.gt_max`).
+When a stage computes more than :attr:`Solver.active_max_fraction` of the
 cells (KT2D: 0.4, where the tile kernels and the record cost more than they save), the next
 ``ACTIVE_FULL_STAGES`` stages use the full-domain kernels and then the record starts afresh: a
 choice of speed, with the same results.  The record (``_stable_at``, ``_changed_at`` per tile) is not saved in a
@@ -178,6 +184,11 @@ class Solver:
     #: the tiles of the active set (module doc), set by :meth:`_init_active`; None: no active set
     _tiles = None
     _act = None  # the tiles to compute in the current stage (an _ActiveTiles), else None: every cell
+    #: the runs of tiles (as ``_ActiveTiles.runs``) in which the state may differ from the one whose
+    #: primitives the work arrays hold: the tiles computed since the last ``_fill``; None: unknown
+    #: (every cell).  Kept by the driver, consumed by a ``_fill`` that computes only those (module
+    #: doc, active set)
+    _dirty = None
     _active_set = False
     #: the active set steps the full domain, with the full-domain kernels, for ACTIVE_FULL_STAGES
     #: stages after a stage that computed more than this fraction of the cells (the stage after a
@@ -252,6 +263,8 @@ class Solver:
         self._tile_edges = edges  # per axis: the first cell of every tile, and n
         # per axis: the tile of every cell
         self._tile_of = [np.repeat(np.arange(len(e) - 1, dtype=np.int64), np.diff(e)) for e in edges]
+        self._all_runs = self._runs_of(np.ones(grid, dtype=bool))  # every tile, as runs
+        self._no_runs = self._all_runs[:0]
         self._kstage = 0
         self._reset_at = 0  # the stage that follows the last reset of the record (it computes every tile)
         self._full_until = 0  # stages before this one step the full domain (active_max_fraction)
@@ -279,6 +292,7 @@ class Solver:
         """Forget what the active set knows: the next stage computes every cell.  Called by
         ``set_state``, :meth:`set_source`, :meth:`load_state_dict` and a redone step; call it after
         writing into the state arrays directly or changing a physical or numerical parameter."""
+        self._dirty = None  # and the next _fill computes every cell's primitives
         if self._tiles is not None:
             self._stable_at = np.full(self._tile_grid, -1, dtype=np.int64)
             self._changed_at = np.full(self._tile_grid, self._kstage - 1, dtype=np.int64)
@@ -313,7 +327,11 @@ class Solver:
             np.maximum(m[tuple(hi)], near[tuple(lo)], out=m[tuple(hi)])
             near = m
         comp = ~((st >= 0) & (near < st))
-        # maximal runs of computed tiles along the last axis
+        self._act = _ActiveTiles(comp.astype(np.uint8), self._runs_of(comp))
+
+    def _runs_of(self, comp):
+        """The maximal runs of the tiles where ``comp`` is true, along the last axis (the
+        ``runs`` of :class:`_ActiveTiles`)."""
         c = comp.reshape(-1, comp.shape[-1]).astype(np.int8)
         d = np.diff(np.pad(c, ((0, 0), (1, 1))), axis=1)
         row, start = np.nonzero(d == 1)
@@ -327,7 +345,7 @@ class Solver:
         e = self._tile_edges[-1]
         runs[:, -2] = e[start]
         runs[:, -1] = e[stop]
-        self._act = _ActiveTiles(comp.astype(np.uint8), runs)
+        return runs
 
     def _active_end(self) -> None:
         a = self._act
@@ -336,6 +354,9 @@ class Solver:
             comp = a.comp != 0
             self._changed_at[comp & (a.chg != 0)] = k
             self._stable_at[comp] = np.where(a.fix[comp] != 0, k, -1)
+            # the tiles this stage wrote; after two stages without a _fill between them, unknown
+            d = self._dirty
+            self._dirty = a.runs if d is not None and d.shape[0] == 0 else None
             done, total = int(self._tile_ncells[comp].sum()), int(self._tile_ncells.sum())
             self.active_cells += done
             self.active_total += total
@@ -346,6 +367,7 @@ class Solver:
                 # record's bookkeeping) for ACTIVE_FULL_STAGES stages, then a fresh record
                 self._full_until = k + 1 + self.ACTIVE_FULL_STAGES
         elif self._active_set:  # a full-domain stage of active_max_fraction
+            self._dirty = None
             n = int(self._tile_ncells.sum())
             self.active_cells += n
             self.active_total += n

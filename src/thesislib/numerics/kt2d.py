@@ -56,27 +56,42 @@ def fill_ghosts(h, m, n):
                 a[NX - 1 - g, j] = a[NX - 1 - G, j]
 
 
-@nb.njit(**_opts)
-def _prims_row(i, h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, rowmax):
-    """u, v, c, h^{3/2} and the rest flag of every cell of padded row i, then rowmax[i] =
-    (max |u| + c, max |v| + c, max h) over its interior cells (zeros in a ghost row), folded from the
-    stored values into four accumulators each (:func:`.core.gt_max`: the bits of one fold in cell
-    order; the loop of the primitives alone runs twice as fast as with the fold in it)."""
-    NX, NY = h.shape
-    for j in range(NY):
-        hh = h[i, j]
+@nb.njit(inline="always", **_opts)
+def _prims_cells(h, m, n, h_dry, sqrt_gc, u, v, c, h15, st):
+    """u, v (zero below h_dry), c = sqrt(g cos h), h^{3/2} and the rest flag of the cells of 1-D
+    views of the fields (a row, or a segment of one).  The loop runs over the views' own length:
+    LLVM vectorises it so, and not over a range j0 <= j < j1 of a 2-D array (4 times slower)."""
+    for j in range(h.shape[0]):
+        hh = h[j]
         wet = hh > h_dry
         inv = 1.0 / (hh if wet else 1.0)
         if not wet:
             inv = 0.0
-        mm = m[i, j]
-        nn = n[i, j]
+        mm = m[j]
+        nn = n[j]
         sq = math.sqrt(hh if hh > 0.0 else 0.0)
-        u[i, j] = mm * inv
-        v[i, j] = nn * inv
-        c[i, j] = sqrt_gc * sq
-        h15[i, j] = hh * sq
-        st[i, j] = rest_flag(hh, mm == 0.0 and nn == 0.0, h_dry)
+        u[j] = mm * inv
+        v[j] = nn * inv
+        c[j] = sqrt_gc * sq
+        h15[j] = hh * sq
+        st[j] = rest_flag(hh, mm == 0.0 and nn == 0.0, h_dry)
+
+
+@nb.njit(inline="always", **_opts)
+def _prims_seg(i, j0, j1, h, m, n, h_dry, sqrt_gc, u, v, c, h15, st):
+    """:func:`_prims_cells` of the cells j0 <= j < j1 of padded row i."""
+    _prims_cells(h[i, j0:j1], m[i, j0:j1], n[i, j0:j1], h_dry, sqrt_gc, u[i, j0:j1], v[i, j0:j1], c[i, j0:j1],
+                 h15[i, j0:j1], st[i, j0:j1])
+
+
+@nb.njit(**_opts)
+def _prims_row(i, h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, rowmax):
+    """:func:`_prims_cells` of every cell of padded row i, then rowmax[i] = (max |u| + c,
+    max |v| + c, max h) over its interior cells (zeros in a ghost row), folded from the stored
+    values into four accumulators each (:func:`.core.gt_max`: the bits of one fold in cell order;
+    the loop of the primitives alone runs twice as fast as with the fold in it)."""
+    NX, NY = h.shape
+    _prims_cells(h[i], m[i], n[i], h_dry, sqrt_gc, u[i], v[i], c[i], h15[i], st[i])
     a0 = a1 = a2 = a3 = 0.0
     b0 = b1 = b2 = b3 = 0.0
     q0 = q1 = q2 = q3 = 0.0
@@ -376,6 +391,75 @@ def face_fluxes_tiles_serial(runs, cedge, trow, tcol, comp, h, u, v, c, h15, st,
     for r in range(runs.shape[0]):
         _flux_run(r, runs, cedge, trow, tcol, comp, h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy,
                   FXh, FXm, FXn, FYh, FYm, FYn)
+
+
+@nb.njit(inline="always", **_opts)
+def _fold_columns(ca, cb, cq, h, u, v, c):
+    """ca[j] <- gt_max(ca[j], |u[j]| + c[j]), cb with |v| + c, cq with h: column maxima of 1-D
+    views, updated by one row (an elementwise loop over the views, which LLVM vectorises)."""
+    for j in range(h.shape[0]):
+        cc = c[j]
+        ca[j] = gt_max(ca[j], abs(u[j]) + cc)
+        cb[j] = gt_max(cb[j], abs(v[j]) + cc)
+        cq[j] = gt_max(cq[j], h[j])
+
+
+@nb.njit(**_opts)
+def _prims_run(r, runs, cedge, trow, tcol, h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, tmax):
+    """:func:`_prims_seg` of the rows of run r, then tmax[bi, bj] = (max |u| + c, max |v| + c,
+    max h) of each of its tiles: the column maxima over the run's rows (:func:`_fold_columns`),
+    then those of each tile's columns (:func:`.core.gt_max` from +0.0 throughout: the bits of the
+    row maxima of :func:`primitives` over the same cells, whatever the grouping)."""
+    i0 = runs[r, 0] + G
+    i1 = runs[r, 1] + G
+    j0 = runs[r, 2] + G
+    j1 = runs[r, 3] + G
+    acc = np.zeros((3, j1 - j0))
+    ca, cb, cq = acc[0], acc[1], acc[2]
+    for i in range(i0, i1):
+        _prims_seg(i, j0, j1, h, m, n, h_dry, sqrt_gc, u, v, c, h15, st)
+        _fold_columns(ca, cb, cq, h[i, j0:j1], u[i, j0:j1], v[i, j0:j1], c[i, j0:j1])
+    bi = trow[runs[r, 0]]
+    for bj in range(tcol[runs[r, 2]], tcol[runs[r, 3] - 1] + 1):
+        a = 0.0
+        b = 0.0
+        q = 0.0
+        for k in range(cedge[bj] + G - j0, cedge[bj + 1] + G - j0):
+            a = gt_max(a, ca[k])
+            b = gt_max(b, cb[k])
+            q = gt_max(q, cq[k])
+        tmax[bi, bj, 0] = a
+        tmax[bi, bj, 1] = b
+        tmax[bi, bj, 2] = q
+
+
+@nb.njit(**_opts)
+def _prims_frame(h, m, n, h_dry, sqrt_gc, u, v, c, h15, st):
+    """:func:`_prims_cells` of the ghost cells (the frame of G cells around the interior)."""
+    NX, NY = h.shape
+    k = slice(G, NX - G)
+    for g in range(G):
+        for i in (g, NX - 1 - g):  # a ghost row
+            _prims_cells(h[i], m[i], n[i], h_dry, sqrt_gc, u[i], v[i], c[i], h15[i], st[i])
+        for j in (g, NY - 1 - g):  # a ghost column of the interior rows
+            _prims_cells(h[k, j], m[k, j], n[k, j], h_dry, sqrt_gc, u[k, j], v[k, j], c[k, j], h15[k, j], st[k, j])
+
+
+@nb.njit(parallel=True, **_opts)
+def primitives_tiles(runs, cedge, trow, tcol, h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, tmax):
+    """:func:`primitives` on the ghost cells and the cells of the runs of tiles, with the maxima
+    per tile (:func:`_prims_run`) instead of per row; the other cells and tiles keep their values
+    (the driver's ``_dirty``: those of the same state)."""
+    _prims_frame(h, m, n, h_dry, sqrt_gc, u, v, c, h15, st)
+    for r in nb.prange(runs.shape[0]):
+        _prims_run(r, runs, cedge, trow, tcol, h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, tmax)
+
+
+@nb.njit(**_opts)
+def primitives_tiles_serial(runs, cedge, trow, tcol, h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, tmax):
+    _prims_frame(h, m, n, h_dry, sqrt_gc, u, v, c, h15, st)
+    for r in range(runs.shape[0]):
+        _prims_run(r, runs, cedge, trow, tcol, h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, tmax)
 
 
 @nb.njit(parallel=True, **_opts)

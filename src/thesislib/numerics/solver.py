@@ -68,6 +68,8 @@ class KT2D(Solver):
         if active_set is None:
             active_set = self.nx * self.ny >= ACTIVE_MIN_CELLS
         self._init_active(active_set, self.ACTIVE_TILE)
+        self.w["tmax"] = np.zeros((*self._tile_grid, 3))  # maxima per tile (kt2d.primitives_tiles)
+        self._tmax_ok = False  # w["tmax"] holds the maxima of the stored primitives (else w["rowmax"])
 
     @property
     def shape(self):
@@ -107,12 +109,33 @@ class KT2D(Solver):
         return self._h1, self._m1, self._n1
 
     def _fill(self, U, t):
+        """Ghost cells and primitives of U.  With the active set, after a stage on tiles, only in the
+        tiles that the stages since the last fill computed (``_dirty``, :mod:`.driver`, "Active
+        set"): elsewhere U is the state whose primitives the work arrays hold, bit for bit; the
+        maxima of the time step are then kept per tile."""
         w = self.w
         kt2d.fill_ghosts(*U)
-        (kt2d.primitives if self._par() else kt2d.primitives_serial)(*U, self.h_dry, self.sqrt_gc, w["u"], w["v"],
-                                                                     w["c"], w["h15"], w["st"], w["rowmax"])
+        prims = (w["u"], w["v"], w["c"], w["h15"], w["st"])
+        d = self._dirty
+        if d is None or not self._active_set:
+            (kt2d.primitives if self._par() else kt2d.primitives_serial)(*U, self.h_dry, self.sqrt_gc, *prims,
+                                                                         w["rowmax"])
+            self._tmax_ok = False
+        else:
+            runs = d if self._tmax_ok else self._all_runs
+            (kt2d.primitives_tiles if self._par() else kt2d.primitives_tiles_serial)(
+                runs, self._tile_edges[1], self._tile_of[0], self._tile_of[1], *U, self.h_dry, self.sqrt_gc, *prims,
+                w["tmax"])
+            self._tmax_ok = True
+        if self._active_set:
+            self._dirty = self._no_runs  # the primitives are those of U
 
     def _row_maxima(self):
+        """(max |u| + c, max |v| + c, max h) over the interior, from the maxima per row or per tile
+        of the last ``_fill`` (each folded from +0.0 with ``gt_max``: the same values)."""
+        if self._tmax_ok:
+            tm = self.w["tmax"]
+            return float(tm[:, :, 0].max()), float(tm[:, :, 1].max()), float(tm[:, :, 2].max())
         rm = self.w["rowmax"][2:-2]
         return float(rm[:, 0].max()), float(rm[:, 1].max()), float(rm[:, 2].max())
 
