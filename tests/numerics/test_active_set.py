@@ -274,3 +274,54 @@ def test_default_is_on_for_large_grids_only():
     assert a2.make_solver(a2.Avalanche2DParams.from_dict({**CASE, "active_set": True})).active_set is True
     with pytest.raises(ValueError, match="active_set"):
         a2.Avalanche2DParams.from_dict({**CASE, "active_set": "yes"})
+
+
+def _choose_numpy(st, ch, e0, e1):
+    """The tiles of a stage written with numpy (the driver's formulation before the numba pass):
+    the 3 x 3 maximum of changed_at by shifted copies, then the runs from the edges of comp."""
+    near = ch.copy()
+    for ax in range(2):
+        m = near.copy()
+        lo = [slice(None)] * 2
+        hi = [slice(None)] * 2
+        lo[ax], hi[ax] = slice(None, -1), slice(1, None)
+        np.maximum(m[tuple(lo)], near[tuple(hi)], out=m[tuple(lo)])
+        np.maximum(m[tuple(hi)], near[tuple(lo)], out=m[tuple(hi)])
+        near = m
+    comp = ~((st >= 0) & (near < st))
+    d = np.diff(np.pad(comp.astype(np.int8), ((0, 0), (1, 1))), axis=1)
+    row, start = np.nonzero(d == 1)
+    stop = np.nonzero(d == -1)[1]
+    runs = np.stack([e0[row], e0[row + 1], e1[start], e1[stop]], axis=1) if row.size else np.empty((0, 4), np.int64)
+    return comp.astype(np.uint8), runs
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_choice_of_tiles_and_record_equal_their_numpy_formulation(seed):
+    """``driver._choose_tiles`` and ``driver._record_tiles`` (numba passes over the grid of tiles)
+    give the tiles, runs and record of the array formulation, on random records of grids of
+    1 x 1 to 9 x 13 tiles, fixed tiles and changes spread at random."""
+    from thesislib.numerics import driver as D
+
+    rng = np.random.default_rng(seed)
+    for _ in range(40):
+        TR, TC = int(rng.integers(1, 10)), int(rng.integers(1, 14))
+        k = int(rng.integers(5, 50))
+        st = np.where(rng.random((TR, TC)) < 0.6, rng.integers(0, k, (TR, TC)), -1).astype(np.int64)
+        ch = rng.integers(-1, k, (TR, TC)).astype(np.int64)
+        e0 = np.cumsum(np.r_[0, rng.integers(2, 20, TR)]).astype(np.int64)
+        e1 = np.cumsum(np.r_[0, rng.integers(2, 5, TC)]).astype(np.int64)
+        comp = np.empty((TR, TC), np.uint8)
+        runs = np.empty((TR * ((TC + 1) // 2), 4), np.int64)
+        r = D._choose_tiles(st, ch, e0, e1, comp, runs)
+        want_comp, want_runs = _choose_numpy(st, ch, e0, e1)
+        assert np.array_equal(comp, want_comp) and np.array_equal(runs[:r], want_runs)
+        chg = (rng.random((TR, TC)) < 0.3).astype(np.uint8)
+        fix = (rng.random((TR, TC)) < 0.5).astype(np.uint8)
+        ncells = rng.integers(1, 40, (TR, TC)).astype(np.int64)
+        st2, ch2 = st.copy(), ch.copy()
+        done = D._record_tiles(comp, chg, fix, k, ch2, st2, ncells)
+        c = comp != 0
+        ch[c & (chg != 0)] = k
+        st[c] = np.where(fix[c] != 0, k, -1)
+        assert np.array_equal(ch2, ch) and np.array_equal(st2, st) and done == int(ncells[c].sum())

@@ -95,11 +95,11 @@ keep their fluxes (the same inputs gave them), so the boundary outflow, the volu
 primitives and the time step are those of full-domain stepping.  The primitives, too, are computed
 only where the state can have changed: the driver records in ``_dirty`` the runs of the tiles that
 the stage since the last ``_fill`` computed (None: unknown, after a reset, a full-domain stage or a
-second stage without a ``_fill``), and a ``_fill`` that reads it (KT2D) computes the primitives of those tiles and of the ghost
-cells, and the maxima of the time step per tile; on every other tile the state is the one whose
-primitives the work arrays hold (stage 1's output there is U^n; stage 2's, in place, is U^(1)), and
-a maximum is the same bits whatever the grouping (:func:`.core.gt_max`).
-When a stage computes more than :attr:`Solver.active_max_fraction` of the
+second stage without a ``_fill``), and a ``_fill`` that reads it (KT2D) computes the primitives of
+those tiles and of the ghost cells, and the maxima of the time step per tile; on every other tile
+the state is the one whose primitives the work arrays hold (stage 1's output there is U^n; stage
+2's, in place, is U^(1)), and a maximum is the same bits whatever the grouping
+(:func:`.core.gt_max`).  When a stage computes more than :attr:`Solver.active_max_fraction` of the
 cells (KT2D: 0.4, where the tile kernels and the record cost more than they save), the next
 ``ACTIVE_FULL_STAGES`` stages use the full-domain kernels and then the record starts afresh: a
 choice of speed, with the same results.  The record (``_stable_at``, ``_changed_at`` per tile) is not saved in a
@@ -156,6 +156,59 @@ def _admissible(fields):
                 if not (abs(v) < math.inf):
                     return False
     return True
+
+
+@nb.njit(cache=True)
+def _choose_tiles(stable_at, changed_at, e0, e1, comp, runs):
+    """The tiles of a stage on a 2-D grid of tiles: comp[bi, bj] = 0 where the tile is fixed
+    (stable_at >= 0) and no tile of its neighbourhood (itself and its 8 neighbours) has changed
+    since (changed_at < stable_at), else 1; runs[:r] = (e0[bi], e0[bi + 1], e1[start], e1[stop])
+    for the maximal runs start <= bj < stop of computed tiles of each tile row, row by row, left to
+    right (``e0``/``e1``: the tile edges per axis).  Returns r."""
+    TR, TC = stable_at.shape
+    r = 0
+    for bi in range(TR):
+        i0 = max(bi - 1, 0)
+        i1 = min(bi + 2, TR)
+        start = -1
+        for bj in range(TC + 1):
+            on = False
+            if bj < TC:
+                s = stable_at[bi, bj]
+                on = s < 0
+                if not on:
+                    near = changed_at[i0, max(bj - 1, 0)]
+                    for ii in range(i0, i1):
+                        for jj in range(max(bj - 1, 0), min(bj + 2, TC)):
+                            near = max(near, changed_at[ii, jj])
+                    on = not near < s
+                comp[bi, bj] = 1 if on else 0
+            if on and start < 0:
+                start = bj
+            elif not on and start >= 0:
+                runs[r, 0] = e0[bi]
+                runs[r, 1] = e0[bi + 1]
+                runs[r, 2] = e1[start]
+                runs[r, 3] = e1[bj]
+                r += 1
+                start = -1
+    return r
+
+
+@nb.njit(cache=True)
+def _record_tiles(comp, chg, fix, k, changed_at, stable_at, ncells):
+    """The record after stage k (:meth:`Solver._active_end`): on every computed tile, changed_at = k
+    where it changed, stable_at = k where it is a fixed point, else -1.  Returns the cells computed."""
+    done = 0
+    TR, TC = comp.shape
+    for bi in range(TR):
+        for bj in range(TC):
+            if comp[bi, bj] != 0:
+                if chg[bi, bj] != 0:
+                    changed_at[bi, bj] = k
+                stable_at[bi, bj] = k if fix[bi, bj] != 0 else -1
+                done += ncells[bi, bj]
+    return done
 
 
 class _ActiveTiles:
@@ -243,6 +296,8 @@ class Solver:
         """Tiles of the active set (module doc): blocks of ``tile`` cells (per direction of
         ``shape``; a remainder of one cell is merged into the last block, so that every tile is at
         least 2 cells wide and the stencil of a tile lies within it and its neighbour tiles)."""
+        if len(self.shape) != 2 or len(tile) != 2:
+            raise ValueError(f"active-set tiles: a 2-D grid and a 2-D tile, got shape {self.shape!r}, tile {tile!r}")
         edges = []
         for n, t in zip(self.shape, tile):
             if int(t) < 2:
@@ -263,7 +318,9 @@ class Solver:
         self._tile_edges = edges  # per axis: the first cell of every tile, and n
         # per axis: the tile of every cell
         self._tile_of = [np.repeat(np.arange(len(e) - 1, dtype=np.int64), np.diff(e)) for e in edges]
-        self._all_runs = self._runs_of(np.ones(grid, dtype=bool))  # every tile, as runs
+        self._tile_total = int(self._tile_ncells.sum())
+        self._runs_buf = np.empty((grid[0] * ((grid[1] + 1) // 2), 4), dtype=np.int64)  # most runs a stage can have
+        self._all_runs = self._choose(np.full(grid, -1, dtype=np.int64), np.zeros(grid, dtype=np.int64))[1]
         self._no_runs = self._all_runs[:0]
         self._kstage = 0
         self._reset_at = 0  # the stage that follows the last reset of the record (it computes every tile)
@@ -307,7 +364,8 @@ class Solver:
     def _active_begin(self) -> None:
         """The tiles to compute in this stage: all but those that are fixed (their last computation,
         at stage s, left them unchanged and :func:`.core.rest_is_fixed` held for every cell) and
-        whose neighbourhood (the tile and its neighbours) has not changed since stage s."""
+        whose neighbourhood (the tile and its neighbours) has not changed since stage s
+        (:func:`_choose_tiles`, one numba pass over the grid of tiles)."""
         if not self._active_set:
             self._act = None
             return
@@ -316,48 +374,24 @@ class Solver:
                 self._act = None
                 return
             self.reset_active()  # those stages kept no record: this one computes every tile
-        st = self._stable_at
-        near = self._changed_at.copy()  # max of changed_at over each tile's neighbourhood
-        for ax in range(near.ndim):
-            m = near.copy()
-            lo = [slice(None)] * near.ndim
-            hi = [slice(None)] * near.ndim
-            lo[ax], hi[ax] = slice(None, -1), slice(1, None)
-            np.maximum(m[tuple(lo)], near[tuple(hi)], out=m[tuple(lo)])
-            np.maximum(m[tuple(hi)], near[tuple(lo)], out=m[tuple(hi)])
-            near = m
-        comp = ~((st >= 0) & (near < st))
-        self._act = _ActiveTiles(comp.astype(np.uint8), self._runs_of(comp))
+        comp, runs = self._choose(self._stable_at, self._changed_at)
+        self._act = _ActiveTiles(comp, runs)
 
-    def _runs_of(self, comp):
-        """The maximal runs of the tiles where ``comp`` is true, along the last axis (the
-        ``runs`` of :class:`_ActiveTiles`)."""
-        c = comp.reshape(-1, comp.shape[-1]).astype(np.int8)
-        d = np.diff(np.pad(c, ((0, 0), (1, 1))), axis=1)
-        row, start = np.nonzero(d == 1)
-        stop = np.nonzero(d == -1)[1]  # same order: row by row, left to right
-        lead = np.unravel_index(row, comp.shape[:-1]) if comp.ndim > 1 else ()
-        runs = np.empty((row.size, 2 * comp.ndim), dtype=np.int64)
-        for ax, bi in enumerate(lead):
-            e = self._tile_edges[ax]
-            runs[:, 2 * ax] = e[bi]
-            runs[:, 2 * ax + 1] = e[bi + 1]
-        e = self._tile_edges[-1]
-        runs[:, -2] = e[start]
-        runs[:, -1] = e[stop]
-        return runs
+    def _choose(self, stable_at, changed_at):
+        """(comp, runs) of :class:`_ActiveTiles` from a record (:func:`_choose_tiles`)."""
+        comp = np.empty(self._tile_grid, dtype=np.uint8)
+        r = _choose_tiles(stable_at, changed_at, self._tile_edges[0], self._tile_edges[1], comp, self._runs_buf)
+        return comp, self._runs_buf[:r].copy()
 
     def _active_end(self) -> None:
         a = self._act
         k = self._kstage
         if a is not None:
-            comp = a.comp != 0
-            self._changed_at[comp & (a.chg != 0)] = k
-            self._stable_at[comp] = np.where(a.fix[comp] != 0, k, -1)
+            done = _record_tiles(a.comp, a.chg, a.fix, k, self._changed_at, self._stable_at, self._tile_ncells)
+            total = self._tile_total
             # the tiles this stage wrote; after two stages without a _fill between them, unknown
             d = self._dirty
             self._dirty = a.runs if d is not None and d.shape[0] == 0 else None
-            done, total = int(self._tile_ncells[comp].sum()), int(self._tile_ncells.sum())
             self.active_cells += done
             self.active_total += total
             self._act = None
@@ -368,7 +402,7 @@ class Solver:
                 self._full_until = k + 1 + self.ACTIVE_FULL_STAGES
         elif self._active_set:  # a full-domain stage of active_max_fraction
             self._dirty = None
-            n = int(self._tile_ncells.sum())
+            n = self._tile_total
             self.active_cells += n
             self.active_total += n
         self._kstage = k + 1
