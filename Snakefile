@@ -32,6 +32,12 @@ CONFIG_ARGS = " ".join(
 )
 # seconds one notebook cell may take (config key notebook_cell_timeout_s; config/paper.yaml raises it)
 NOTEBOOK_TIMEOUT_S = thesis_config.notebook_timeout(config)
+# Every thesislib command runs its numba kernels on the job's own threads ({threads}: 1 unless the
+# rule or a profile's set-threads says more).  Without it numba takes every core for each job, and a
+# parallel kernel beside another job waits for its second thread at every region: a thesis-grid 2-D
+# step took 12.6-20.0 ms on 2 threads beside one other job against 11.4-11.5 ms on one
+# (docs/performance.md section 4).  The results do not depend on the thread count.
+NUMBA_THREADS = "NUMBA_NUM_THREADS={threads} "
 FIGURES = [f"{c}/{n}" for (c, n) in thesis_figures.registry()]
 TABLES = [f"{c}/{n}" for (c, n) in thesis_tables.registry()]
 NOTEBOOKS = sorted(p.stem for p in Path(workflow.basedir, "chapters").glob("[0-9][0-9]_*.py"))
@@ -124,7 +130,7 @@ rule warm_numba:
     conda:
         "envs/thesislib.yaml"
     shell:
-        "thesislib warm --stamp {output} > {log} 2>&1"
+        NUMBA_THREADS + "thesislib warm --stamp {output} > {log} 2>&1"
 
 
 # one rule per registered model, simulate_<model> (e.g. simulate_avalanche2d), so that a cluster
@@ -153,7 +159,7 @@ for _model, _spec in SIM_MODELS.items():
         conda:
             "envs/thesislib.yaml"
         shell:
-            "thesislib simulate {params.model} --config {params.configs} --run {wildcards.run} "
+            NUMBA_THREADS + "thesislib simulate {params.model} --config {params.configs} --run {wildcards.run} "
             "--out {output} --checkpoint {params.checkpoint} {params.every} --restart --threads {threads} > {log} 2>&1"
 
 
@@ -176,7 +182,7 @@ rule figure:
     conda:
         "envs/thesislib.yaml"
     shell:
-        "thesislib figure {wildcards.chapter} {wildcards.name} --config {params.configs} --rule figure "
+        NUMBA_THREADS + "thesislib figure {wildcards.chapter} {wildcards.name} --config {params.configs} --rule figure "
         "--out {output.pdf} {output.png} > {log} 2>&1"
 
 
@@ -194,7 +200,7 @@ rule table:
     conda:
         "envs/thesislib.yaml"
     shell:
-        "thesislib table {wildcards.chapter} {wildcards.name} --config {params.configs} --rule table "
+        NUMBA_THREADS + "thesislib table {wildcards.chapter} {wildcards.name} --config {params.configs} --rule table "
         "--out {output.csv} {output.tex} > {log} 2>&1"
 
 
@@ -208,7 +214,7 @@ rule mathjax:
     conda:
         "envs/thesislib.yaml"
     shell:
-        "thesislib mathjax build/chapters > {log} 2>&1"
+        NUMBA_THREADS + "thesislib mathjax build/chapters > {log} 2>&1"
 
 
 # the same code (thesislib.render) as tests/test_notebook_render.py: executed with the
@@ -231,7 +237,7 @@ rule notebook:
     conda:
         "envs/thesislib.yaml"
     shell:
-        "thesislib render-notebook {input.source} --root . --config {params.configs} --timeout {params.timeout} "
+        NUMBA_THREADS + "thesislib render-notebook {input.source} --root . --config {params.configs} --timeout {params.timeout} "
         "--ipynb {output.ipynb} --html {output.html} > {log} 2>&1"
 
 
@@ -254,7 +260,7 @@ rule summary:
     conda:
         "envs/thesislib.yaml"
     shell:
-        "thesislib summarise {wildcards.chapter} --config {params.configs} --out {output} > {log} 2>&1"
+        NUMBA_THREADS + "thesislib summarise {wildcards.chapter} --config {params.configs} --out {output} > {log} 2>&1"
 
 # the committed summaries of the runs beyond the thesis at the paper resolution (BEYOND_SUMMARIES);
 # each grows run by run: the runs present now, the committed rows of the others
@@ -273,7 +279,7 @@ rule summary_beyond:
     conda:
         "envs/thesislib.yaml"
     shell:
-        "thesislib summarise {wildcards.name} --config {params.configs} --out {output} > {log} 2>&1"
+        NUMBA_THREADS + "thesislib summarise {wildcards.name} --config {params.configs} --out {output} > {log} 2>&1"
 
 
 # the manuscript (paper/main.typ, Typst) compiled with the repository root as the Typst root
@@ -297,7 +303,7 @@ rule paper:
     conda:
         "envs/thesislib.yaml"
     shell:
-        "thesislib paper --root . --out {output} > {log} 2>&1"
+        NUMBA_THREADS + "thesislib paper --root . --out {output} > {log} 2>&1"
 
 # ---------------------------------------------------------------- the static site (thesislib.site)
 # build/site/: front page, the executed chapters (with their MathJax), the figure gallery, the
@@ -327,7 +333,7 @@ rule site:
     conda:
         "envs/thesislib.yaml"
     shell:
-        "thesislib site --out {output} --config {params.configs} --pdf {input.pdf} > {log} 2>&1"
+        NUMBA_THREADS + "thesislib site --out {output} --config {params.configs} --pdf {input.pdf} > {log} 2>&1"
 
 # ---------------------------------------------------------------- ch04 beyond the thesis: movie of a 2-D cone run
 rule cone2d_movie:
@@ -342,7 +348,7 @@ rule cone2d_movie:
     conda:
         "envs/thesislib.yaml"
     shell:
-        "thesislib movie {input} --out {output} --rule cone2d_movie --config {params.configs} > {log} 2>&1"
+        NUMBA_THREADS + "thesislib movie {input} --out {output} --rule cone2d_movie --config {params.configs} > {log} 2>&1"
 
 # ---- the 2-D cone study (ch04: cone2d_study: in the config; table ch04/cone2d_study): the runs
 # cs_<base>_<variant> are ordinary cone2d runs (rule simulate_cone2d); config/cone2d_study.yaml lists them
@@ -364,7 +370,7 @@ rule cone2d_study:
     conda:
         "envs/thesislib.yaml"
     shell:
-        "thesislib summarise cone2d_study --out {output} --config {params.configs} > {log} 2>&1"
+        NUMBA_THREADS + "thesislib summarise cone2d_study --out {output} --config {params.configs} > {log} 2>&1"
 
 
 # ---- the face-rule scheme study (ch03: scheme_study: in the config; table ch03/scheme_study):

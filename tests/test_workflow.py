@@ -108,7 +108,7 @@ def test_thesis_resolution_config_overrides_the_default():
     # the commands that the rules run must merge config/config.yaml first, then --configfile,
     # so that `snakemake --configfile config/paper.yaml` really runs at the thesis's resolution
     res = subprocess.run(
-        [sys.executable, "-m", "snakemake", "-n", "-p", "--forceall", "--cores", "1",
+        [sys.executable, "-m", "snakemake", "-n", "-p", "--forceall", "--cores", "2",
          "--configfile", "config/paper.yaml"],
         cwd=ROOT,
         capture_output=True,
@@ -116,12 +116,32 @@ def test_thesis_resolution_config_overrides_the_default():
         timeout=300,
     )
     assert res.returncode == 0, res.stderr
-    cmds = [ln for ln in (res.stdout + res.stderr).splitlines()
-            if "thesislib simulate" in ln or "thesislib figure" in ln]
+    lines = (res.stdout + res.stderr).splitlines()
+    cmds = [ln for ln in lines if "thesislib simulate" in ln or "thesislib figure" in ln]
     assert cmds
     for ln in cmds:
         cfgs = ln.split("--config ")[1].split(" --")[0].split()
         assert cfgs[0] == "config/config.yaml" and cfgs[-1].endswith("config/paper.yaml"), ln
+    # every thesislib command runs numba on its job's threads: the multithreaded models' runs on the
+    # 2 cores given, every other job on one (a parallel kernel beside another job on numba's default
+    # of every core waits for its second thread at each region)
+    from thesislib.models import registry
+
+    multi = {m for m, spec in registry.models().items() if spec.multithreaded}
+    jobs = [ln for ln in lines if ln.startswith("Shell command:") and " thesislib " in ln]
+    assert len(jobs) > 100 and all(ln.startswith("Shell command: NUMBA_NUM_THREADS=") for ln in jobs)
+    seen = set()
+    for ln in jobs:
+        n = int(ln.split("NUMBA_NUM_THREADS=")[1].split()[0])
+        words = ln.split()
+        what = words[words.index("thesislib") + 1]
+        if what == "simulate":
+            model = words[words.index("simulate") + 1]
+            assert n == int(ln.split("--threads ")[1].split()[0]) == (2 if model in multi else 1), ln
+            seen.add(n)
+        else:
+            assert n == 1, ln
+    assert seen == {1, 2} and "avalanche2d" in multi
     # and the merged parameters of a run are the thesis grid
     from thesislib.simulate import run_params
 
