@@ -183,8 +183,8 @@ def test_paper_resolution_writes_the_summaries_beyond_the_thesis():
         cwd=ROOT, capture_output=True, text=True, timeout=300,
     )
     assert res.returncode == 0, res.stderr[-3000:]
-    cmds = [ln.strip().removeprefix("Shell command: ") for ln in (res.stdout + res.stderr).splitlines()
-            if "thesislib summarise" in ln]
+    cmds = [ln.strip().removeprefix("Shell command: ").removeprefix("NUMBA_NUM_THREADS=1 ")
+            for ln in (res.stdout + res.stderr).splitlines() if "thesislib summarise" in ln]
     for name, path in want.items():
         assert any(ln.startswith(f"thesislib summarise {name} --config config/config.yaml ")
                    and "config/paper.yaml --out " + path.as_posix() in ln for ln in cmds), (name, cmds)
