@@ -7,7 +7,7 @@ from thesislib import bench
 
 def test_every_subject_registers_one_benchmark():
     bench.run_all(quick=True, only=["friction"])  # imports every benchmark module
-    subjects = ["avalanche2d", "channel", "cone", "friction", "rollwaves", "rollwaves1d"]
+    subjects = ["avalanche2d", "channel", "cone", "cone2d", "friction", "rollwaves", "rollwaves1d"]
     assert sorted(bench._BENCHES) == bench.modules() == subjects
 
 

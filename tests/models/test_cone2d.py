@@ -118,3 +118,43 @@ def test_perturbed_gate_supplies_Q():
 def test_bad_parameters(kw, msg):
     with pytest.raises(ValueError, match=msg):
         cone2d.Cone2DParams(**{"ntheta": 256, **kw}).validate()
+
+
+
+def _every_row(s):
+    """The solver made to compute every row (the rows beyond the front too)."""
+    s._rows = lambda: s.nx + 2
+    return s
+
+
+@pytest.mark.parametrize("parallel", [False, True])
+def test_rows_beyond_the_front_skipped_bit_for_bit(parallel):
+    """The rows beyond the front are not computed (ktpolar module doc): the same steps, states and
+    volume budget as computing every row, bit for bit, for a flow spreading from a perturbed gate into
+    the dry cone (restarted once through set_state) and for a blob that leaves through the rim."""
+    p = cone2d.Cone2DParams(Q=37e-6, nr=254, ntheta=32, perturbation=0.05, perturbation_modes=8, seed=1)
+    a, b = cone2d.make_solver(p), _every_row(cone2d.make_solver(p))
+    c, d = _polar(nr=40), _every_row(_polar(nr=40))
+    R, T = np.meshgrid(c.rc, c.thc, indexing="ij")  # a cap of 2 mm, 15 mm wide, 10 mm inside the rim
+    x, y = R * np.cos(T - 1.0) - (c.rf[-1] - 0.01), R * np.sin(T - 1.0)
+    h = 2e-3 * np.clip(1 - (x * x + y * y) / 0.015**2, 0, None)
+    for s in (c, d):
+        s.set_state(h, 0.5 * h, 0.1 * h)  # moving outwards at 0.5 m/s
+    for s in (a, b, c, d):
+        s.parallel = parallel
+    ends = []
+    for k in range(700):
+        if k == 350:  # a restart: the first row beyond the front found afresh from the buffers
+            a.set_state(*a.get_state())
+        ends.append(a._rows())
+        assert a.step() == b.step()
+        if k < 200:
+            assert c.step() == d.step()
+    for s1, s2 in ((a, b), (c, d)):
+        for u, v in zip(s1.get_state(), s2.get_state()):
+            assert u.tobytes() == v.tobytes()
+        assert (s1.t, s1.inflow_volume, s1.outflow_volume) == (s2.t, s2.inflow_volume, s2.outflow_volume)
+    assert a.inflow_volume > 0 and c.outflow_volume > 0 and c.volume() > 0  # fed by the gate; the cap left by the rim
+    front = int(np.max(np.nonzero(a.get_state()[0].any(axis=1))[0]))  # the last wet interior row
+    # rows up to two beyond the front computed (padded index front + 2, exclusive end + 1), no more
+    assert 10 < front < a.nx - 20 and ends[-1] == front + 2 + 3 and min(ends) < 10

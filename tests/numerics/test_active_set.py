@@ -124,7 +124,8 @@ def test_fill_on_tiles_stores_the_primitives_of_the_whole_state(parallel):
             return
         counts[kind] += 1
         w = {k: np.empty_like(self.w[k]) for k in ("u", "v", "c", "h15", "st", "rowmax")}
-        kt2d.primitives_serial(*U, self.h_dry, self.sqrt_gc, w["u"], w["v"], w["c"], w["h15"], w["st"], w["rowmax"])
+        kt2d.primitives_serial(U[0].shape[0], *U, self.h_dry, self.sqrt_gc, w["u"], w["v"], w["c"], w["h15"], w["st"],
+                               w["rowmax"])
         for k in ("u", "v", "c", "h15", "st"):
             assert np.array_equal(self.w[k], w[k]) and np.array_equal(np.signbit(self.w[k]), np.signbit(w[k])), k
         rm = w["rowmax"][2:-2]

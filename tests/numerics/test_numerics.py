@@ -912,7 +912,7 @@ def test_face_fluxes_slopes_once_equal_slopes_per_face():
     assert np.count_nonzero(ref[1]) > 100 and np.count_nonzero(w["st"] == core.ST_HELD) > 0
     for kernel in (kt2d.face_fluxes, kt2d.face_fluxes_serial):
         got = [np.full_like(w[k], np.nan) for k in names]
-        kernel(*args, *got)
+        kernel(nx + 2, *args, *got)
         for k, a, b in zip(names, ref, got):
             assert a.tobytes() == b.tobytes(), k
 
@@ -975,7 +975,7 @@ def test_kt2d_row_maxima_equal_a_fold_in_cell_order(shape):
     m[rng.random(P) < 0.1] = -0.0
     for kern in (kt2d.primitives, kt2d.primitives_serial):
         w = [np.full(P, np.nan) for _ in range(5)] + [np.full((P[0], 3), np.nan)]
-        kern(h, m, n, h_dry, sqrt_gc, *w)
+        kern(P[0], h, m, n, h_dry, sqrt_gc, *w)
         u, v, c, h15, st, rowmax = w
         for i in range(P[0]):
             ax = ay = hm = 0.0

@@ -286,29 +286,30 @@ def _update_row(i, jlo, jhi, track, tcol, bi, chg, fix, h0, m0, n0, h, m, n, u, 
 # Both run the same row kernels, so they give identical results; the serial
 # one avoids the thread start-up cost on small grids.
 @nb.njit(parallel=True, **_opts)
-def primitives(h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, rowmax):
-    """Velocities (zero below h_dry), wave speed, h^{3/2}, at-rest flag, row maxima.
+def primitives(i1, h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, rowmax):
+    """Velocities (zero below h_dry), wave speed, h^{3/2}, at-rest flag, row maxima of the padded rows
+    0 <= i < i1 (``i1`` = h.shape[0]: every row; the other rows are left as they are).
 
     rowmax[i, 0] = max_j(|u| + c), rowmax[i, 1] = max_j(|v| + c), rowmax[i, 2] = max_j h
     over interior cells of padded row i."""
-    for i in nb.prange(h.shape[0]):
+    for i in nb.prange(i1):
         _prims_row(i, h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, rowmax)
 
 
 @nb.njit(**_opts)
-def primitives_serial(h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, rowmax):
-    for i in range(h.shape[0]):
+def primitives_serial(i1, h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, rowmax):
+    for i in range(i1):
         _prims_row(i, h, m, n, h_dry, sqrt_gc, u, v, c, h15, st, rowmax)
 
 
 @nb.njit(parallel=True, **_opts)
-def face_fluxes(h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn):
-    """Total (convective minus viscous) fluxes on every face.
+def face_fluxes(i1, h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn):
+    """Total (convective minus viscous) fluxes on every face of the padded rows 1 <= i < i1
+    (``i1`` = nx + 2 = h.shape[0] - 2: every face; a smaller ``i1`` leaves the other faces as they are).
 
     FX*[i - 1, j - G] is the flux through the face between padded cells (i, j)
     and (i + 1, j), i = 1 .. nx + 1; FY*[i - G, j - 1] the flux between (i, j)
     and (i, j + 1), j = 1 .. ny + 1."""
-    i1 = h.shape[0] - 2
     for k in nb.prange((i1 - 1 + FLUX_CHUNK - 1) // FLUX_CHUNK):
         lo = 1 + k * FLUX_CHUNK
         _flux_rows(lo, min(lo + FLUX_CHUNK, i1), h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy,
@@ -316,9 +317,8 @@ def face_fluxes(h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy, FXh, FXm
 
 
 @nb.njit(**_opts)
-def face_fluxes_serial(h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn):
-    _flux_rows(1, h.shape[0] - 2, h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm,
-               FYn)
+def face_fluxes_serial(i1, h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn):
+    _flux_rows(1, i1, h, u, v, c, h15, st, rules, theta, half_gc, nu, dx, dy, FXh, FXm, FXn, FYh, FYm, FYn)
 
 
 @nb.njit(parallel=True, **_opts)

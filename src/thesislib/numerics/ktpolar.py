@@ -35,6 +35,18 @@ and the rim outflow: mass is conserved across the seam to round-off (tested).
 A cell whose new thickness is at most h_dry stores the momentum (0.0, 0.0) whatever q* is
 (:func:`.core.project_cell`): :func:`update` stores it without computing q* (the same bits).
 
+The rows beyond the front.  The flow enters at the gate and spreads outwards, so for much of a run the
+outer rows are dry: exactly +0.0 in h, h u_r and h u_theta.  A row whose stencil (the two rows on
+either side) and whose step-start state are +0.0 leaves the stage as +0.0, whatever its face fluxes
+(hn = a0 (+0) + a1 (+0 + dt (+-0)) = +0, and a cell at or below h_dry stores the momentum 0.0).  The
+solver keeps ``_wet_end``, the first row from which on all six state buffers (U^n and U^(1)) hold +0.0:
+:meth:`KTPolar.reset_active` (which ``set_state`` calls) sets U^(1) to +0.0 and finds it afresh from
+the state, and each stage raises it from the rows it computed.  A stage computes the face fluxes and
+the update of the rows before ``_wet_end + 2`` only, a fill the primitives of the rows before
+``_wet_end`` (those of the rows beyond, the primitives of +0.0 computed by the first fill after a reset,
+stay valid).  The other faces are not read (the rim flux is 0.0 while they are not computed), so the
+results are those of stepping every row, bit for bit (tested).
+
 Boundaries.  Inner face r = R_gate: the gate state (4.3) of each azimuthal cell j, (h_gj, u_g) with
 v = 0 in the ghost cells, and the physical flux (h_gj u_g, h_gj u_g^2 + gc h_gj^2/2, 0) plus the viscous
 flux through the gate face, as in :mod:`.ktradial` (every characteristic of a Fr >= 1 inflow enters).
@@ -128,16 +140,17 @@ def _face_row(i, u, v, h15, nu, dr, dth, rc, rf, gate_fh, gate_fm, FXh, FXm, FXn
 
 
 @nb.njit(parallel=True, **_opts)
-def polar_face_terms(u, v, h15, nu, dr, dth, rc, rf, gate_fh, gate_fm, FXh, FXm, FXn, FYm, FYn):
-    """On the KT convective fluxes: the gate-face flux and minus the polar viscous fluxes
-    (r-faces: T_rr, T_rt; theta-faces: T_rt, T_tt; module doc)."""
-    for i in nb.prange(1, u.shape[0] - 2):
+def polar_face_terms(i1, u, v, h15, nu, dr, dth, rc, rf, gate_fh, gate_fm, FXh, FXm, FXn, FYm, FYn):
+    """On the KT convective fluxes of the padded rows 1 <= i < i1 (:func:`.kt2d.face_fluxes`): the
+    gate-face flux and minus the polar viscous fluxes (r-faces: T_rr, T_rt; theta-faces: T_rt, T_tt;
+    module doc)."""
+    for i in nb.prange(1, i1):
         _face_row(i, u, v, h15, nu, dr, dth, rc, rf, gate_fh, gate_fm, FXh, FXm, FXn, FYm, FYn)
 
 
 @nb.njit(**_opts)
-def polar_face_terms_serial(u, v, h15, nu, dr, dth, rc, rf, gate_fh, gate_fm, FXh, FXm, FXn, FYm, FYn):
-    for i in range(1, u.shape[0] - 2):
+def polar_face_terms_serial(i1, u, v, h15, nu, dr, dth, rc, rf, gate_fh, gate_fm, FXh, FXm, FXn, FYm, FYn):
+    for i in range(1, i1):
         _face_row(i, u, v, h15, nu, dr, dth, rc, rf, gate_fh, gate_fm, FXh, FXm, FXn, FYm, FYn)
 
 
@@ -185,20 +198,21 @@ def _update_row(i, h0, m0, n0, h, m, n, u, v, h15, c, FXh, FXm, FXn, FYh, FYm, F
 
 
 @nb.njit(parallel=True, **_opts)
-def update(h0, m0, n0, h, m, n, u, v, h15, c, FXh, FXm, FXn, FYh, FYm, FYn, rc, rf, a0, a1, dt, dr, dth,
+def update(i1, h0, m0, n0, h, m, n, u, v, h15, c, FXh, FXm, FXn, FYh, FYm, FYn, rc, rf, a0, a1, dt, dr, dth,
            g_sin, gc, half_gc, nu, h_dry, law, p, ho, mo, no):
-    """One SSP-RK2 stage on the interior cells: flux divergence with the radial face factors, the
-    geometric sources (hoop pressure gc h^2/(2r), centripetal h v^2/r, Coriolis-like -h u v/r, the
-    viscous -T_tt/r and T_rt/r), gravity, :func:`.core.ssp_combine` and :func:`.core.project_cell`."""
-    for i in nb.prange(G, h.shape[0] - G):
+    """One SSP-RK2 stage on the interior cells of the padded rows G <= i < i1 (i1 = nr + G: every
+    cell): flux divergence with the radial face factors, the geometric sources (hoop pressure
+    gc h^2/(2r), centripetal h v^2/r, Coriolis-like -h u v/r, the viscous -T_tt/r and T_rt/r), gravity,
+    :func:`.core.ssp_combine` and :func:`.core.project_cell`."""
+    for i in nb.prange(G, i1):
         _update_row(i, h0, m0, n0, h, m, n, u, v, h15, c, FXh, FXm, FXn, FYh, FYm, FYn, rc, rf, a0, a1, dt, dr,
                     dth, g_sin, gc, half_gc, nu, h_dry, law, p, ho, mo, no)
 
 
 @nb.njit(**_opts)
-def update_serial(h0, m0, n0, h, m, n, u, v, h15, c, FXh, FXm, FXn, FYh, FYm, FYn, rc, rf, a0, a1, dt, dr, dth,
-                  g_sin, gc, half_gc, nu, h_dry, law, p, ho, mo, no):
-    for i in range(G, h.shape[0] - G):
+def update_serial(i1, h0, m0, n0, h, m, n, u, v, h15, c, FXh, FXm, FXn, FYh, FYm, FYn, rc, rf, a0, a1, dt, dr,
+                  dth, g_sin, gc, half_gc, nu, h_dry, law, p, ho, mo, no):
+    for i in range(G, i1):
         _update_row(i, h0, m0, n0, h, m, n, u, v, h15, c, FXh, FXm, FXn, FYh, FYm, FYn, rc, rf, a0, a1, dt, dr,
                     dth, g_sin, gc, half_gc, nu, h_dry, law, p, ho, mo, no)
 
@@ -235,6 +249,8 @@ class KTPolar(Solver):
         self._src_max = 0.0
         self._src_integral = 0.0
         self._budget_scale = self.dth
+        self._wet_end = G  # every row from here on holds +0.0 in all six state buffers (module doc)
+        self._prims_all = True  # the next fill computes the primitives of every row
         self.set_gate(*gate)
 
     @property
@@ -270,8 +286,23 @@ class KTPolar(Solver):
         """Volume inflow rate through the gate, dtheta R sum_j h_gj u_g [m^3/s]."""
         return self.dth * self.r0 * float(np.sum(self.gate_fh))
 
-    set_state = KT2D.set_state  # same state layout as the 2-D solver (interior nr x ntheta)
+    set_state = KT2D.set_state  # same state layout as the 2-D solver (interior nr x ntheta); it calls reset_active
     get_state = KT2D.get_state
+
+    # ---- the rows beyond the front (module doc "The rows beyond the front")
+    def reset_active(self) -> None:
+        """As :meth:`.driver.Solver.reset_active`, and the first row beyond the front found afresh from the
+        state (the stage buffers U^(1), which the next stage 1 writes before any reads them, set to +0.0)."""
+        super().reset_active()
+        self._prims_all = True
+        for a in (self._h1, self._m1, self._n1):
+            a[...] = 0.0
+        self._wet_end = _zero_rows_from(G, self.nx + G, (self.h, self.m, self.n))
+
+    def _rows(self) -> int:
+        """The padded rows G <= i < end whose stage output may differ from +0.0: those within two rows of
+        a row that is not +0.0 in some state buffer."""
+        return min(self._wet_end + 2, self.nx + G)
 
     def volume(self) -> float:
         """dtheta sum_ij h_ij r_i dr [m^3] (the cells' areas on the developed cone = on the cone)."""
@@ -284,8 +315,13 @@ class KTPolar(Solver):
     def _fill(self, U, t):
         w = self.w
         fill_ghosts(*U, self.h_gate, self.m_gate)
-        (kt2d.primitives if self._par() else kt2d.primitives_serial)(*U, self.h_dry, self.sqrt_gc, w["u"], w["v"],
-                                                                     w["c"], w["h15"], w["st"], w["rowmax"])
+        # the rows from _wet_end on (and the outer ghost rows, their copies) are +0.0 in U and in the state
+        # whose primitives the work arrays hold: after a reset, every row once
+        NX = U[0].shape[0]
+        i1 = NX if self._prims_all or self._wet_end >= self.nx + G else self._wet_end
+        (kt2d.primitives if self._par() else kt2d.primitives_serial)(i1, *U, self.h_dry, self.sqrt_gc, w["u"],
+                                                                     w["v"], w["c"], w["h15"], w["st"], w["rowmax"])
+        self._prims_all = False
 
     def _speeds(self):
         rm = self.w["rowmax"][2:-2]
@@ -301,17 +337,32 @@ class KTPolar(Solver):
         """Face fluxes of the stage state; returns (gate inflow, rim outflow) rates / dtheta [m^3/s]."""
         w = self.w
         par = self._par()
+        end = self._rows()  # the faces of rows 1 <= i < end: every face the update of those rows reads
         (kt2d.face_fluxes if par else kt2d.face_fluxes_serial)(
-            U[0], w["u"], w["v"], w["c"], w["h15"], w["st"], self.face_rules, self.theta, self.half_gc, 0.0,
+            end, U[0], w["u"], w["v"], w["c"], w["h15"], w["st"], self.face_rules, self.theta, self.half_gc, 0.0,
             self.dr, self.dth, w["FXh"], w["FXm"], w["FXn"], w["FYh"], w["FYm"], w["FYn"])
         (polar_face_terms if par else polar_face_terms_serial)(
-            w["u"], w["v"], w["h15"], self.nu, self.dr, self.dth, self.rc, self.rf, self.gate_fh, self.gate_fm,
+            end, w["u"], w["v"], w["h15"], self.nu, self.dr, self.dth, self.rc, self.rf, self.gate_fh, self.gate_fm,
             w["FXh"], w["FXm"], w["FXn"], w["FYm"], w["FYn"])
-        return self.rf[0] * float(np.sum(w["FXh"][0])), self.rf[-1] * float(np.sum(w["FXh"][-1]))
+        # the rim face (of row nx + G - 1) is computed when end = nx + G; else its cells are +0.0 and its flux 0.0
+        rim = self.rf[-1] * float(np.sum(w["FXh"][-1])) if end == self.nx + G else 0.0
+        return self.rf[0] * float(np.sum(w["FXh"][0])), rim
 
     def _stage_update(self, U0, U, a0, a1, dt, qsrc, Uout):
         w = self.w
+        end = self._rows()
         (update if self._par() else update_serial)(
-            *U0, *U, w["u"], w["v"], w["h15"], w["c"], w["FXh"], w["FXm"], w["FXn"], w["FYh"], w["FYm"], w["FYn"],
+            end, *U0, *U, w["u"], w["v"], w["h15"], w["c"], w["FXh"], w["FXm"], w["FXn"], w["FYh"], w["FYm"], w["FYn"],
             self.rc, self.rf, a0, a1, dt, self.dr, self.dth, self.g_sin, self.gc, self.half_gc, self.nu, self.h_dry,
             self.law, self.p, *Uout)
+        # rows beyond end were +0.0 and stay so; rows wet_end <= i < end may have become wet
+        self._wet_end = max(self._wet_end, _zero_rows_from(self._wet_end, end, Uout))
+
+
+def _zero_rows_from(lo: int, hi: int, arrays) -> int:
+    """The first padded row r in [lo, hi] such that every interior cell of the rows r <= i < hi of every
+    array holds +0.0 (bit pattern 0; -0.0 counts as not zero)."""
+    for r in range(hi - 1, lo - 1, -1):
+        if any(np.any(a[r, G:-G].view(np.int64)) for a in arrays):
+            return r + 1
+    return lo

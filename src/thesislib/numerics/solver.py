@@ -118,8 +118,8 @@ class KT2D(Solver):
         prims = (w["u"], w["v"], w["c"], w["h15"], w["st"])
         d = self._dirty
         if d is None or not self._active_set:
-            (kt2d.primitives if self._par() else kt2d.primitives_serial)(*U, self.h_dry, self.sqrt_gc, *prims,
-                                                                         w["rowmax"])
+            (kt2d.primitives if self._par() else kt2d.primitives_serial)(U[0].shape[0], *U, self.h_dry, self.sqrt_gc,
+                                                                         *prims, w["rowmax"])
             self._tmax_ok = False
         else:
             runs = d if self._tmax_ok else self._all_runs
@@ -152,7 +152,7 @@ class KT2D(Solver):
                 self.nu, self.dx, self.dy, w["FXh"], w["FXm"], w["FXn"], w["FYh"], w["FYm"], w["FYn"])
         act = self._act
         if act is None:
-            (kt2d.face_fluxes if self._par() else kt2d.face_fluxes_serial)(*args)
+            (kt2d.face_fluxes if self._par() else kt2d.face_fluxes_serial)(U[0].shape[0] - 2, *args)
         elif act.runs.size:
             (kt2d.face_fluxes_tiles if self._par() else kt2d.face_fluxes_tiles_serial)(
                 act.runs, self._tile_edges[1], self._tile_of[0], self._tile_of[1], act.comp, *args)
