@@ -100,7 +100,7 @@ those tiles and of the ghost cells, and the maxima of the time step per tile; on
 the state is the one whose primitives the work arrays hold (stage 1's output there is U^n; stage
 2's, in place, is U^(1)), and a maximum is the same bits whatever the grouping
 (:func:`.core.gt_max`).  When a stage computes more than :attr:`Solver.active_max_fraction` of the
-cells (KT2D: 0.4, where the tile kernels and the record cost more than they save), the next
+cells (KT2D: 0.55, about where the tile kernels and the record cost more than they save), the next
 ``ACTIVE_FULL_STAGES`` stages use the full-domain kernels and then the record starts afresh: a
 choice of speed, with the same results.  The record (``_stable_at``, ``_changed_at`` per tile) is not saved in a
 checkpoint: :meth:`reset_active` forgets it on ``set_state``, :meth:`load_state_dict`, a step

@@ -184,44 +184,53 @@ def _flux_row(i, jlo, jhi, ylo, yhi, carry, S, h, u, v, c, h15, st, rules, theta
         FXm[i - 1, j - G] = fm
         FXn[i - 1, j - G] = fn
     # ---- y-faces within row i
-    if i >= G and i < nx + G and ylo < yhi:
+    if i >= G and i < nx + G and 1 <= ylo < yhi:  # (ylo >= 1: the unsigned index j - 1 below)
         j = ylo
         th = limited_slope(h[i, j - 1], h[i, j], h[i, j + 1], theta)
         tu = limited_slope(u[i, j - 1], u[i, j], u[i, j + 1], theta)
         tv = limited_slope(v[i, j - 1], v[i, j], v[i, j + 1], theta)
-        for j in range(ylo, yhi):
+        # unsigned column indices: with a run-time first column (the active set's runs) the signed ones
+        # carry numba's negative-index wraparound into every load and store, and the loop ran 1.5 times
+        # slower (docs/performance.md, section 4); the same indices, so the same values
+        one = np.uint64(1)
+        two = np.uint64(2)
+        for jj in range(ylo, yhi):
+            j = np.uint64(jj)
+            j1 = j + one
+            j2 = j + two
+            jm = j - one
             h0 = h[i, j]
-            h1 = h[i, j + 1]
+            h1 = h[i, j1]
             u0 = u[i, j]
-            u1 = u[i, j + 1]
+            u1 = u[i, j1]
             v0 = v[i, j]
-            v1 = v[i, j + 1]
+            v1 = v[i, j1]
             hL = h0 + 0.5 * th
             uL = u0 + 0.5 * tu
             vL = v0 + 0.5 * tv
-            th = limited_slope(h0, h1, h[i, j + 2], theta)
-            tu = limited_slope(u0, u1, u[i, j + 2], theta)
-            tv = limited_slope(v0, v1, v[i, j + 2], theta)
+            th = limited_slope(h0, h1, h[i, j2], theta)
+            tu = limited_slope(u0, u1, u[i, j2], theta)
+            tv = limited_slope(v0, v1, v[i, j2], theta)
             hR = h1 - 0.5 * th
             uR = u1 - 0.5 * tu
             vR = v1 - 0.5 * tv
             aL = abs(v0) + c[i, j]
-            aR = abs(v1) + c[i, j + 1]
+            aR = abs(v1) + c[i, j1]
             a = aL if aL > aR else aR
-            am, ah = face_speeds(a, st[i, j], st[i, j + 1], v0, v1, u0 * u0 + v0 * v0, u1 * u1 + v1 * v1, c[i, j],
-                                 c[i, j + 1], rules)
+            am, ah = face_speeds(a, st[i, j], st[i, j1], v0, v1, u0 * u0 + v0 * v0, u1 * u1 + v1 * v1, c[i, j],
+                                 c[i, j1], rules)
             # normal velocity v, tangential u
             fh, fn, fm = kt_flux(hL, vL, uL, hR, vR, uR, am, ah, half_gc)
             if visc:
-                cf = nu * face_coef(h15[i, j], h15[i, j + 1])
+                cf = nu * face_coef(h15[i, j], h15[i, j1])
                 vy = (v1 - v0) * idy
                 uy = (u1 - u0) * idy
-                vx = (v[i + 1, j] - v[i - 1, j] + v[i + 1, j + 1] - v[i - 1, j + 1]) * q4dx
+                vx = (v[i + 1, j] - v[i - 1, j] + v[i + 1, j1] - v[i - 1, j1]) * q4dx
                 fn -= cf * vy
                 fm -= cf * 0.5 * (uy + vx)
-            FYh[i - G, j - 1] = fh
-            FYm[i - G, j - 1] = fm
-            FYn[i - G, j - 1] = fn
+            FYh[i - G, jm] = fh
+            FYm[i - G, jm] = fm
+            FYn[i - G, jm] = fn
 
 
 #: rows of one chunk of the parallel face-flux kernel (the x-slopes are carried from row to row

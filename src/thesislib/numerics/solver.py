@@ -31,10 +31,12 @@ PARALLEL_MIN_CELLS = 20_000
 # at t = 80 s (2 threads, loaded machine), full-domain over active-set time 0.80-0.87 on 250 x 75
 # and 1.14-1.53 on 1000 x 300 (active fraction 0.65 and 0.54): on small grids the bookkeeping costs more
 ACTIVE_MIN_CELLS = 100_000
-#: :attr:`.driver.Solver.active_max_fraction` of :class:`KT2D`: above about 0.4 of the cells computed, the
-#: active set's tile kernels and bookkeeping cost more than the full-domain kernels save (thesis grid,
-#: 1000 x 300, run qm85: docs/performance.md, section 4)
-ACTIVE_MAX_FRACTION = 0.4
+#: :attr:`.driver.Solver.active_max_fraction` of :class:`KT2D`: above this fraction of the cells computed, the
+#: active set's tile kernels and bookkeeping may cost more than the full-domain kernels save (thesis grid,
+#: 1000 x 300: at 0.54 of the cells, the developed qm85 channel, a step through the tiles took 0.90-0.96 of
+#: the full-domain time on one thread and 0.82-0.96 on two since the y-faces' unsigned indices; 0.4 before,
+#: when the tiles were slower: docs/performance.md, section 4)
+ACTIVE_MAX_FRACTION = 0.55
 
 
 class KT2D(Solver):
